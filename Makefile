@@ -1,0 +1,45 @@
+# saacjax: `make train` and `make test` work on a fresh clone (they create .venv first).
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+
+VARIANT ?= saac-msd
+TASK    ?= walker_walk
+SEEDS   ?= 1
+STEPS   ?=
+RUN_DIR ?=
+ARGS    ?=
+
+.PHONY: install train test test-fast bench bench-envs eval clean-cache help
+
+help:
+	@echo "make install            create $(VENV) and install saacjax with its pinned dependencies"
+	@echo "make train [VARIANT=saac-msd TASK=walker_walk SEEDS=1 STEPS=N RUN_DIR=dir ARGS=...]"
+	@echo "make test               the CPU test suite"
+	@echo "make bench              throughput benchmarks on whatever device JAX finds"
+	@echo "make bench-envs         env steps/s vs raw mjx.step"
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[test]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+train: $(STAMP)
+	$(PY) -m saacjax train --variant $(VARIANT) --task $(TASK) --seeds $(SEEDS) \
+	  $(if $(STEPS),--steps $(STEPS)) $(if $(RUN_DIR),--run-dir $(RUN_DIR)) $(ARGS)
+
+test: $(STAMP)
+	$(PY) -m pytest -q $(ARGS)
+
+bench: $(STAMP)
+	$(PY) -m saacjax.bench $(ARGS)
+
+bench-envs: $(STAMP)
+	$(PY) -m envs.bench $(ARGS)
+
+clean-cache:
+	rm -rf .jax_cache

@@ -1,0 +1,4 @@
+from saacjax.cli import main
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,122 @@
+"""Checkpoints of the whole train state with orbax, verified by a checksum manifest.
+
+Layout in a run directory::
+
+    checkpoints/<env_steps>/            orbax StandardCheckpointer output (atomic rename)
+    checkpoints/<env_steps>.manifest.json   sha256 + size of every file, written last
+
+A checkpoint counts only once its manifest exists and matches; a truncated or altered one is
+reported with ``CheckpointError`` naming the step, the file and the previous good step.
+Older checkpoints are deleted only after a newer one has been written and verified.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pathlib
+import shutil
+
+import jax
+import numpy as np
+import orbax.checkpoint as ocp
+
+MANIFEST = ".manifest.json"
+
+
+class CheckpointError(RuntimeError):
+    pass
+
+
+def _digest(path: pathlib.Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _files(step_dir: pathlib.Path):
+    return sorted(p for p in step_dir.rglob("*") if p.is_file())
+
+
+def steps(ckpt_dir) -> list[int]:
+    """Steps that have a manifest (complete checkpoints), ascending."""
+    d = pathlib.Path(ckpt_dir)
+    if not d.is_dir():
+        return []
+    out = []
+    for p in d.glob("*" + MANIFEST):
+        name = p.name[: -len(MANIFEST)]
+        if name.isdigit() and (d / name).is_dir():
+            out.append(int(name))
+    return sorted(out)
+
+
+def verify(ckpt_dir, step: int) -> None:
+    """Raise CheckpointError unless checkpoint ``step`` matches its manifest."""
+    d = pathlib.Path(ckpt_dir)
+    step_dir, man = d / str(step), d / f"{step}{MANIFEST}"
+    try:
+        manifest = json.loads(man.read_text())
+    except (OSError, ValueError) as e:
+        raise CheckpointError(f"checkpoint {step_dir}: manifest {man} unreadable ({e})") from e
+    for rel, (size, digest) in manifest["files"].items():
+        p = step_dir / rel
+        if not p.is_file():
+            raise CheckpointError(f"checkpoint {step_dir} is incomplete: {rel} is missing")
+        if p.stat().st_size != size or _digest(p) != digest:
+            raise CheckpointError(
+                f"checkpoint {step_dir} is corrupt: {rel} does not match its manifest "
+                f"(size {p.stat().st_size} vs {size} bytes)")
+
+
+def save(ckpt_dir, step: int, state, keep: int = 2) -> pathlib.Path:
+    """Write ``state`` (a pytree of arrays) as checkpoint ``step``; keep the newest ``keep``."""
+    d = pathlib.Path(ckpt_dir).absolute()
+    d.mkdir(parents=True, exist_ok=True)
+    step_dir = d / str(step)
+    if step_dir.exists():  # a leftover without manifest from a crash, or a re-save
+        if (d / f"{step}{MANIFEST}").exists():
+            raise CheckpointError(f"checkpoint {step_dir} already exists; refusing to overwrite")
+        shutil.rmtree(step_dir)
+    host = jax.tree.map(np.asarray, jax.device_get(state))
+    with ocp.StandardCheckpointer() as ckptr:
+        ckptr.save(step_dir, host)
+        ckptr.wait_until_finished()
+    files = {str(p.relative_to(step_dir)): (p.stat().st_size, _digest(p))
+             for p in _files(step_dir)}
+    tmp = d / f".{step}{MANIFEST}.tmp"
+    tmp.write_text(json.dumps({"step": step, "files": files}))
+    os.replace(tmp, d / f"{step}{MANIFEST}")
+    verify(d, step)
+    for old in steps(d)[:-keep]:
+        (d / f"{old}{MANIFEST}").unlink()
+        shutil.rmtree(d / str(old), ignore_errors=True)
+    return step_dir
+
+
+def restore(ckpt_dir, step: int, like):
+    """Restore checkpoint ``step`` into the structure (and dtypes) of the pytree ``like``."""
+    d = pathlib.Path(ckpt_dir).absolute()
+    verify(d, step)
+    abstract = jax.tree.map(lambda x: jax.ShapeDtypeStruct(np.shape(x), np.asarray(x).dtype)
+                            if not isinstance(x, jax.ShapeDtypeStruct) else x, like)
+    try:
+        with ocp.StandardCheckpointer() as ckptr:
+            return ckptr.restore(d / str(step), abstract)
+    except Exception as e:  # noqa: BLE001 - orbax raises many types; name the file and fix
+        raise CheckpointError(f"checkpoint {d / str(step)} could not be restored into this "
+                              f"run's train state ({type(e).__name__}: {e})") from e
+
+
+def latest_good(ckpt_dir) -> tuple[int | None, list[tuple[int, str]]]:
+    """(newest verified step or None, [(step, reason)] of newer checkpoints that failed)."""
+    bad = []
+    for step in reversed(steps(ckpt_dir)):
+        try:
+            verify(ckpt_dir, step)
+            return step, bad
+        except CheckpointError as e:
+            bad.append((step, str(e)))
+    return None, bad

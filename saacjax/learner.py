@@ -1,0 +1,285 @@
+"""The agent and adversary train states and their single jitted gradient step.
+
+One ``Learner`` covers every variant (``saacjax.variants``): the agent is SAC with twin soft Q
+critics or TQC-style quantile critics; an adversarial variant adds the adversary actor
+(pi_omega), its temperature beta, and for ``saac-cons`` its own twin cost critic Q_psi.
+
+One gradient step follows Algorithm 1's order: adversary critic, adversary actor, beta,
+adversary targets; then agent critic, agent actor, alpha, agent targets. All functions are for
+one seed; the trainer ``vmap``s them over the seed axis.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import optax
+from flax import struct
+
+from saacjax import losses, networks
+from saacjax.config import Config
+from saacjax.replay import Transition
+
+sg = jax.lax.stop_gradient
+Params = Any
+
+
+@struct.dataclass
+class LearnerState:
+    actor: Params
+    actor_opt: Any
+    critic: Params
+    critic_target: Params
+    critic_opt: Any
+    log_alpha: jax.Array
+    alpha_opt: Any
+    updates: jax.Array  # int32 gradient steps taken
+    adv_actor: Params = None
+    adv_actor_opt: Any = None
+    log_beta: jax.Array | None = None
+    beta_opt: Any = None
+    cost_critic: Params = None
+    cost_critic_target: Params = None
+    cost_critic_opt: Any = None
+
+
+class Learner:
+    """Static pieces (networks, optimisers, sizes) and pure functions over ``LearnerState``."""
+
+    def __init__(self, cfg: Config, obs_size: int, action_size: int):
+        self.cfg = cfg
+        self.spec = cfg.spec
+        self.obs_size = obs_size
+        self.action_size = action_size
+        self.quantile = self.spec.critic == "quantile"
+        self.actor_net = networks.Actor(cfg.hidden, action_size)
+        self.critic_net = networks.Critic(cfg.hidden, cfg.critics,
+                                          cfg.n_quantiles if self.quantile else 1)
+        self.cost_net = networks.Critic(cfg.hidden, 2, 1) if self.spec.risk == "cons" else None
+        self.target_entropy = (float(cfg.target_entropy) if cfg.target_entropy is not None
+                               else -float(action_size))
+        self.target_kl = float(cfg.target_kl) if cfg.target_kl is not None else float(action_size)
+        self.actor_tx = optax.adam(cfg.actor_lr)
+        self.critic_tx = optax.adam(cfg.critic_lr)
+        self.alpha_tx = optax.adam(cfg.alpha_lr)
+        self.beta_tx = optax.adam(cfg.beta_lr)
+
+    # ------------------------------------------------------------------ init
+    def init(self, key) -> LearnerState:
+        k_actor, k_critic, k_adv, k_cost = jax.random.split(key, 4)
+        obs = jnp.zeros((1, self.obs_size))
+        act = jnp.zeros((1, self.action_size))
+        actor = self.actor_net.init(k_actor, obs)
+        critic = self.critic_net.init(k_critic, obs, act)
+        log_alpha = jnp.log(jnp.float32(self.cfg.init_alpha))
+        state = dict(
+            actor=actor, actor_opt=self.actor_tx.init(actor),
+            critic=critic, critic_target=critic, critic_opt=self.critic_tx.init(critic),
+            log_alpha=log_alpha, alpha_opt=self.alpha_tx.init(log_alpha),
+            updates=jnp.int32(0))
+        if self.spec.adversarial:
+            adv = self.actor_net.init(k_adv, obs)
+            log_beta = jnp.log(jnp.float32(self.cfg.init_beta))
+            state.update(adv_actor=adv, adv_actor_opt=self.actor_tx.init(adv),
+                         log_beta=log_beta, beta_opt=self.beta_tx.init(log_beta))
+        if self.cost_net is not None:
+            cost = self.cost_net.init(k_cost, obs, act)
+            state.update(cost_critic=cost, cost_critic_target=cost,
+                         cost_critic_opt=self.critic_tx.init(cost))
+        return LearnerState(**state)
+
+    # ------------------------------------------------------------------ acting
+    def dist_params(self, actor_params, obs):
+        return self.actor_net.apply(actor_params, obs)
+
+    def sample_action(self, actor_params, obs, key):
+        """a ~ pi(.|s) in [-1, 1]^A;  obs [..., O] -> [..., A]."""
+        mean, log_std = self.dist_params(actor_params, obs)
+        return networks.sample(mean, log_std, key)[1]
+
+    def mode_action(self, actor_params, obs):
+        mean, _ = self.dist_params(actor_params, obs)
+        return networks.deterministic_action(mean)
+
+    # ------------------------------------------------------------------ critics
+    def value(self, critic_params, obs, act):
+        """The agent's Q_phi(s,a) [B]: min over twin heads, or mean of all quantile atoms."""
+        out = self.critic_net.apply(critic_params, obs, act)  # [C, B, n_out]
+        if self.quantile:
+            return out.mean(axis=(0, 2))
+        return out[..., 0].min(axis=0)
+
+    def atoms(self, critic_params, obs, act):
+        """Quantile critics' atoms per example: [B, C, N]."""
+        return jnp.swapaxes(self.critic_net.apply(critic_params, obs, act), 0, 1)
+
+    def risk(self, state: LearnerState, obs, act, critic_params=None):
+        """The adversary's risk critic Q_psi(s,a) [B] (higher = riskier)."""
+        critic_params = state.critic if critic_params is None else critic_params
+        risk = self.spec.risk
+        if risk == "cons":
+            return self.cost_net.apply(state.cost_critic, obs, act)[..., 0].min(axis=0)
+        if risk == "msd":
+            return losses.msd_risk(self.value(critic_params, obs, act), self.cfg.msd_lambda)
+        if risk == "cvar":
+            atoms = self.atoms(critic_params, obs, act)
+            return jax.vmap(losses.cvar_risk, in_axes=(0, None))(atoms, self.cfg.cvar_lambda)
+        raise ValueError(f"variant {self.spec.name} has no risk critic")
+
+    def _critic_loss(self, critic_params, state, batch: Transition, discount, next_act,
+                     next_logp, alpha):
+        obs, act = batch.obs, batch.action
+        if self.quantile:
+            next_atoms = self.atoms(state.critic_target, batch.next_obs, next_act)  # [B, C, N]
+            kept = jax.vmap(losses.truncated_atoms, in_axes=(0, None))(next_atoms, self.cfg.drop)
+            target = losses.soft_bellman_target(batch.reward[:, None], discount[:, None], kept,
+                                                next_logp[:, None], alpha)  # [B, M]
+            pred = self.atoms(critic_params, obs, act)  # [B, C, N]
+            per = jax.vmap(jax.vmap(losses.quantile_huber_loss, in_axes=(0, None)))(pred, target)
+            loss = per.mean()
+            q_data = pred.mean(axis=(1, 2))
+        else:
+            next_q = self.critic_net.apply(state.critic_target, batch.next_obs,
+                                           next_act)[..., 0].min(axis=0)
+            target = losses.soft_bellman_target(batch.reward, discount, next_q, next_logp, alpha)
+            q = self.critic_net.apply(critic_params, obs, act)[..., 0]  # [2, B]
+            loss = jax.vmap(losses.twin_q_loss, in_axes=(1, 0))(q, target).mean()
+            q_data = q.min(axis=0)
+        return loss, (q_data, target)
+
+    # ------------------------------------------------------------------ the step
+    def update(self, state: LearnerState, batch: Transition, key):
+        """One gradient step on a batch (leaves [B, ...]). Returns (new state, metrics)."""
+        cfg = self.cfg
+        k_next, k_pi, k_adv_next, k_adv = jax.random.split(key, 4)
+        discount = cfg.gamma * (1.0 - batch.terminal.astype(jnp.float32))
+        alpha = jnp.exp(sg(state.log_alpha))
+        metrics = {}
+
+        # The agent's reparameterisation noise at s, shared by the KL estimate and its actor.
+        mean_s, log_std_s = self.dist_params(state.actor, batch.obs)
+        eps = jax.random.normal(k_pi, mean_s.shape)
+
+        if self.spec.adversarial:
+            state, adv_metrics = self._adversary_step(state, batch, discount, alpha, eps,
+                                                      k_adv_next, k_adv)
+            metrics.update(adv_metrics)
+
+        # ---- agent critic
+        next_mean, next_log_std = self.dist_params(state.actor, batch.next_obs)
+        _, next_act, next_logp = networks.sample(next_mean, next_log_std, k_next)
+        (critic_loss, (q_data, _)), grads = jax.value_and_grad(self._critic_loss, has_aux=True)(
+            state.critic, state, batch, discount, sg(next_act), sg(next_logp), alpha)
+        upd, critic_opt = self.critic_tx.update(grads, state.critic_opt, state.critic)
+        critic = optax.apply_updates(state.critic, upd)
+
+        # ---- agent actor (SAAC: with the repulsion from the adversary)
+        beta = jnp.exp(sg(state.log_beta)) if self.spec.adversarial else 0.0
+        old_actor = sg(state.actor)
+        old_adv = sg(state.adv_actor) if self.spec.adversarial else None
+
+        (actor_loss, (logp, q_pi, rep)), grads = jax.value_and_grad(
+            self.agent_actor_loss, has_aux=True)(state.actor, critic, old_actor, old_adv,
+                                                 batch.obs, eps, alpha, beta)
+        upd, actor_opt = self.actor_tx.update(grads, state.actor_opt, state.actor)
+        actor = optax.apply_updates(state.actor, upd)
+
+        # ---- alpha
+        alpha_loss, g = jax.value_and_grad(
+            lambda la: jax.vmap(losses.temperature_loss, in_axes=(None, 0, None))(
+                la, logp, self.target_entropy).mean())(state.log_alpha)
+        upd, alpha_opt = self.alpha_tx.update(g, state.alpha_opt, state.log_alpha)
+        log_alpha = optax.apply_updates(state.log_alpha, upd)
+
+        # ---- agent targets
+        critic_target = optax.incremental_update(critic, state.critic_target, cfg.tau)
+
+        state = state.replace(actor=actor, actor_opt=actor_opt, critic=critic,
+                              critic_target=critic_target, critic_opt=critic_opt,
+                              log_alpha=log_alpha, alpha_opt=alpha_opt,
+                              updates=state.updates + 1)
+        metrics.update(critic_loss=critic_loss, actor_loss=actor_loss, alpha_loss=alpha_loss,
+                       alpha=alpha, entropy=-logp.mean(), q_data=q_data.mean(),
+                       q_pi=q_pi.mean())
+        if self.spec.adversarial:
+            metrics["repulsion"] = (beta * rep).mean()
+        return state, metrics
+
+    def agent_actor_loss(self, actor_params, critic_params, old_actor, old_adv, obs, eps,
+                         alpha, beta):
+        """J(pi_theta) on a batch: mean of alpha log pi - Q_phi - beta * repulsion.
+
+        a = tanh(mean + std * eps) is the reparameterised action of ``actor_params``;
+        ``old_actor`` / ``old_adv`` (theta_old, omega_old: fixed parameters) give the two
+        densities of the repulsion at that same action; ``old_adv=None`` is plain SAC.
+        Returns (loss, (log pi [B], Q [B], repulsion [B])).
+        """
+        mean, log_std = self.dist_params(actor_params, obs)
+        u = mean + jnp.exp(log_std) * eps
+        logp = networks.log_prob_at(mean, log_std, u)
+        q = self.value(critic_params, obs, jnp.tanh(u))
+        if old_adv is not None:
+            rep = losses.repulsion(networks.log_prob_at(*self.dist_params(old_actor, obs), u),
+                                   networks.log_prob_at(*self.dist_params(old_adv, obs), u))
+        else:
+            rep = jnp.zeros_like(logp)
+        loss = jax.vmap(losses.actor_loss, in_axes=(None, 0, 0, None, 0))(
+            alpha, logp, q, beta, rep).mean()
+        return loss, (logp, q, rep)
+
+    def _adversary_step(self, state, batch, discount, alpha, eps, k_next, k_adv):
+        cfg = self.cfg
+        metrics = {}
+        # ---- adversary critic (Cons only: a twin soft critic on the constraint cost r_c)
+        if self.cost_net is not None:
+            m, ls = self.dist_params(state.adv_actor, batch.next_obs)
+            _, next_act, next_logp = networks.sample(m, ls, k_next)
+            next_q = self.cost_net.apply(state.cost_critic_target, batch.next_obs,
+                                         next_act)[..., 0].min(axis=0)
+            target = losses.soft_bellman_target(batch.cost, discount, next_q, next_logp, alpha)
+
+            def cost_loss_fn(p):
+                q = self.cost_net.apply(p, batch.obs, batch.action)[..., 0]
+                return jax.vmap(losses.twin_q_loss, in_axes=(1, 0))(q, sg(target)).mean(), q
+
+            (cost_loss, cq), g = jax.value_and_grad(cost_loss_fn, has_aux=True)(state.cost_critic)
+            upd, opt = self.critic_tx.update(g, state.cost_critic_opt, state.cost_critic)
+            state = state.replace(cost_critic=optax.apply_updates(state.cost_critic, upd),
+                                  cost_critic_opt=opt)
+            metrics.update(cost_critic_loss=cost_loss, cost_q=cq.min(axis=0).mean())
+
+        # ---- adversary actor: maximise Q_psi with the shared entropy temperature
+        def adv_loss_fn(p):
+            m, ls = self.dist_params(p, batch.obs)
+            _, act, logp = networks.sample(m, ls, k_adv)
+            risk = self.risk(state, batch.obs, act)
+            return (alpha * logp - risk).mean(), (risk, logp)
+
+        (adv_loss, (risk_adv, adv_logp)), g = jax.value_and_grad(adv_loss_fn, has_aux=True)(
+            state.adv_actor)
+        upd, opt = self.actor_tx.update(g, state.adv_actor_opt, state.adv_actor)
+        adv_actor = optax.apply_updates(state.adv_actor, upd)
+        state = state.replace(adv_actor=adv_actor, adv_actor_opt=opt)
+
+        # ---- beta on KL(pi_theta || pi_omega), estimated at the agent's own samples
+        mean, log_std = self.dist_params(state.actor, batch.obs)
+        u = sg(mean + jnp.exp(log_std) * eps)
+        logp_agent = networks.log_prob_at(mean, log_std, u)
+        logp_adv = networks.log_prob_at(*self.dist_params(adv_actor, batch.obs), u)
+        kl = sg(logp_agent - logp_adv).mean()
+        beta_loss, g = jax.value_and_grad(losses.beta_loss)(state.log_beta, kl, self.target_kl)
+        upd, opt = self.beta_tx.update(g, state.beta_opt, state.log_beta)
+        state = state.replace(log_beta=optax.apply_updates(state.log_beta, upd), beta_opt=opt)
+
+        # ---- adversary targets
+        if self.cost_net is not None:
+            state = state.replace(cost_critic_target=optax.incremental_update(
+                state.cost_critic, state.cost_critic_target, cfg.tau))
+
+        # Is the adversary riskier than the agent? Q_psi at both policies' actions, same psi.
+        risk_agent = self.risk(state, batch.obs, jnp.tanh(u))
+        metrics.update(adv_actor_loss=adv_loss, beta=jnp.exp(state.log_beta), beta_loss=beta_loss,
+                       kl=kl, risk_adv=risk_adv.mean(), risk_agent=risk_agent.mean(),
+                       adv_entropy=-adv_logp.mean())
+        return state, metrics

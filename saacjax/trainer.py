@@ -1,0 +1,388 @@
+"""`train(cfg)`: a thin host loop around one jitted, scanned training chunk.
+
+One iteration (all seeds at once; every array has a leading seed axis S):
+  act (uniform during warm-up, else pi_theta) -> batched env step of S x E envs -> buffer
+  insert -> episode statistics -> auto-reset -> K = updates_per_step x E gradient steps
+  (``Learner.update`` in ``lax.scan``, vmapped over seeds).
+``log_interval / num_envs`` iterations are scanned per host call; between calls the host
+logs, evaluates and checkpoints. Nothing else leaves the device.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import pathlib
+import shutil
+import time
+from typing import Any, Callable
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from flax import struct
+
+from saacjax import checkpoint as ckpt_lib
+from saacjax import replay, rollout
+from saacjax.config import Config
+from saacjax.learner import Learner, LearnerState
+from saacjax.logger import Logger, Progress, read_jsonl
+
+# Fields that may change when a run is resumed (everything else must match the saved run).
+RESUMABLE_CHANGES = ("total_steps", "progress", "log_backends")
+
+
+@struct.dataclass
+class TrainState:
+    learner: LearnerState  # [S]
+    buffer: replay.Buffer  # [S]
+    env_state: Any  # brax State [S, E]
+    stats: rollout.EpisodeStats  # [S]
+    key: jax.Array  # [S, 2] uint32
+    step: jax.Array  # int32 scalar: iterations done (each = num_envs env steps per seed)
+
+
+def make_env(cfg: Config):
+    import envs
+    return envs.make(cfg.task, **dict(cfg.env_overrides))
+
+
+def seed_keys(cfg: Config):
+    """[S, 2] raw keys; seed k of a run is PRNGKey(cfg.seed + k), as in a single-seed run."""
+    return jnp.stack([jax.random.PRNGKey(cfg.seed + k) for k in range(cfg.seeds)])
+
+
+def check_replay_memory(cfg: Config, env, device=None) -> int:
+    """Bytes the replay buffers need; ValueError if they do not fit the device."""
+    per = replay.bytes_per_transition(env.observation_size, env.action_size,
+                                      len(env.constraint_names))
+    need = per * cfg.replay_capacity * cfg.seeds
+    device = device or jax.devices()[0]
+    limit = None
+    try:
+        stats = device.memory_stats() or {}
+        limit = stats.get("bytes_limit")
+    except Exception:  # noqa: BLE001 - CPU backends may not report
+        limit = None
+    if limit is None:
+        try:
+            import psutil
+            limit = psutil.virtual_memory().available
+        except Exception:  # noqa: BLE001
+            limit = None
+    if limit is not None and need > 0.6 * limit:
+        raise ValueError(
+            f"the replay buffers need {need / 2**30:.2f} GiB ({cfg.seeds} seeds x "
+            f"{cfg.replay_capacity} transitions x {per} bytes) but {device.platform} device "
+            f"memory is {limit / 2**30:.2f} GiB (60 % may be used): lower replay_capacity or "
+            f"seeds")
+    return need
+
+
+class Trainer:
+    """The compiled pieces of one run: init, the training chunk, evaluation."""
+
+    def __init__(self, cfg: Config, env=None):
+        self.cfg = cfg
+        self.env = env if env is not None else make_env(cfg)
+        self.learner = Learner(cfg, self.env.observation_size, self.env.action_size)
+        self.low, self.high = rollout.action_bounds(self.env)
+        self.n_constraints = len(self.env.constraint_names)
+        self.iters_per_chunk = cfg.log_interval // cfg.num_envs
+        self.chunk = jax.jit(self._chunk, donate_argnums=0)
+        self._evaluate = jax.jit(rollout.make_evaluate(
+            self.env, self.learner.mode_action, cfg.eval_episodes))
+        self._evaluate_obs = None
+
+    # ------------------------------------------------------------------ init
+    def init(self) -> TrainState:
+        return jax.jit(self._init)(seed_keys(self.cfg))
+
+    def _init(self, keys) -> TrainState:
+        cfg, env = self.cfg, self.env
+
+        def one(key):
+            k_learner, k_env, k_loop = jax.random.split(key, 3)
+            buf = replay.init(cfg.replay_capacity, env.observation_size, env.action_size,
+                              self.n_constraints)
+            stats = rollout.EpisodeStats.zeros(cfg.num_envs, self.n_constraints)
+            return (self.learner.init(k_learner), buf, stats, k_loop,
+                    jax.random.split(k_env, cfg.num_envs))
+
+        learner, buf, stats, loop_keys, env_keys = jax.vmap(one)(keys)
+        env_state = rollout.batched_reset(env, env_keys)
+        return TrainState(learner=learner, buffer=buf, env_state=env_state, stats=stats,
+                          key=loop_keys, step=jnp.int32(0))
+
+    def abstract_state(self):
+        return jax.eval_shape(self._init, jax.ShapeDtypeStruct((self.cfg.seeds, 2), jnp.uint32))
+
+    # ------------------------------------------------------------------ the chunk
+    def _updates(self, ls: LearnerState, buf: replay.Buffer, key):
+        cfg = self.cfg
+
+        def body(ls, k):
+            k_batch, k_upd = jax.random.split(k)
+            return self.learner.update(ls, replay.sample(buf, k_batch, cfg.batch_size), k_upd)
+
+        ls, metrics = jax.lax.scan(body, ls, jax.random.split(key, cfg.updates_per_iteration))
+        return ls, jax.tree.map(jnp.mean, metrics)
+
+    def _iteration(self, ts: TrainState, _):
+        cfg, env = self.cfg, self.env
+        e, a = cfg.num_envs, self.env.action_size
+        keys = jax.vmap(lambda k: jax.random.split(k, 4))(ts.key)
+        key, k_act, k_reset, k_upd = (keys[:, i] for i in range(4))
+
+        warm = ts.step * e < cfg.warmup_steps
+        act = jax.lax.cond(
+            warm,
+            lambda: jax.vmap(lambda k: jax.random.uniform(k, (e, a), minval=-1.0, maxval=1.0))(
+                k_act),
+            lambda: jax.vmap(self.learner.sample_action)(ts.learner.actor, ts.env_state.obs,
+                                                         k_act))
+        nxt = rollout.batched_step(env, ts.env_state, rollout.to_env_action(act, self.low,
+                                                                            self.high))
+        tr = rollout.transition(ts.env_state, act, nxt)
+        buf = jax.vmap(replay.insert)(ts.buffer, tr)
+        stats = jax.vmap(rollout.EpisodeStats.update)(ts.stats, tr, nxt.done > 0)
+        env_state = rollout.auto_reset(
+            env, nxt, jax.vmap(lambda k: jax.random.split(k, e))(k_reset))
+
+        learn = (ts.step + 1) * e > cfg.warmup_steps
+        upd = jax.vmap(self._updates)
+        zeros = jax.tree.map(lambda s: jnp.zeros(s.shape, s.dtype),
+                             jax.eval_shape(upd, ts.learner, buf, k_upd)[1])
+        learner, metrics = jax.lax.cond(learn, lambda: upd(ts.learner, buf, k_upd),
+                                        lambda: (ts.learner, zeros))
+        ts = TrainState(learner=learner, buffer=buf, env_state=env_state, stats=stats, key=key,
+                        step=ts.step + 1)
+        return ts, (metrics, learn)
+
+    def _chunk(self, ts: TrainState):
+        ts, (metrics, learned) = jax.lax.scan(self._iteration, ts, None,
+                                              length=self.iters_per_chunk)
+        w = learned.astype(jnp.float32)
+        n = jnp.maximum(w.sum(), 1.0)
+        mean = jax.tree.map(lambda m: jnp.tensordot(w, m, axes=1) / n, metrics)  # [S]
+        return ts, mean, learned.sum()
+
+    # ------------------------------------------------------------------ evaluation
+    def eval_keys(self, env_steps: int):
+        base = jax.vmap(lambda k: jax.random.fold_in(k, 0x5EED))(seed_keys(self.cfg))
+        return jax.vmap(lambda k: jax.random.fold_in(k, env_steps))(base)
+
+    def evaluate(self, ts: TrainState, env_steps: int, keep_obs: bool = False) -> dict:
+        """Deterministic-policy episodes per seed; numpy arrays [S, episodes, ...]."""
+        if keep_obs:
+            if self._evaluate_obs is None:
+                self._evaluate_obs = jax.jit(rollout.make_evaluate(
+                    self.env, self.learner.mode_action, self.cfg.eval_episodes, keep_obs=True))
+            fn = self._evaluate_obs
+        else:
+            fn = self._evaluate
+        return jax.device_get(fn(ts.learner.actor, self.eval_keys(env_steps)))
+
+
+# ---------------------------------------------------------------------- run directories
+def default_run_dir(cfg: Config) -> pathlib.Path:
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    return pathlib.Path("runs") / f"{cfg.task}-{cfg.variant}-s{cfg.seed}x{cfg.seeds}-{stamp}"
+
+
+def prepare_run_dir(cfg: Config, resume: bool) -> pathlib.Path:
+    """Create or check the run directory; never overwrite an existing run."""
+    run_dir = pathlib.Path(cfg.run_dir) if cfg.run_dir else default_run_dir(cfg)
+    cfg_path = run_dir / "config.json"
+    if resume:
+        if not cfg_path.exists():
+            raise ValueError(f"nothing to resume in {run_dir}: it has no config.json; start a "
+                             f"new run without resume")
+        saved = Config.from_json(cfg_path.read_text())
+        diff = [f.name for f in dataclasses.fields(Config)
+                if f.name not in RESUMABLE_CHANGES + ("run_dir",)
+                and getattr(saved, f.name) != getattr(cfg, f.name)]
+        if diff:
+            raise ValueError(
+                f"cannot resume {run_dir} with a different config: fields {diff} differ from "
+                f"the saved run (only {list(RESUMABLE_CHANGES)} may change); use the saved "
+                f"config (`saacjax.Config.from_json(open('{cfg_path}').read())`) or a new "
+                f"run_dir")
+        return run_dir
+    if run_dir.exists() and any(run_dir.iterdir()):
+        what = "a run (config.json)" if cfg_path.exists() else "files"
+        raise ValueError(f"run_dir {run_dir} already holds {what}; pass resume=True (CLI: "
+                         f"--resume) to continue it, or choose a new run_dir")
+    run_dir.mkdir(parents=True, exist_ok=True)
+    cfg_path.write_text(cfg.replace(run_dir=str(run_dir)).to_json())
+    return run_dir
+
+
+def _trim_logs(run_dir: pathlib.Path, env_steps: int) -> None:
+    """On resume, rows logged after the checkpoint are moved aside (not deleted)."""
+    for stream in ("train", "eval"):
+        path = run_dir / f"{stream}.jsonl"
+        if not path.exists():
+            continue
+        rows = read_jsonl(path)
+        keep = [r for r in rows if r.get("env_steps", 0) <= env_steps]
+        if len(keep) == len(rows):
+            continue
+        aside = run_dir / f"{stream}.after-{env_steps}.jsonl"
+        with open(aside, "a") as f:
+            for r in rows[len(keep):]:
+                f.write(json.dumps(r) + "\n")
+        with open(path, "w") as f:
+            for r in keep:
+                f.write(json.dumps(r) + "\n")
+        csv_path = run_dir / f"{stream}.csv"
+        if csv_path.exists():
+            import csv
+            with open(csv_path, newline="") as f:
+                reader = list(csv.reader(f))
+            head, body = reader[0], reader[1:]
+            col = head.index("env_steps")
+            body = [r for r in body if float(r[col]) <= env_steps]
+            with open(csv_path, "w", newline="") as f:
+                csv.writer(f).writerows([head] + body)
+        print(f"resume: {len(rows) - len(keep)} {stream} rows logged after step {env_steps} "
+              f"moved to {aside}")
+
+
+# ---------------------------------------------------------------------- results
+@dataclasses.dataclass
+class Result:
+    run_dir: pathlib.Path
+    config: Config
+    state: TrainState
+    train_rows: list
+    eval_rows: list
+    wall_time_s: float
+
+    @property
+    def final_eval(self) -> dict | None:
+        return self.eval_rows[-1] if self.eval_rows else None
+
+
+def _seed_values(x) -> list:
+    return [float(v) for v in np.asarray(x).reshape(-1)]
+
+
+def eval_row(cfg: Config, env, env_steps: int, out: dict) -> dict:
+    ret = np.asarray(out["return_"]).mean(axis=1)  # per seed
+    cost = np.asarray(out["cost"]).mean(axis=1)
+    fails = np.asarray(out["failures"]).mean(axis=1)
+    viol = np.asarray(out["violations"]).mean(axis=1)  # [S, K]
+    row = {"env_steps": env_steps, "return_mean": float(ret.mean()),
+           "return_std": float(ret.std()), "cost_mean": float(cost.mean()),
+           "failures_mean": float(fails.mean()), "return": _seed_values(ret),
+           "cost": _seed_values(cost), "failures": _seed_values(fails)}
+    for i, name in enumerate(env.constraint_names):
+        row[f"violations/{name}"] = _seed_values(viol[:, i])
+    return row
+
+
+def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, stats,
+              learned: int) -> dict:
+    m = {k: float(np.mean(v)) for k, v in jax.device_get(metrics).items()}
+    stats = jax.device_get(stats)
+    row = {"env_steps": env_steps, "time_s": seconds, "steps_per_s": steps_per_s,
+           "updates_in_chunk": int(learned),
+           "train/episode_return": float(np.nanmean(stats.last_return))
+           if np.isfinite(stats.last_return).any() else float("nan"),
+           "train/episode_cost": float(np.nanmean(stats.last_cost))
+           if np.isfinite(stats.last_cost).any() else float("nan"),
+           "failures": float(np.mean(stats.failures)),
+           "failures_per_seed": _seed_values(stats.failures),
+           "episodes": float(np.mean(stats.episodes))}
+    for i, name in enumerate(env.constraint_names):
+        row[f"violations/{name}"] = float(np.mean(stats.violations[:, i]))
+    row.update(m)
+    return row
+
+
+# ---------------------------------------------------------------------- the host loop
+def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, env=None,
+          callback: Callable[[str, dict], None] | None = None) -> Result:
+    """Train ``cfg.seeds`` seeds of ``cfg.variant`` on ``cfg.task``; see the module docstring.
+
+    resume: continue the run in ``cfg.run_dir`` from its newest good checkpoint (or from
+      ``resume_step``). callback(stream, row) is called with every logged row.
+    """
+    if not isinstance(cfg, Config):
+        raise TypeError(f"train() takes a saacjax.Config, got {type(cfg).__name__}")
+    env = env if env is not None else make_env(cfg)  # bad task / overrides fail here
+    check_replay_memory(cfg, env)
+    run_dir = prepare_run_dir(cfg, resume)
+    ckpt_dir = run_dir / "checkpoints"
+    trainer = Trainer(cfg, env)
+
+    if resume:
+        step, bad = ckpt_lib.latest_good(ckpt_dir)
+        if resume_step is not None:
+            if resume_step not in ckpt_lib.steps(ckpt_dir):
+                raise ValueError(f"no checkpoint at step {resume_step} in {ckpt_dir}; "
+                                 f"available: {ckpt_lib.steps(ckpt_dir)}")
+            step = resume_step
+        elif bad:
+            newest, why = bad[0]
+            hint = (f"the previous good checkpoint (step {step}) is kept: resume from it with "
+                    f"resume_step={step} (CLI: --resume-step {step})" if step is not None
+                    else "no good checkpoint remains; start a new run")
+            raise ckpt_lib.CheckpointError(f"{why}. {hint}")
+        if step is None:
+            ts = trainer.init()
+            env_steps = 0
+        else:
+            ts = ckpt_lib.restore(ckpt_dir, step, trainer.abstract_state())
+            ts = jax.tree.map(jnp.asarray, ts)
+            env_steps = int(ts.step) * cfg.num_envs
+            if env_steps != step:
+                raise ckpt_lib.CheckpointError(
+                    f"checkpoint {ckpt_dir / str(step)} holds env step {env_steps}, not {step}")
+        _trim_logs(run_dir, env_steps)
+        (run_dir / "config.json").write_text(cfg.replace(run_dir=str(run_dir)).to_json())
+    else:
+        ts = trainer.init()
+        env_steps = 0
+
+    logger = Logger(run_dir, cfg.log_backends)
+    progress = Progress(cfg.total_steps, env_steps, cfg.progress)
+    train_rows, eval_rows = [], []
+    t_start = time.perf_counter()
+    last_ret = float("nan")
+
+    def emit(stream, row):
+        logger.write(stream, row, row["env_steps"])
+        (train_rows if stream == "train" else eval_rows).append(row)
+        if callback is not None:
+            callback(stream, row)
+
+    try:
+        while env_steps < cfg.total_steps:
+            t0 = time.perf_counter()
+            ts, metrics, learned = trainer.chunk(ts)
+            jax.block_until_ready(ts.step)
+            env_steps += cfg.log_interval
+            dt = time.perf_counter() - t0
+            rate = cfg.log_interval * cfg.seeds / dt
+            row = train_row(env, env_steps, time.perf_counter() - t_start, rate, metrics,
+                            ts.stats, learned)
+            emit("train", row)
+            if env_steps % cfg.eval_interval == 0 or env_steps == cfg.total_steps:
+                out = trainer.evaluate(ts, env_steps)
+                erow = eval_row(cfg, env, env_steps, out)
+                emit("eval", erow)
+                last_ret = erow["return_mean"]
+            if env_steps % cfg.checkpoint_interval == 0 or env_steps == cfg.total_steps:
+                ckpt_lib.save(ckpt_dir, env_steps, ts)
+            progress.update(env_steps, last_ret, row["failures"])
+    finally:
+        logger.close()
+    wall = time.perf_counter() - t_start
+    (run_dir / "summary.json").write_text(json.dumps({
+        "env_steps": env_steps, "wall_time_s": wall, "seeds": cfg.seeds,
+        "device": str(jax.devices()[0]),
+        "final_eval": eval_rows[-1] if eval_rows else None}, indent=2))
+    return Result(run_dir=run_dir, config=cfg, state=ts, train_rows=train_rows,
+                  eval_rows=eval_rows, wall_time_s=wall)
