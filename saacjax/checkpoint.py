@@ -71,6 +71,18 @@ def verify(ckpt_dir, step: int) -> None:
                 f"(size {p.stat().st_size} vs {size} bytes)")
 
 
+def _to_flat(tree) -> tuple[dict, dict]:
+    """Non-empty leaves keyed by index (orbax refuses zero-sized arrays, which mjx.Data has
+    for absent model parts), and the index -> tree path map for readers."""
+    flat, _ = jax.tree_util.tree_flatten_with_path(tree)
+    arrays, names = {}, {}
+    for i, (path, leaf) in enumerate(flat):
+        if np.size(leaf):
+            arrays[f"leaf{i:05d}"] = leaf
+            names[f"leaf{i:05d}"] = jax.tree_util.keystr(path)
+    return arrays, names
+
+
 def save(ckpt_dir, step: int, state, keep: int = 2) -> pathlib.Path:
     """Write ``state`` (a pytree of arrays) as checkpoint ``step``; keep the newest ``keep``."""
     d = pathlib.Path(ckpt_dir).absolute()
@@ -80,10 +92,11 @@ def save(ckpt_dir, step: int, state, keep: int = 2) -> pathlib.Path:
         if (d / f"{step}{MANIFEST}").exists():
             raise CheckpointError(f"checkpoint {step_dir} already exists; refusing to overwrite")
         shutil.rmtree(step_dir)
-    host = jax.tree.map(np.asarray, jax.device_get(state))
+    arrays, names = _to_flat(jax.tree.map(np.asarray, jax.device_get(state)))
     with ocp.StandardCheckpointer() as ckptr:
-        ckptr.save(step_dir, host)
+        ckptr.save(step_dir, arrays)
         ckptr.wait_until_finished()
+    (step_dir / "leaves.json").write_text(json.dumps(names))
     files = {str(p.relative_to(step_dir)): (p.stat().st_size, _digest(p))
              for p in _files(step_dir)}
     tmp = d / f".{step}{MANIFEST}.tmp"
@@ -100,11 +113,17 @@ def restore(ckpt_dir, step: int, like):
     """Restore checkpoint ``step`` into the structure (and dtypes) of the pytree ``like``."""
     d = pathlib.Path(ckpt_dir).absolute()
     verify(d, step)
-    abstract = jax.tree.map(lambda x: jax.ShapeDtypeStruct(np.shape(x), np.asarray(x).dtype)
-                            if not isinstance(x, jax.ShapeDtypeStruct) else x, like)
+    abstract = jax.tree.map(lambda x: x if isinstance(x, jax.ShapeDtypeStruct) else
+                            jax.ShapeDtypeStruct(np.shape(x), np.asarray(x).dtype), like)
+    leaves, treedef = jax.tree.flatten(abstract)
+    wanted, _ = _to_flat(jax.tree.map(lambda s: np.zeros(s.shape, s.dtype), abstract))
+    wanted = {k: jax.ShapeDtypeStruct(v.shape, v.dtype) for k, v in wanted.items()}
     try:
         with ocp.StandardCheckpointer() as ckptr:
-            return ckptr.restore(d / str(step), abstract)
+            got = ckptr.restore(d / str(step), wanted)
+        out = [got[f"leaf{i:05d}"] if f"leaf{i:05d}" in got else np.zeros(s.shape, s.dtype)
+               for i, s in enumerate(leaves)]
+        return jax.tree.unflatten(treedef, out)
     except Exception as e:  # noqa: BLE001 - orbax raises many types; name the file and fix
         raise CheckpointError(f"checkpoint {d / str(step)} could not be restored into this "
                               f"run's train state ({type(e).__name__}: {e})") from e

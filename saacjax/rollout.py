@@ -18,9 +18,13 @@ from saacjax.replay import Transition
 
 
 def action_bounds(env):
-    """(low [A], high [A]) of the env's actuators, as float32 numpy arrays."""
-    low, high = env.action_bounds
-    return np.asarray(low, np.float32), np.asarray(high, np.float32)
+    """(low [A], high [A]) of the env's actuators (MuJoCo ctrlrange; [-1, 1] if unlimited)."""
+    m = env.mj_model
+    rng = np.asarray(m.actuator_ctrlrange, np.float32)
+    limited = np.asarray(m.actuator_ctrllimited).astype(bool)
+    low = np.where(limited, rng[:, 0], -1.0).astype(np.float32)
+    high = np.where(limited, rng[:, 1], 1.0).astype(np.float32)
+    return low, high
 
 
 def to_env_action(action, low, high):
@@ -28,8 +32,9 @@ def to_env_action(action, low, high):
     return low + 0.5 * (action + 1.0) * (high - low)
 
 
-def _flat(tree, lead: int = 2):
-    return jax.tree.map(lambda x: x.reshape((-1,) + x.shape[lead:]), tree)
+def _flat(tree):
+    # explicit sizes: some mjx.Data leaves have zero-sized trailing axes
+    return jax.tree.map(lambda x: x.reshape((x.shape[0] * x.shape[1],) + x.shape[2:]), tree)
 
 
 def _unflat(tree, shape):
@@ -39,7 +44,7 @@ def _unflat(tree, shape):
 def batched_reset(env, keys):
     """keys [S, E] (raw uint32 keys [S, E, 2]) -> env states [S, E, ...]."""
     shape = keys.shape[:2]
-    return _unflat(jax.vmap(env.reset)(keys.reshape((-1,) + keys.shape[2:])), shape)
+    return _unflat(jax.vmap(env.reset)(_flat(keys)), shape)
 
 
 def batched_step(env, states, actions):

@@ -165,7 +165,7 @@ class Trainer:
         w = learned.astype(jnp.float32)
         n = jnp.maximum(w.sum(), 1.0)
         mean = jax.tree.map(lambda m: jnp.tensordot(w, m, axes=1) / n, metrics)  # [S]
-        return ts, mean, learned.sum()
+        return ts, mean, learned.sum() * self.cfg.updates_per_iteration
 
     # ------------------------------------------------------------------ evaluation
     def eval_keys(self, env_steps: int):
