@@ -103,7 +103,7 @@ def cmd_train(args) -> int:
 
 def cmd_eval(args) -> int:
     import jax
-    import numpy as np
+
 
     from saacjax import checkpoint as ckpt_lib
     from saacjax import trainer
@@ -136,7 +136,6 @@ def cmd_eval(args) -> int:
     out_path = run_dir / f"eval-{step}.json"
     out_path.write_text(json.dumps(row, indent=2))
     print(f"written: {out_path}")
-    del np
     return 0
 
 
