@@ -129,6 +129,27 @@ def restore(ckpt_dir, step: int, like):
                               f"run's train state ({type(e).__name__}: {e})") from e
 
 
+def set_aside(ckpt_dir, newer_than: int) -> list[pathlib.Path]:
+    """Move checkpoints newer than ``newer_than`` (e.g. a corrupt one, when resuming from an
+    older step) into ``ckpt_dir/set-aside/``; nothing is deleted. Returns the new paths."""
+    d = pathlib.Path(ckpt_dir)
+    aside = d / "set-aside"
+    moved = []
+    names = {p.name for p in d.iterdir()} if d.is_dir() else set()
+    for name in sorted(names):
+        stem = name[: -len(MANIFEST)] if name.endswith(MANIFEST) else name
+        if stem.isdigit() and int(stem) > newer_than:
+            aside.mkdir(exist_ok=True)
+            target = aside / name
+            n = 1
+            while target.exists():
+                target = aside / f"{name}.{n}"
+                n += 1
+            os.replace(d / name, target)
+            moved.append(target)
+    return moved
+
+
 def latest_good(ckpt_dir) -> tuple[int | None, list[tuple[int, str]]]:
     """(newest verified step or None, [(step, reason)] of newer checkpoints that failed)."""
     bad = []

@@ -63,6 +63,7 @@ class Config:
     eval_episodes: int = 10
     log_interval: int = 1_000
     checkpoint_interval: int = 100_000
+    eval_obs_steps: tuple[int, ...] = ()  # at these evaluations also save visited observations
     run_dir: str | None = None  # None: runs/<task>-<variant>-<seed>-<time>
     log_backends: tuple[str, ...] = LOG_BACKENDS
     progress: bool = True
@@ -73,6 +74,7 @@ class Config:
         object.__setattr__(self, "variant", variants_lib.canonical(self.variant))
         object.__setattr__(self, "hidden", tuple(int(h) for h in self.hidden))
         object.__setattr__(self, "log_backends", tuple(self.log_backends))
+        object.__setattr__(self, "eval_obs_steps", tuple(int(x) for x in self.eval_obs_steps))
         overrides = self.env_overrides
         if isinstance(overrides, Mapping):
             overrides = tuple(sorted(overrides.items()))
@@ -138,6 +140,12 @@ class Config:
         if self.replay_capacity < self.num_envs:
             _fail("replay_capacity", self.replay_capacity,
                   f"it must hold one iteration's transitions (num_envs={n})")
+        odd = [x for x in self.eval_obs_steps
+               if x < 0 or (x % self.eval_interval and x != self.total_steps and x != 0)]
+        if odd:
+            _fail("eval_obs_steps", self.eval_obs_steps,
+                  f"{odd} are not evaluation steps: use 0, multiples of eval_interval="
+                  f"{self.eval_interval} or total_steps")
         bad = [b for b in self.log_backends if b not in LOG_BACKENDS]
         if bad:
             _fail("log_backends", self.log_backends, f"choose from {LOG_BACKENDS}")
@@ -201,7 +209,7 @@ class Config:
         if unknown:
             raise ValueError(f"unknown Config fields {unknown}: valid fields are {sorted(names)}")
         d = dict(d)
-        for f in ("hidden", "log_backends"):
+        for f in ("hidden", "log_backends", "eval_obs_steps"):
             if f in d and d[f] is not None:
                 d[f] = tuple(d[f])
         return cls(**d)

@@ -340,6 +340,8 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
             if env_steps != step:
                 raise ckpt_lib.CheckpointError(
                     f"checkpoint {ckpt_dir / str(step)} holds env step {env_steps}, not {step}")
+        for path in ckpt_lib.set_aside(ckpt_dir, env_steps):
+            print(f"resume: checkpoint newer than step {env_steps} moved to {path}")
         _trim_logs(run_dir, env_steps)
         (run_dir / "config.json").write_text(cfg.replace(run_dir=str(run_dir)).to_json())
     else:
@@ -358,7 +360,19 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
         if callback is not None:
             callback(stream, row)
 
+    def evaluate(ts, env_steps):
+        keep = env_steps in cfg.eval_obs_steps
+        out = trainer.evaluate(ts, env_steps, keep_obs=keep)
+        if keep:
+            obs_dir = run_dir / "eval_obs"
+            obs_dir.mkdir(exist_ok=True)
+            np.save(obs_dir / f"{env_steps}.npy", np.asarray(out.pop("obs"), np.float32))
+        emit("eval", eval_row(cfg, env, env_steps, out))
+        return eval_rows[-1]["return_mean"]
+
     try:
+        if env_steps == 0 and 0 in cfg.eval_obs_steps:
+            evaluate(ts, 0)
         while env_steps < cfg.total_steps:
             t0 = time.perf_counter()
             ts, metrics, learned = trainer.chunk(ts)
@@ -370,10 +384,7 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
                             ts.stats, learned)
             emit("train", row)
             if env_steps % cfg.eval_interval == 0 or env_steps == cfg.total_steps:
-                out = trainer.evaluate(ts, env_steps)
-                erow = eval_row(cfg, env, env_steps, out)
-                emit("eval", erow)
-                last_ret = erow["return_mean"]
+                last_ret = evaluate(ts, env_steps)
             if env_steps % cfg.checkpoint_interval == 0 or env_steps == cfg.total_steps:
                 ckpt_lib.save(ckpt_dir, env_steps, ts)
             progress.update(env_steps, last_ret, row["failures"])

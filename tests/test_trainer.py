@@ -1,0 +1,165 @@
+"""The trainer on the real walker_walk env, with tiny networks: seed vmapping, exact resume,
+checkpoint corruption, run-directory safety, truncation storage, logs."""
+import csv
+import json
+import pathlib
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+import saacjax
+from saacjax import checkpoint as ckpt_lib
+from saacjax import replay, rollout
+from saacjax.logger import read_jsonl
+from saacjax.trainer import Trainer
+
+TINY = dict(task="walker_walk", variant="sac", hidden=(16, 16), batch_size=16, num_envs=2,
+            warmup_steps=40, replay_capacity=400, log_interval=40, eval_interval=160,
+            checkpoint_interval=80, total_steps=160, eval_episodes=1, progress=False)
+
+
+def tiny(**kw):
+    return saacjax.Config(**{**TINY, **kw})
+
+
+def _max_diff(a, b):
+    return max(float(jnp.max(jnp.abs(x - y))) for x, y in
+               zip(jax.tree.leaves(a), jax.tree.leaves(b)))
+
+
+@pytest.fixture(scope="module")
+def env():
+    import envs
+    return envs.make("walker_walk")
+
+
+def test_vmapped_seeds_match_single_seed_runs(env):
+    two = Trainer(tiny(seeds=2, seed=3), env)
+    one = Trainer(tiny(seeds=1, seed=4), env)
+    ts2, ts1 = two.init(), one.init()
+    for _ in range(2):  # the second chunk has gradient updates (warm-up is 40 env steps)
+        ts2, m2, _ = two.chunk(ts2)
+        ts1, m1, _ = one.chunk(ts1)
+    seed1_of_two = jax.tree.map(lambda x: x[1], ts2.learner.actor)
+    single = jax.tree.map(lambda x: x[0], ts1.learner.actor)
+    assert _max_diff(seed1_of_two, single) < 1e-4
+    np.testing.assert_allclose(ts2.buffer.data.obs[1], ts1.buffer.data.obs[0], atol=1e-4)
+    # and the two seeds really differ from each other
+    assert _max_diff(jax.tree.map(lambda x: x[0], ts2.learner.actor), seed1_of_two) > 1e-3
+    assert float(m2["critic_loss"][1]) == pytest.approx(float(m1["critic_loss"][0]), rel=1e-3)
+
+
+def test_smoke_train_logs_and_moves_parameters(tmp_path, env):
+    cfg = tiny(seeds=2, run_dir=str(tmp_path / "run"))
+    result = saacjax.train(cfg, env=env)
+    run = pathlib.Path(result.run_dir)
+    init = Trainer(cfg, env).init()
+    assert _max_diff(init.learner.actor, result.state.learner.actor) > 1e-3
+    assert int(result.state.learner.updates[0]) == (160 - 40) * 1 // 1  # 1 update / env step
+    rows = read_jsonl(run / "train.jsonl")
+    assert [r["env_steps"] for r in rows] == [40, 80, 120, 160]
+    for r in rows[1:]:
+        for k in ("critic_loss", "actor_loss", "alpha", "entropy", "q_data", "q_pi"):
+            assert np.isfinite(r[k]), k
+    for k in ("env_steps", "time_s", "steps_per_s", "failures", "failures_per_seed",
+              "train/episode_return", "violations/joint_angle_constraint",
+              "violations/joint_velocity_constraint"):
+        assert k in rows[-1]
+    with open(run / "train.csv") as f:
+        head = next(csv.reader(f))
+    assert {"env_steps", "critic_loss", "failures_per_seed/0", "failures_per_seed/1"} <= set(head)
+    ev = read_jsonl(run / "eval.jsonl")
+    assert len(ev) == 1 and ev[0]["env_steps"] == 160 and len(ev[0]["return"]) == 2
+    # a 1000-step deterministic episode of walker_walk: reward in [0, 1] per step
+    assert all(0.0 <= r <= 1000.0 for r in ev[0]["return"])
+    assert list((run / "tensorboard").glob("events.out.tfevents.*"))
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["env_steps"] == 160
+    assert ckpt_lib.steps(run / "checkpoints") == [80, 160]
+    # failures: cumulative, non-decreasing, per seed
+    fails = np.array([r["failures_per_seed"] for r in rows])
+    assert np.all(np.diff(fails, axis=0) >= 0)
+
+
+def test_run_dir_is_never_overwritten(tmp_path, env):
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "config.json").write_text(tiny().to_json())
+    with pytest.raises(ValueError, match="already holds a run.*resume"):
+        saacjax.train(tiny(run_dir=str(run)), env=env)
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "notes.txt").write_text("mine")
+    with pytest.raises(ValueError, match="already holds files"):
+        saacjax.train(tiny(run_dir=str(other)), env=env)
+    assert (other / "notes.txt").read_text() == "mine"
+    with pytest.raises(ValueError, match="nothing to resume"):
+        saacjax.train(tiny(run_dir=str(tmp_path / "none")), resume=True, env=env)
+
+
+def test_resume_is_exact_and_corruption_is_detected(tmp_path, env):
+    straight = saacjax.train(tiny(run_dir=str(tmp_path / "a")), env=env)
+    half = tiny(run_dir=str(tmp_path / "b"), total_steps=80)
+    saacjax.train(half, env=env)
+    with pytest.raises(ValueError, match="fields \\['batch_size'\\] differ"):
+        saacjax.train(tiny(run_dir=str(tmp_path / "b"), batch_size=8), resume=True, env=env)
+    resumed = saacjax.train(tiny(run_dir=str(tmp_path / "b")), resume=True, env=env)
+    a, b = straight.state, resumed.state
+    assert _max_diff(a.learner.actor, b.learner.actor) == 0.0
+    assert _max_diff(a.learner.critic, b.learner.critic) == 0.0
+    assert _max_diff(a.buffer.data.obs, b.buffer.data.obs) == 0.0
+    assert int(a.step) == int(b.step)
+    rows_b = read_jsonl(tmp_path / "b" / "train.jsonl")
+    assert [r["env_steps"] for r in rows_b] == [40, 80, 120, 160]
+
+    # Corrupt the newest checkpoint: a clear error naming the previous good step.
+    ck = tmp_path / "b" / "checkpoints"
+    assert ckpt_lib.steps(ck) == [80, 160]
+    biggest = max((p for p in (ck / "160").rglob("*") if p.is_file()),
+                  key=lambda p: p.stat().st_size)
+    biggest.write_bytes(biggest.read_bytes()[: biggest.stat().st_size // 2])
+    more = tiny(run_dir=str(tmp_path / "b"), total_steps=200)
+    with pytest.raises(ckpt_lib.CheckpointError, match="corrupt.*step 80.*resume_step=80"):
+        saacjax.train(more, resume=True, env=env)
+    assert (ck / "80").is_dir() and (ck / "160").is_dir()  # nothing deleted
+    back = saacjax.train(more, resume=True, resume_step=80, env=env)
+    assert int(back.state.step) * 2 == 200
+    aside = tmp_path / "b" / "train.after-80.jsonl"
+    assert aside.exists()  # rows after the restored checkpoint are kept aside, not lost
+    assert (ck / "set-aside" / "160").is_dir()  # so is the corrupt checkpoint
+    assert ckpt_lib.steps(ck) == [160, 200]
+
+
+def test_truncated_step_stores_final_obs_and_resets(env):
+    reset = jax.jit(jax.vmap(env.reset))
+    states = reset(jax.random.split(jax.random.PRNGKey(0), 2))
+    # the last step of an episode: steps = 999 -> the next step hits the time limit
+    states = states.replace(info={**states.info, "steps": jnp.full(2, 999, jnp.int32)})
+    states = jax.tree.map(lambda x: x[None], states)  # seed axis
+    act = jnp.zeros((1, 2, env.action_size))
+
+    @jax.jit
+    def go(states, key):
+        nxt = rollout.batched_step(env, states, act)
+        tr = rollout.transition(states, act, nxt)
+        after = rollout.auto_reset(env, nxt, jax.random.split(key, 2)[None])
+        return nxt, tr, after
+
+    nxt, tr, after = go(states, jax.random.PRNGKey(1))
+    assert bool(tr.truncated.all()) and not bool(tr.terminal.any())
+    np.testing.assert_array_equal(tr.next_obs, nxt.obs)  # the true final observation
+    assert not np.allclose(after.obs, nxt.obs)  # the envs were reset ...
+    assert int(after.info["steps"].max()) == 0  # ... to step 0
+    buf = replay.insert(replay.init(4, env.observation_size, env.action_size,
+                                    len(env.constraint_names)),
+                        jax.tree.map(lambda x: x[0], tr))
+    np.testing.assert_array_equal(buf.data.next_obs[:2], nxt.obs[0])
+    assert bool(buf.data.truncated[:2].all()) and not bool(buf.data.terminal.any())
+
+
+def test_replay_memory_check_names_the_size(env):
+    cfg = tiny(replay_capacity=10**12, seeds=9)
+    with pytest.raises(ValueError, match="replay buffers need .* GiB.*lower replay_capacity"):
+        saacjax.trainer.check_replay_memory(cfg, env)
