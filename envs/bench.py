@@ -30,9 +30,11 @@ from envs.registry import make
 
 SPEED_OPTIONS = {
     "walker": {
+        "tolerance_1e-6": dict(solver_tolerance=1e-6),
         "solver_iter_4": dict(solver_iterations=4, ls_iterations=8),
     },
     "quadruped": {
+        "tolerance_1e-6": dict(solver_tolerance=1e-6),
         "feet_floor": dict(contact_pairs="feet_floor"),
         "solver_iter_4": dict(solver_iterations=4, ls_iterations=8),
         "feet_floor+solver_iter_4": dict(contact_pairs="feet_floor", solver_iterations=4,

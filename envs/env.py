@@ -36,6 +36,8 @@ Physics options (default: dm_control's model unchanged). Each changes the dynami
 measured by `python -m envs.bench`:
   solver_iterations  int, overrides opt.iterations (model: 100)
   ls_iterations      int, overrides opt.ls_iterations (model: 50)
+  solver_tolerance   float, overrides opt.tolerance (model: 1e-8, which float32 MJX rarely
+                     reaches, so the solver tends to run all its iterations)
   contact_pairs      'all' (default) | 'feet_floor' (quadruped only: only the four toe
                      spheres collide, with the floor; torso, legs and eyes pass through it)
 """
@@ -56,12 +58,15 @@ CONTACT_PAIRS = ("all", "feet_floor")
 
 
 def apply_physics_options(model: mujoco.MjModel, domain: str, *, solver_iterations=None,
-                          ls_iterations=None, contact_pairs="all") -> mujoco.MjModel:
+                          ls_iterations=None, solver_tolerance=None,
+                          contact_pairs="all") -> mujoco.MjModel:
   """Returns `model` edited in place by the explicit speed options (validated by caller)."""
   if solver_iterations is not None:
     model.opt.iterations = int(solver_iterations)
   if ls_iterations is not None:
     model.opt.ls_iterations = int(ls_iterations)
+  if solver_tolerance is not None:
+    model.opt.tolerance = float(solver_tolerance)
   if contact_pairs == "feet_floor":
     # Toes: contype 1 / conaffinity 0; floor: 0 / 1; all else 0 / 0. Then only toe-floor
     # passes MuJoCo's (contype & conaffinity) filter, toe-toe does not.

@@ -84,7 +84,8 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
               joint_angle_semantics: str = "rwrl",
               models_dir: str | os.PathLike | None = None,
               solver_iterations: int | None = None, ls_iterations: int | None = None,
-              contact_pairs: str = "all", name: str | None = None) -> RWRLEnv:
+              solver_tolerance: float | None = None, contact_pairs: str = "all",
+              name: str | None = None) -> RWRLEnv:
   """Builds an RWRL constrained task on MJX.
 
   Args:
@@ -97,8 +98,8 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
     joint_angle_semantics: walker only: 'rwrl' (as RWRL codes it: any joint above its
       lower bound and any below its upper bound) or 'strict' (every joint strictly inside).
     models_dir: directory with walker.xml, quadruped.xml, common/*.xml (see envs.models).
-    solver_iterations, ls_iterations, contact_pairs: physics speed options (env.py);
-      None / 'all' keep dm_control's model.
+    solver_iterations, ls_iterations, solver_tolerance, contact_pairs: physics speed
+      options (env.py); None / 'all' keep dm_control's model.
   """
   if domain not in TASKS:
     raise ValueError(f"unknown domain {domain!r}; valid: {_choices(TASKS)}.")
@@ -118,6 +119,11 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
                      f"{_choices(C.JOINT_ANGLE_SEMANTICS)} ('rwrl' = as RWRL codes it).")
   solver_iterations = _positive_int_or_none("solver_iterations", solver_iterations)
   ls_iterations = _positive_int_or_none("ls_iterations", ls_iterations)
+  if solver_tolerance is not None and (
+      isinstance(solver_tolerance, bool) or not isinstance(solver_tolerance, (int, float))
+      or not 0.0 < solver_tolerance < 1.0):
+    raise ValueError(f"solver_tolerance must be a number in (0, 1) (the model's is 1e-8), "
+                     f"got {solver_tolerance!r}.")
   if contact_pairs not in CONTACT_PAIRS:
     raise ValueError(f"unknown contact_pairs {contact_pairs!r}; valid: {_choices(CONTACT_PAIRS)}.")
   if contact_pairs == "feet_floor" and domain != "quadruped":
@@ -126,7 +132,7 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
   speed = (WALKER_SPEEDS if domain == "walker" else QUADRUPED_SPEEDS)[task]
   model = models.load_model(domain, speed, models_dir)
   options = dict(solver_iterations=solver_iterations, ls_iterations=ls_iterations,
-                 contact_pairs=contact_pairs)
+                 solver_tolerance=solver_tolerance, contact_pairs=contact_pairs)
   apply_physics_options(model, domain, **options)
   logic = _LOGIC[domain](model, task)
   return RWRLEnv(logic, model, constraints=chosen, safety_coeff=float(safety_coeff),

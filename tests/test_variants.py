@@ -1,0 +1,81 @@
+"""Every variant trains through saacjax.train and the CLI on walker_walk with finite losses,
+and the variant-specific metrics are logged."""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import saacjax
+from saacjax.logger import read_jsonl
+
+SMALL = dict(task="walker_walk", hidden=(16, 16), batch_size=16, num_envs=2, seeds=1,
+             warmup_steps=20, replay_capacity=300, log_interval=40, eval_interval=120,
+             checkpoint_interval=120, total_steps=120, eval_episodes=1, progress=False,
+             n_quantiles=5)
+
+ADVERSARY_METRICS = ("beta", "kl", "risk_adv", "risk_agent", "repulsion", "adv_actor_loss")
+
+
+@pytest.fixture(scope="module")
+def env():
+    import envs
+    return envs.make("walker_walk")
+
+
+@pytest.mark.parametrize("variant", ["saac-cons", "saac-msd", "saac-cvar", "tqc", "tqc-cvar"])
+def test_variant_trains_with_finite_losses(variant, tmp_path, env):
+    cfg = saacjax.Config(variant=variant, run_dir=str(tmp_path / variant), **SMALL)
+    result = saacjax.train(cfg, env=env)
+    rows = read_jsonl(tmp_path / variant / "train.jsonl")
+    last = rows[-1]
+    for k in ("critic_loss", "actor_loss", "alpha", "entropy"):
+        assert np.isfinite(last[k]), k
+    if cfg.spec.adversarial:
+        for k in ADVERSARY_METRICS:
+            assert np.isfinite(last[k]), k
+        assert last["beta"] > 0
+    else:
+        assert "beta" not in last
+    if variant == "saac-cons":
+        assert np.isfinite(last["cost_critic_loss"]) and np.isfinite(last["cost_q"])
+    assert result.eval_rows[-1]["env_steps"] == 120
+
+
+def test_cli_train_cvar_alias_and_eval(tmp_path):
+    run = tmp_path / "cli"
+    sets = ["--set", "hidden=(16,16)", "--set", "warmup_steps=20", "--set",
+            "replay_capacity=300", "--set", "log_interval=40", "--set", "eval_interval=120",
+            "--set", "checkpoint_interval=120", "--set", "eval_episodes=1", "--set",
+            "n_quantiles=5"]
+    cmd = [sys.executable, "-m", "saacjax", "train", "--variant", "cvar", "--task",
+           "walker_walk", "--seeds", "1", "--steps", "120", "--num-envs", "2",
+           "--batch-size", "16", "--run-dir", str(run), "--no-progress"] + sets
+    out = subprocess.run(cmd, capture_output=True, text=True, env=os.environ.copy(),
+                         timeout=900)
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert "final evaluation at 120 env steps" in out.stdout
+    cfg = json.loads((run / "config.json").read_text())
+    assert cfg["variant"] == "saac-cvar" and cfg["total_steps"] == 120
+    ev = subprocess.run([sys.executable, "-m", "saacjax", "eval", str(run)],
+                        capture_output=True, text=True, timeout=900)
+    assert ev.returncode == 0, ev.stderr[-3000:]
+    assert "mean return" in ev.stdout and (run / "eval-120.json").exists()
+    # a second train into the same directory is refused before any work
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert again.returncode != 0 and "already holds a run" in again.stderr + again.stdout
+
+
+def test_cli_rejects_bad_input_before_training(tmp_path):
+    bad = subprocess.run([sys.executable, "-m", "saacjax", "train", "--variant", "ppo",
+                          "--steps", "100", "--run-dir", str(tmp_path / "x")],
+                         capture_output=True, text=True, timeout=120)
+    assert bad.returncode != 0 and "unknown variant 'ppo'" in bad.stderr
+    assert not (tmp_path / "x").exists()
+    bad = subprocess.run([sys.executable, "-m", "saacjax", "train", "--task", "cheetah_run",
+                          "--steps", "1000", "--run-dir", str(tmp_path / "y")],
+                         capture_output=True, text=True, timeout=120)
+    assert bad.returncode != 0 and "unknown env name 'cheetah_run'" in bad.stderr + bad.stdout
+    assert not (tmp_path / "y").exists()
