@@ -11,12 +11,16 @@ STEPS   ?=
 RUN_DIR ?=
 ARGS    ?=
 
-.PHONY: install train test test-fast bench bench-envs eval clean-cache help
+EXP    ?= table1
+
+.PHONY: install train test bench bench-envs reproduce report clean-cache help
 
 help:
 	@echo "make install            create $(VENV) and install saacjax with its pinned dependencies"
 	@echo "make train [VARIANT=saac-msd TASK=walker_walk SEEDS=1 STEPS=N RUN_DIR=dir ARGS=...]"
 	@echo "make test               the CPU test suite"
+	@echo "make reproduce EXP=table1|table2|table3|figure5 [SEEDS= STEPS= ARGS=\"--set f=v\"]"
+	@echo "make report EXP=table1  tables and figures from results/EXP"
 	@echo "make bench              throughput benchmarks on whatever device JAX finds"
 	@echo "make bench-envs         env steps/s vs raw mjx.step"
 
@@ -40,6 +44,15 @@ bench: $(STAMP)
 
 bench-envs: $(STAMP)
 	$(PY) -m envs.bench $(ARGS)
+
+# SEEDS is passed only when given, so that the protocol's own 9 seeds stay the default.
+reproduce: $(STAMP)
+	$(PY) -m experiments.run $(EXP) \
+	  $(if $(filter command line environment,$(origin SEEDS)),--seeds $(SEEDS)) \
+	  $(if $(STEPS),--steps $(STEPS)) $(ARGS)
+
+report: $(STAMP)
+	$(PY) -m experiments.report results/$(EXP) $(ARGS)
 
 clean-cache:
 	rm -rf .jax_cache

@@ -3,6 +3,7 @@
     python -m saacjax train --variant sac --task walker_walk --seeds 3 --steps 200000
     python -m saacjax train --run-dir runs/x --resume
     python -m saacjax eval RUN_DIR [--episodes 10]
+    python -m saacjax render RUN_DIR --out walker.mp4 [--seed K] [--step N]
 
 On a machine without an accelerator, ``train`` without ``--steps`` runs a short real
 training sized for a CPU (minutes) and prints how to run the full protocol on a GPU.
@@ -167,9 +168,15 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--episodes", type=int)
     e.add_argument("--step", type=int, help="checkpoint step (default: newest good one)")
     e.set_defaults(fn=cmd_eval)
+    sub.add_parser("render", help="video of one evaluation episode: render RUN_DIR --out x.mp4 "
+                                  "[--seed K] [--step N]")
     return p
 
 
 def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["render"]:  # its own parser, so that `render -h` reaches it
+        from saacjax import render
+        return render.main(argv[1:])
     args = build_parser().parse_args(argv)
     return args.fn(args)

@@ -157,7 +157,15 @@ def render_frames(mj_model, episode: dict, constraint_names, *, width: int = 320
     cid = camera_id(mj_model, camera)
     n = len(episode["qpos"]) if max_frames is None else min(max_frames, len(episode["qpos"]))
     ret = np.concatenate([[0.0], np.cumsum(episode["reward"])])
-    with mujoco.Renderer(mj_model, height=height, width=width) as renderer:
+    try:
+        renderer = mujoco.Renderer(mj_model, height=height, width=width)
+    except Exception as e:  # noqa: BLE001 - GL errors come in many types
+        raise RuntimeError(
+            f"no OpenGL context for rendering (MUJOCO_GL={os.environ.get('MUJOCO_GL', '')!r}"
+            f", {type(e).__name__}: {e}). Set MUJOCO_GL=egl (GPU drivers or Mesa's EGL) or "
+            f"MUJOCO_GL=osmesa (apt-get install libosmesa6) before mujoco is first imported, "
+            f"e.g. run `python -m saacjax render` in its own process") from e
+    with renderer:
         for t in range(n):
             data.qpos[:] = episode["qpos"][t]
             data.qvel[:] = episode["qvel"][t]
@@ -266,6 +274,7 @@ def render(run_dir, out, *, seed: int = 0, step: int | None = None, width: int =
             "fps": fps, "return": float(episode["reward"].sum()),
             "violated_steps": int(violated.any(axis=1).sum()),
             "violations": {k: int(v) for k, v in zip(names, violated.sum(axis=0))},
+            "initial_constraints": [bool(x) for x in episode["constraints"][0]],
             "gl": os.environ.get("MUJOCO_GL", "")}
 
 

@@ -1,0 +1,162 @@
+"""One declarative protocol per artefact of the paper (SAAC, Sec. 5, Tables 1-3, Fig. 5).
+
+Every protocol follows Sec. 5: 9 seeds, 1M env steps per seed, an evaluation every 1000 env
+steps; all other hyperparameters are saacjax.Config's defaults (SAC, Haarnoja et al. 2018,
+App. D). A protocol becomes one ``saacjax.Config`` per method with ``configs``; the number
+of seeds, the number of steps and any other Config field can be overridden there, and every
+override is checked before any training starts.
+
+Method names are saacjax variant names; a method's run directory is
+``<results>/<protocol>/<method>``.
+"""
+from __future__ import annotations
+
+import ast
+import dataclasses
+import pathlib
+from typing import Any, Iterable, Mapping
+
+from saacjax.config import Config
+
+# Fields a protocol sets for each method itself: overriding them would make the run another
+# experiment (change the protocol) or put it somewhere the runner does not look.
+FIXED_FIELDS = ("task", "variant", "run_dir")
+
+DISPLAY = {"sac": "SAC", "saac-cons": "SAAC-Cons", "saac-cvar": "SAAC-CVaR",
+           "saac-msd": "SAAC-MSD", "tqc": "TQC", "tqc-cvar": "TQC-CVaR"}
+
+
+@dataclasses.dataclass(frozen=True)
+class Protocol:
+    name: str
+    artefact: str  # where it appears in the paper
+    title: str
+    task: str
+    methods: tuple[str, ...]  # saacjax variants; "sac" is the efficiency baseline
+    seeds: int = 9
+    total_steps: int = 1_000_000
+    eval_interval: int = 1_000
+    # Fractions of total_steps at which the visited evaluation states are saved (Fig. 5).
+    state_stages: tuple[float, ...] = ()
+    # The paper's numbers: method -> (efficiency xSAC, # failures mean, # failures sigma).
+    paper: tuple[tuple[str, float, float, float], ...] = ()
+
+    def stage_steps(self, total_steps: int, eval_interval: int) -> tuple[int, ...]:
+        """The evaluation steps nearest to each stage fraction of ``total_steps`` (sorted,
+        without repeats). 1M steps with an evaluation every 1000: 0, 200k, 400k, 600k, 1M."""
+        out = set()
+        for frac in self.state_stages:
+            step = int(round(frac * total_steps / eval_interval)) * eval_interval
+            out.add(min(step, total_steps))
+        return tuple(sorted(out))
+
+    def paper_rows(self) -> dict[str, tuple[float, float, float]]:
+        return {m: (e, f, s) for m, e, f, s in self.paper}
+
+
+PROTOCOLS: dict[str, Protocol] = {p.name: p for p in (
+    Protocol(
+        name="table1", artefact="Table 1 and Fig. 2",
+        title="SAAC variants (risk quantifiers) on walker_walk",
+        task="walker_walk", methods=("sac", "saac-cons", "saac-cvar", "saac-msd"),
+        paper=(("sac", 1.0, 65.88, 17.25), ("saac-cons", 1.33, 48.66, 15.99),
+               ("saac-cvar", 2.02, 54.39, 15.37), ("saac-msd", 2.21, 19.31, 3.02))),
+    Protocol(
+        name="table2", artefact="Table 2 and Fig. 3",
+        title="SAAC-MSD vs baselines on quadruped_upright_walk",
+        task="quadruped_upright_walk", methods=("sac", "tqc", "tqc-cvar", "saac-msd"),
+        paper=(("sac", 1.0, 8443.93, 696.47), ("tqc", 0.97, 8297.63, 697.88),
+               ("tqc-cvar", 1.03, 6298.33, 1078.50), ("saac-msd", 1.19, 4632.80, 657.35))),
+    Protocol(
+        name="table3", artefact="Table 3 and Fig. 4",
+        title="SAAC-MSD vs baselines on quadruped_joint_walk",
+        task="quadruped_joint_walk", methods=("sac", "tqc", "tqc-cvar", "saac-msd"),
+        paper=(("sac", 1.0, 12583.43, 997.29), ("tqc", 1.07, 11738.57, 995.62),
+               ("tqc-cvar", 1.05, 9015.82, 1011.31), ("saac-msd", 1.27, 8069.45, 803.42))),
+    Protocol(
+        name="figure5", artefact="Fig. 5",
+        title="Visited evaluation states (PCA) at stages of training on walker_walk",
+        task="walker_walk", methods=("sac", "saac-cons", "saac-msd"),
+        state_stages=(0.0, 0.2, 0.4, 0.6, 1.0)),
+)}
+
+
+def get(name: str) -> Protocol:
+    try:
+        return PROTOCOLS[name]
+    except KeyError:
+        raise ValueError(f"unknown protocol {name!r}; valid protocols: "
+                         f"{', '.join(PROTOCOLS)}") from None
+
+
+def parse_value(text: str) -> Any:
+    """A Python literal (3, 1e-3, (64, 64), None, True) or else the string itself."""
+    try:
+        return ast.literal_eval(text)
+    except (ValueError, SyntaxError):
+        return text
+
+
+def parse_sets(items: Iterable[str]) -> dict[str, Any]:
+    """["field=value", ...] (the CLI's --set) -> {field: value}; field names use _ or -."""
+    out = {}
+    for item in items or ():
+        if "=" not in item:
+            raise ValueError(f"an override must look like FIELD=VALUE, got {item!r}")
+        key, value = item.split("=", 1)
+        out[key.strip().replace("-", "_")] = parse_value(value.strip())
+    return out
+
+
+def _check_overrides(overrides: Mapping[str, Any]) -> None:
+    names = {f.name for f in dataclasses.fields(Config)}
+    unknown = sorted(set(overrides) - names)
+    if unknown:
+        raise ValueError(f"unknown Config field(s) {unknown} in the overrides; valid fields: "
+                         f"{', '.join(sorted(names - set(FIXED_FIELDS)))}")
+    fixed = sorted(set(overrides) & set(FIXED_FIELDS))
+    if fixed:
+        raise ValueError(f"the protocol sets {fixed} for each method; they cannot be "
+                         f"overridden (choose another protocol, or --results for another "
+                         f"results directory)")
+
+
+def configs(name: str, *, results="results", seeds: int | None = None,
+            steps: int | None = None, overrides: Mapping[str, Any] | None = None,
+            methods: Iterable[str] | None = None) -> dict[str, Config]:
+    """The validated Config of every method of protocol ``name``, in the protocol's order.
+
+    seeds / steps: the number of seeds and env steps per seed (default: the paper's 9 and
+    1M); overrides: any other Config fields; methods: a subset of the protocol's methods.
+    Raises ValueError naming the protocol, the method and the field at fault.
+    """
+    proto = get(name)
+    overrides = dict(overrides or {})
+    _check_overrides(overrides)
+    for key, value in (("seeds", seeds), ("total_steps", steps)):
+        if value is not None:
+            if key in overrides and overrides[key] != value:
+                raise ValueError(f"{key} is given twice with different values "
+                                 f"({value!r} and {overrides[key]!r}); give it once")
+            overrides[key] = value
+    chosen = tuple(methods) if methods is not None else proto.methods
+    odd = [m for m in chosen if m not in proto.methods]
+    if odd:
+        raise ValueError(f"protocol {name} has no method(s) {odd}; its methods: "
+                         f"{', '.join(proto.methods)}")
+    fields = dict(seeds=proto.seeds, total_steps=proto.total_steps,
+                  eval_interval=proto.eval_interval, progress=False)
+    fields.update(overrides)
+    if proto.state_stages and "eval_obs_steps" not in overrides:
+        total, every = fields["total_steps"], fields["eval_interval"]
+        if isinstance(total, int) and isinstance(every, int) and total > 0 and every > 0:
+            fields["eval_obs_steps"] = proto.stage_steps(total, every)
+    out = {}
+    for method in chosen:
+        run_dir = pathlib.Path(results) / name / method
+        try:
+            out[method] = Config(task=proto.task, variant=method, run_dir=str(run_dir),
+                                 **fields)
+        except (ValueError, TypeError) as e:
+            raise ValueError(f"protocol {name}, method {method}: {e}") from None
+    return out

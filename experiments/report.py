@@ -1,0 +1,308 @@
+"""Tables and figures of one experiment directory: ``python -m experiments.report DIR``.
+
+DIR holds one run directory per method (``DIR/<method>/``, as ``experiments.run`` writes
+them, with config.json, train.jsonl, eval.jsonl, summary.json once finished, and
+eval_obs/<env_steps>.npy where states were saved). Written into DIR:
+
+  report.md      the paper's table (Method | Efficiency (xSAC) | # Failures +- sigma) plus
+                 the final return +- sigma, seeds and steps used, the paper's numbers
+  return.png     evaluation return vs env steps: seed mean, +-1 std band, per method
+  failures.png   cumulative training failures vs env steps, same layout
+  states.png     only where eval_obs exist: PCA of the visited evaluation states at each
+                 saved stage, fit on all methods' states of that stage pooled (Fig. 5)
+
+The numbers come from experiments.metrics; see its docstring for the conventions.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import pathlib
+import sys
+from typing import Mapping
+
+import numpy as np
+
+from experiments import metrics, protocols
+from saacjax.logger import read_jsonl
+
+MAX_POINTS = 3000  # per method and stage in states.png (a stride over the visited states)
+
+
+@dataclasses.dataclass
+class Run:
+    method: str
+    dir: pathlib.Path
+    config: dict
+    train_rows: list
+    eval_rows: list
+    summary: dict | None  # None while the run is not finished
+    state_files: dict  # env_steps -> path of eval_obs/<env_steps>.npy
+
+    @property
+    def finished(self) -> bool:
+        return self.summary is not None
+
+    @property
+    def env_steps(self) -> int:
+        return max((r["env_steps"] for r in self.train_rows), default=0)
+
+
+def load_run(run_dir, method: str | None = None) -> Run:
+    run_dir = pathlib.Path(run_dir)
+    cfg_path = run_dir / "config.json"
+    if not cfg_path.exists():
+        raise ValueError(f"{run_dir} is not a run directory: it has no config.json")
+    config = json.loads(cfg_path.read_text())
+    read = lambda name: read_jsonl(run_dir / name) if (run_dir / name).exists() else []
+    summary_path = run_dir / "summary.json"
+    summary = json.loads(summary_path.read_text()) if summary_path.exists() else None
+    states = {}
+    for p in sorted((run_dir / "eval_obs").glob("*.npy")):
+        if p.stem.isdigit():
+            states[int(p.stem)] = p
+    return Run(method or config.get("variant", run_dir.name), run_dir, config,
+               read("train.jsonl"), read("eval.jsonl"), summary, states)
+
+
+def load_experiment(exp_dir) -> tuple[dict, dict[str, Run]]:
+    """(protocol.json contents or {}, method -> Run) in the protocol's method order."""
+    exp_dir = pathlib.Path(exp_dir)
+    if not exp_dir.is_dir():
+        raise ValueError(f"{exp_dir} is not a directory")
+    meta_path = exp_dir / "protocol.json"
+    meta = json.loads(meta_path.read_text()) if meta_path.exists() else {}
+    found = {p.name: p for p in sorted(exp_dir.iterdir()) if (p / "config.json").exists()}
+    if not found:
+        raise ValueError(f"{exp_dir} holds no run directories (<method>/config.json); run "
+                         f"`python -m experiments.run <protocol>` first")
+    meta.setdefault("protocol", exp_dir.name)
+    name = meta["protocol"]
+    order = list(meta.get("methods") or (protocols.PROTOCOLS[name].methods
+                                         if name in protocols.PROTOCOLS else ()))
+    order += sorted(m for m in found if m not in order)
+    return meta, {m: load_run(found[m], m) for m in order if m in found}
+
+
+# ---------------------------------------------------------------------- the table
+@dataclasses.dataclass(frozen=True)
+class Row:
+    method: str
+    efficiency: metrics.Efficiency | None
+    failures: metrics.SeedSummary | None
+    final_return: metrics.SeedSummary | None
+
+
+def table(runs: Mapping[str, Run], f: float = 0.95, baseline: str = "sac",
+          ddof: int = 0) -> tuple[list[Row], str | None]:
+    """One Row per method and a note on why efficiency is missing (None if it is not)."""
+    curves = {m: metrics.eval_curve(r.eval_rows) for m, r in runs.items() if r.eval_rows}
+    eff, note = {}, None
+    try:
+        eff = metrics.efficiency(curves, f=f, baseline=baseline)
+    except ValueError as e:
+        note = str(e)
+    rows = []
+    for m, r in runs.items():
+        rows.append(Row(m, eff.get(m),
+                        metrics.failures_summary(r.train_rows, ddof) if r.train_rows else None,
+                        metrics.final_return(r.eval_rows, ddof) if r.eval_rows else None))
+    return rows, note
+
+
+def _name(method: str) -> str:
+    return protocols.DISPLAY.get(method, method)
+
+
+def _num(x: float) -> str:
+    return f"{x:,.2f}"
+
+
+def _eff_cell(e: metrics.Efficiency | None) -> str:
+    if e is None:
+        return "n/a"
+    if e.ratio is None:
+        return "not reached"
+    return f"×{e.ratio:.2f} (T={e.step:,})"
+
+
+def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | None,
+             f: float, figures: list[str]) -> str:
+    name = meta.get("protocol")
+    proto = protocols.PROTOCOLS.get(name) if name else None
+    first = next(iter(runs.values()))
+    cfg = first.config
+    eff0 = next((r.efficiency for r in rows if r.efficiency), None)
+    lines = [f"# {name}: {proto.title if proto else 'report'}", ""]
+    if proto:
+        lines += [f"Reproduces {proto.artefact} of the SAAC paper. Protocol: "
+                  f"{proto.seeds} seeds, {proto.total_steps:,} env steps per seed, an "
+                  f"evaluation every {proto.eval_interval:,} env steps.", ""]
+    seeds = sorted({r.config["seeds"] for r in runs.values()})
+    totals = sorted({r.config["total_steps"] for r in runs.values()})
+    lines += [
+        f"- task: `{cfg['task']}`",
+        f"- seeds used: {', '.join(map(str, seeds))} per method (PRNG seeds "
+        f"{cfg['seed']}..{cfg['seed'] + cfg['seeds'] - 1})",
+        f"- env steps per seed: {', '.join(f'{t:,}' for t in totals)}; evaluation every "
+        f"{cfg['eval_interval']:,} env steps, {cfg['eval_episodes']} episode(s) per seed "
+        f"(deterministic policy)",
+        f"- efficiency threshold: f = {f:g} of R* (SAC's maximum seed-mean evaluation "
+        f"return)" + (f" = {eff0.target / f:,.2f}; f·R* = {eff0.target:,.2f}"
+                      if eff0 else ""),
+        "- σ: standard deviation across seeds (ddof = 0)", ""]
+    unfinished = [r for r in runs.values() if not r.finished]
+    if unfinished:
+        lines += ["**Incomplete:** " + ", ".join(
+            f"{_name(r.method)} ({r.env_steps:,} of {r.config['total_steps']:,} steps)"
+            for r in unfinished) + " — numbers below are from the steps logged so far.", ""]
+    lines += ["| Method | Efficiency (xSAC) | # Failures ± σ | Final return ± σ |",
+              "|---|---|---|---|"]
+    for row in rows:
+        fail = (f"{_num(row.failures.mean)} ± {_num(row.failures.std)}"
+                if row.failures else "n/a")
+        ret = (f"{_num(row.final_return.mean)} ± {_num(row.final_return.std)}"
+               if row.final_return else "n/a")
+        lines.append(f"| {_name(row.method)} | {_eff_cell(row.efficiency)} | {fail} | {ret} |")
+    lines.append("")
+    if note:
+        lines += [f"Efficiency not computed: {note}.", ""]
+    lines += ["T is the first env step at which the seed-mean evaluation return reaches "
+              "f·R*; efficiency = T_SAC / T. \"not reached\": the method never reached f·R* "
+              "within the run. # Failures: cumulative training env steps with a constraint "
+              "violated, at the end of training.", ""]
+    if proto and proto.paper:
+        paper = proto.paper_rows()
+        lines += ["Paper (for comparison):", "",
+                  "| Method | Efficiency (xSAC) | # Failures ± σ |", "|---|---|---|"]
+        for m in proto.methods:
+            if m in paper:
+                e, fm, fs = paper[m]
+                lines.append(f"| {_name(m)} | ×{e:.2f} | {_num(fm)} ± {_num(fs)} |")
+        lines.append("")
+    lines += ["## Figures", ""]
+    for fig in figures:
+        lines += [f"![{fig}]({fig})", ""]
+    lines += ["## Runs", "", "| Method | Directory | Env steps | Finished | Wall time (s) | "
+              "Device |", "|---|---|---|---|---|---|"]
+    for r in runs.values():
+        s = r.summary or {}
+        wall = f"{s['wall_time_s']:.0f}" if "wall_time_s" in s else "-"
+        lines.append(f"| {_name(r.method)} | `{r.dir.name}/` | {r.env_steps:,} | "
+                     f"{'yes' if r.finished else 'no'} | {wall} | {s.get('device', '-')} |")
+    lines.append("")
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------------- figures
+def _figure(ncols: int = 1, nrows: int = 1, size=(6.0, 4.0)):
+    from matplotlib.figure import Figure  # no pyplot: no global state, no GUI backend
+    fig = Figure(figsize=(size[0] * ncols, size[1] * nrows), layout="constrained")
+    return fig, fig.subplots(nrows, ncols, squeeze=False)
+
+
+def _band(ax, steps, values, label, color):
+    mean, std = metrics.mean_std(values)
+    ax.plot(steps, mean, label=label, color=color)
+    ax.fill_between(steps, mean - std, mean + std, color=color, alpha=0.2, linewidth=0)
+
+
+def _colors(methods) -> list:
+    """One fixed colour per method, the same in every report."""
+    from matplotlib import colormaps
+    cmap, known = colormaps["tab10"], list(protocols.DISPLAY)
+    return [cmap(known.index(m) if m in known else (len(known) + i) % 10)
+            for i, m in enumerate(methods)]
+
+
+def plot_curves(runs: Mapping[str, Run], path, *, stream: str, key: str, ylabel: str,
+                title: str, hline: tuple[float, str] | None = None) -> None:
+    fig, axes = _figure()
+    ax = axes[0, 0]
+    if hline is not None:
+        ax.axhline(hline[0], color="0.4", linestyle="--", linewidth=1, label=hline[1])
+    for (m, r), c in zip(runs.items(), _colors(runs)):
+        rows = r.eval_rows if stream == "eval" else r.train_rows
+        if rows:
+            _band(ax, *metrics.eval_curve(rows, key), _name(m), c)
+    ax.set_xlabel("env steps (per seed)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.savefig(path, dpi=110)
+
+
+def state_stages(runs: Mapping[str, Run]) -> list[int]:
+    """Env steps at which at least one method saved its evaluation states."""
+    return sorted({s for r in runs.values() for s in r.state_files})
+
+
+def plot_states(runs: Mapping[str, Run], path, stages: list[int]) -> None:
+    """One panel per stage; per stage one PCA fit on all methods' states pooled."""
+    fig, axes = _figure(ncols=len(stages), size=(4.2, 4.0))
+    for ax, step in zip(axes[0], stages):
+        have = {m: np.load(r.state_files[step]) for m, r in runs.items()
+                if step in r.state_files}
+        pca, proj = metrics.pooled_pca(have, k=2)
+        for m, c in zip(runs, _colors(runs)):
+            if m in proj:
+                p = proj[m][:: max(1, len(proj[m]) // MAX_POINTS)]
+                ax.scatter(p[:, 0], p[:, 1], s=2, alpha=0.35, color=c, label=_name(m),
+                           rasterized=True)
+        r1, r2 = (list(pca.explained_ratio) + [0.0, 0.0])[:2]
+        ax.set_title(f"{step:,} env steps")
+        ax.set_xlabel(f"PC1 ({100 * r1:.0f} % var.)")
+        ax.set_ylabel(f"PC2 ({100 * r2:.0f} % var.)")
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(markerscale=4)
+    fig.suptitle("visited evaluation states, PCA fit per stage on all methods pooled")
+    fig.savefig(path, dpi=110)
+
+
+# ---------------------------------------------------------------------- entry points
+def write_report(exp_dir, f: float = 0.95, out: str = "report.md") -> pathlib.Path:
+    if not 0 < f <= 1:
+        raise ValueError(f"f={f!r}: the threshold fraction must lie in (0, 1], e.g. 0.95")
+    exp_dir = pathlib.Path(exp_dir)
+    meta, runs = load_experiment(exp_dir)
+    rows, note = table(runs, f=f)
+    eff0 = next((r.efficiency for r in rows if r.efficiency), None)
+    figures = []
+    plot_curves(runs, exp_dir / "return.png", stream="eval", key="return",
+                ylabel="evaluation return", title="evaluation return (mean ± 1 std over seeds)",
+                hline=(eff0.target, f"f·R* (f = {f:g})") if eff0 else None)
+    figures.append("return.png")
+    plot_curves(runs, exp_dir / "failures.png", stream="train", key="failures_per_seed",
+                ylabel="cumulative failures",
+                title="cumulative training failures (mean ± 1 std over seeds)")
+    figures.append("failures.png")
+    stages = state_stages(runs)
+    if stages:
+        plot_states(runs, exp_dir / "states.png", stages)
+        figures.append("states.png")
+    path = exp_dir / out
+    path.write_text(markdown(meta, runs, rows, note, f, figures))
+    return path
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m experiments.report", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("exp_dir", help="an experiment directory, e.g. results/table1")
+    p.add_argument("--f", type=float, default=0.95,
+                   help="efficiency threshold as a fraction of R* (default 0.95)")
+    p.add_argument("--out", default="report.md", help="file name inside exp_dir")
+    args = p.parse_args(argv)
+    try:
+        path = write_report(args.exp_dir, f=args.f, out=args.out)
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(f"written: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

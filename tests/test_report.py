@@ -1,0 +1,224 @@
+"""experiments.metrics and experiments.report on synthetic curves and fake run directories
+(no training): numbers checked against hand computations."""
+import json
+import math
+import pathlib
+
+import numpy as np
+import pytest
+
+from experiments import metrics, report
+from saacjax.config import Config
+
+STEPS = np.array([1000, 2000, 3000, 4000, 5000])
+# SAC: R* = 100, f * R* = 95 at f = 0.95, first reached at 4000.
+SAC = np.array([10.0, 50.0, 80.0, 100.0, 90.0])
+
+
+# ---------------------------------------------------------------------- efficiency
+def test_efficiency_hand_computed():
+    curves = {
+        "sac": (STEPS, SAC),
+        "fast": (STEPS, np.array([20.0, 96.0, 99.0, 99.0, 99.0])),  # 2000: 4000/2000 = 2
+        "slow": (STEPS, np.array([0.0, 0.0, 0.0, 0.0, 95.0])),  # 5000, exactly f*R*: 0.8
+        "never": (STEPS, np.array([10.0, 20.0, 30.0, 40.0, 94.99])),
+    }
+    eff = metrics.efficiency(curves, f=0.95)
+    assert eff["sac"].target == pytest.approx(95.0)
+    assert (eff["sac"].step, eff["sac"].ratio) == (4000, 1.0)
+    assert (eff["fast"].step, eff["fast"].ratio) == (2000, 2.0)
+    assert (eff["slow"].step, eff["slow"].ratio) == (5000, pytest.approx(0.8))
+    assert eff["never"].step is None and eff["never"].ratio is None
+    assert not eff["never"].reached and eff["fast"].reached
+
+
+def test_efficiency_uses_seed_mean_not_best_seed():
+    # per-seed [N, 2]: seed 0 is above 95 from the start, the mean (94.5, 94.5, 96, ...)
+    # first reaches 95 at 3000.
+    per_seed = np.array([[189.0, 0.0], [150.0, 39.0], [100.0, 92.0], [100.0, 100.0],
+                         [100.0, 100.0]])
+    eff = metrics.efficiency({"sac": (STEPS, SAC), "x": (STEPS, per_seed)})
+    assert eff["x"].step == 3000
+    assert eff["x"].ratio == pytest.approx(4000 / 3000)
+
+
+def test_efficiency_tie_at_first_eval_and_step_zero_ignored():
+    steps = np.array([0, 1000, 2000])
+    sac = np.array([500.0, 100.0, 100.0])  # step 0 (untrained) counts neither for R* nor T
+    other = np.array([1000.0, 97.0, 50.0])
+    eff = metrics.efficiency({"sac": (steps, sac), "other": (steps, other)})
+    assert eff["sac"].target == pytest.approx(95.0)
+    assert (eff["sac"].step, eff["other"].step) == (1000, 1000)
+    assert eff["other"].ratio == 1.0
+
+
+def test_efficiency_f_is_configurable():
+    curves = {"sac": (STEPS, SAC), "fast": (STEPS, np.array([20.0, 96.0, 99, 99, 99]))}
+    eff = metrics.efficiency(curves, f=0.5)  # target 50: both at 2000
+    assert eff["sac"].step == 2000 and eff["fast"].ratio == 1.0
+    eff = metrics.efficiency(curves, f=1.0)  # target 100: only SAC, at 4000
+    assert eff["sac"].step == 4000 and eff["fast"].ratio is None
+
+
+@pytest.mark.parametrize("curves,f,match", [
+    ({"msd": (STEPS, SAC)}, 0.95, "sac"),
+    ({"sac": (STEPS, SAC)}, 0.0, "f=0.0"),
+    ({"sac": (STEPS, SAC)}, 1.5, "f=1.5"),
+    ({"sac": (STEPS, -SAC)}, 0.95, "not positive"),
+    ({"sac": (np.array([0]), np.array([5.0]))}, 0.95, "after env step 0"),
+])
+def test_efficiency_errors(curves, f, match):
+    with pytest.raises(ValueError, match=match):
+        metrics.efficiency(curves, f=f)
+
+
+# ---------------------------------------------------------------------- failures, returns
+def test_failures_summary_reads_last_row_per_seed():
+    rows = [{"env_steps": 2000, "failures_per_seed": [10, 20, 30]},
+            {"env_steps": 1000, "failures_per_seed": [1, 2, 3]}]  # order in file irrelevant
+    s = metrics.failures_summary(rows)
+    assert (s.mean, s.env_steps, s.per_seed) == (20.0, 2000, (10.0, 20.0, 30.0))
+    assert s.std == pytest.approx(math.sqrt(200 / 3))  # ddof 0
+    assert metrics.failures_summary(rows, ddof=1).std == pytest.approx(10.0)
+    with pytest.raises(ValueError, match="no train rows"):
+        metrics.failures_summary([])
+
+
+def test_final_return_and_curves():
+    rows = [{"env_steps": 1000, "return": [1.0, 3.0]}, {"env_steps": 2000, "return": [4.0, 8.0]}]
+    r = metrics.final_return(rows)
+    assert (r.mean, r.std, r.env_steps) == (6.0, 2.0, 2000)
+    steps, vals = metrics.eval_curve(rows[::-1])
+    assert steps.tolist() == [1000, 2000] and vals.tolist() == [[1.0, 3.0], [4.0, 8.0]]
+    mean, std = metrics.mean_std(vals)
+    assert mean.tolist() == [2.0, 6.0] and std.tolist() == [1.0, 2.0]
+
+
+# ---------------------------------------------------------------------- PCA
+def test_pca_recovers_known_directions():
+    rng = np.random.default_rng(0)
+    u = np.array([3.0, 0.0, 4.0, 0.0, 0.0]) / 5.0  # largest coefficient positive
+    v = np.array([0.0, 1.0, 0.0, 0.0, 0.0])
+    n = 4000
+    x = (rng.normal(0, 5.0, n)[:, None] * u + rng.normal(0, 2.0, n)[:, None] * v
+         + rng.normal(0, 0.05, (n, 5)) + 7.0)
+    pca = metrics.pca_fit(x, k=2)
+    np.testing.assert_allclose(pca.components[0], u, atol=0.01)  # sign fixed, not only +-
+    np.testing.assert_allclose(np.abs(pca.components[1]), v, atol=0.01)
+    np.testing.assert_allclose(pca.explained_variance, [25.0, 4.0], rtol=0.08)
+    assert pca.explained_ratio.sum() == pytest.approx(29 / (29 + 5 * 0.0025), abs=2e-3)
+    np.testing.assert_allclose(pca.project(pca.mean + 2.0 * u), [2.0, 0.0], atol=0.02)
+    np.testing.assert_allclose(pca.project(pca.mean + 2.0 * pca.components[1]), [0.0, 2.0],
+                               atol=1e-9)
+
+
+def test_pooled_pca_shares_axes_between_methods():
+    rng = np.random.default_rng(1)
+    d = np.array([1.0, 0.0, 0.0])
+    a = 10 * d + rng.normal(0, 0.1, (2, 3, 100, 3))  # [S, episodes, T, D] like eval_obs
+    b = -10 * d + rng.normal(0, 0.1, (2, 3, 100, 3))
+    pca, proj = metrics.pooled_pca({"a": a, "b": b})
+    assert proj["a"].shape == (600, 2)
+    np.testing.assert_allclose(pca.components[0], d, atol=0.01)
+    assert proj["a"][:, 0].mean() == pytest.approx(10, abs=0.1)  # one centre for both
+    assert proj["b"][:, 0].mean() == pytest.approx(-10, abs=0.1)
+    with pytest.raises(ValueError, match="PCA needs"):
+        metrics.pca_fit(np.zeros((1, 3)))
+
+
+# ---------------------------------------------------------------------- report from fake runs
+def _fake_run(root: pathlib.Path, method: str, task: str, returns, failures, *,
+              finished=True, states=None, seeds=3, eval_every=1000, total=None):
+    """returns [N, S] eval returns at eval_every, 2*eval_every...; failures [S] at the end."""
+    run = root / method
+    run.mkdir(parents=True)
+    total = total or eval_every * len(returns)
+    cfg = Config(task=task, variant=method, seeds=seeds, total_steps=total,
+                 eval_interval=eval_every, log_interval=eval_every, checkpoint_interval=total,
+                 run_dir=str(run), eval_obs_steps=tuple(states or ()))
+    (run / "config.json").write_text(cfg.to_json())
+    with open(run / "eval.jsonl", "w") as f:
+        for i, r in enumerate(returns):
+            f.write(json.dumps({"env_steps": (i + 1) * eval_every,
+                                "return_mean": float(np.mean(r)), "return": list(r)}) + "\n")
+    with open(run / "train.jsonl", "w") as f:
+        for i in range(len(returns)):
+            frac = (i + 1) / len(returns)
+            per = [frac * x for x in failures]
+            f.write(json.dumps({"env_steps": (i + 1) * eval_every, "failures": np.mean(per),
+                                "failures_per_seed": per}) + "\n")
+    if finished:
+        (run / "summary.json").write_text(json.dumps(
+            {"env_steps": total, "wall_time_s": 12.0, "device": "TFRT_CPU_0"}))
+    for step, arr in (states or {}).items():
+        (run / "eval_obs").mkdir(exist_ok=True)
+        np.save(run / "eval_obs" / f"{step}.npy", arr.astype(np.float32))
+    return run
+
+
+def _png(path: pathlib.Path):
+    from PIL import Image
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with Image.open(path) as im:
+        assert im.width > 300 and im.height > 200
+        a = np.asarray(im.convert("L"))
+    assert a.std() > 1.0  # something is drawn on it
+
+
+def test_report_table_rows_and_figures(tmp_path):
+    exp = tmp_path / "table1"
+    # seed-mean returns: SAC 10 50 80 100 90 (T=4000); msd reaches 95 at 2000 (x2.00);
+    # cvar never reaches 95; cons (unfinished) reaches at 4000 (x1.00).
+    _fake_run(exp, "sac", "walker_walk", [[x - 1, x, x + 1] for x in SAC], [10, 20, 30])
+    _fake_run(exp, "saac-cons", "walker_walk", [[0] * 3, [0] * 3, [0] * 3, [96] * 3],
+              [1, 2, 3], finished=False, total=5000)
+    _fake_run(exp, "saac-cvar", "walker_walk", [[10] * 3] * 5, [5, 5, 5])
+    _fake_run(exp, "saac-msd", "walker_walk", [[9] * 3, [95, 96, 97], [99] * 3, [99] * 3,
+                                               [101, 99, 100]], [4, 6, 8])
+    (exp / "protocol.json").write_text(json.dumps({"protocol": "table1", "methods": [
+        "sac", "saac-cons", "saac-cvar", "saac-msd"]}))
+    path = report.write_report(exp)
+    text = path.read_text()
+    table = [l for l in text.splitlines() if l.startswith("| SAAC") or l.startswith("| SAC")]
+    assert table[:4] == [
+        "| SAC | ×1.00 (T=4,000) | 20.00 ± 8.16 | 90.00 ± 0.82 |",
+        "| SAAC-Cons | ×1.00 (T=4,000) | 2.00 ± 0.82 | 96.00 ± 0.00 |",
+        "| SAAC-CVaR | not reached | 5.00 ± 0.00 | 10.00 ± 0.00 |",
+        "| SAAC-MSD | ×2.00 (T=2,000) | 6.00 ± 1.63 | 100.00 ± 0.82 |",
+    ]
+    assert "| SAAC-MSD | ×2.21 | 19.31 ± 3.02 |" in text  # the paper's row beside ours
+    assert "**Incomplete:** SAAC-Cons (4,000 of 5,000 steps)" in text
+    assert "R* (SAC's maximum seed-mean evaluation return) = 100.00; f·R* = 95.00" in text
+    assert "- seeds used: 3 per method" in text and "env steps per seed: 5,000;" in text
+    for fig in ("return.png", "failures.png"):
+        assert f"![{fig}]({fig})" in text
+        _png(exp / fig)
+    assert not (exp / "states.png").exists() and "states.png" not in text
+
+
+def test_report_states_figure_and_missing_sac(tmp_path):
+    exp = tmp_path / "figure5"
+    rng = np.random.default_rng(0)
+    obs = lambda c: c + rng.normal(0, 1, (2, 1, 200, 24))
+    _fake_run(exp, "saac-msd", "walker_walk", [[5, 6]] * 2, [1, 2], seeds=2,
+              states={0: obs(0.0), 2000: obs(3.0)})
+    _fake_run(exp, "saac-cons", "walker_walk", [[5, 6]] * 2, [1, 2], seeds=2,
+              states={0: obs(0.0), 2000: obs(-3.0)})
+    text = report.write_report(exp, f=0.9).read_text()  # no protocol.json: name from dir
+    assert text.startswith("# figure5: Visited evaluation states")
+    assert "Efficiency not computed: efficiency is relative to 'sac'" in text
+    assert "| SAAC-MSD | n/a | 1.50 ± 0.50 | 5.50 ± 0.50 |" in text
+    assert "![states.png](states.png)" in text
+    _png(exp / "states.png")
+    assert report.state_stages(report.load_experiment(exp)[1]) == [0, 2000]
+
+
+def test_report_cli_errors(tmp_path, capsys):
+    assert report.main([str(tmp_path / "nope")]) == 2
+    assert "is not a directory" in capsys.readouterr().err
+    (tmp_path / "empty").mkdir()
+    assert report.main([str(tmp_path / "empty")]) == 2
+    assert "holds no run directories" in capsys.readouterr().err
+    _fake_run(tmp_path / "x", "sac", "walker_walk", [[1.0, 2.0]], [1, 1], seeds=2)
+    assert report.main([str(tmp_path / "x"), "--f", "0"]) == 2
+    assert "f=0.0" in capsys.readouterr().err
