@@ -67,7 +67,7 @@ def cmd_train(args) -> int:
         base = {}
     fields = dict(task=args.task, variant=args.variant, seeds=args.seeds, seed=args.seed,
                   total_steps=args.steps, num_envs=args.num_envs, batch_size=args.batch_size,
-                  run_dir=args.run_dir)
+                  devices=args.devices, run_dir=args.run_dir)
     quick = False
     if not args.resume and args.steps is None and _accelerator() is None and not args.full:
         quick = True
@@ -103,30 +103,14 @@ def cmd_train(args) -> int:
 
 
 def cmd_eval(args) -> int:
-    import jax
-
-
-    from saacjax import checkpoint as ckpt_lib
     from saacjax import trainer
 
+    changes = {"eval_episodes": args.episodes} if args.episodes else {}
+    try:
+        cfg, tr, ts, step = trainer.load_run(args.run_dir, args.step, **changes)
+    except ValueError as e:
+        raise SystemExit(f"error: {e}")
     run_dir = pathlib.Path(args.run_dir)
-    cfg_path = run_dir / "config.json"
-    if not cfg_path.exists():
-        raise SystemExit(f"error: {run_dir} is not a run directory (no config.json)")
-    cfg = Config.from_json(cfg_path.read_text())
-    if args.episodes:
-        cfg = cfg.replace(eval_episodes=args.episodes)
-    ckpt_dir = run_dir / "checkpoints"
-    step = args.step
-    if step is None:
-        step, bad = ckpt_lib.latest_good(ckpt_dir)
-        for s, why in bad:
-            print(f"warning: skipping checkpoint {s}: {why}", file=sys.stderr)
-        if step is None:
-            raise SystemExit(f"error: no good checkpoint in {ckpt_dir}")
-    tr = trainer.Trainer(cfg)
-    ts = ckpt_lib.restore(ckpt_dir, step, tr.abstract_state())
-    ts = jax.tree.map(jax.numpy.asarray, ts)
     out = tr.evaluate(ts, step)
     row = trainer.eval_row(cfg, tr.env, step, out)
     for k, r in enumerate(row["return"]):
@@ -154,6 +138,7 @@ def build_parser() -> argparse.ArgumentParser:
                                              "short run on a CPU)")
     t.add_argument("--num-envs", type=int, help="envs per seed")
     t.add_argument("--batch-size", type=int)
+    t.add_argument("--devices", type=int, help="shard seeds (or envs) over this many devices")
     t.add_argument("--run-dir")
     t.add_argument("--resume", action="store_true", help="continue the run in --run-dir")
     t.add_argument("--resume-step", type=int, help="resume from this checkpoint step")

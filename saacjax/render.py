@@ -237,30 +237,12 @@ def render(run_dir, out, *, seed: int = 0, step: int | None = None, width: int =
     _setup_gl()
     import jax
 
-    from saacjax import checkpoint as ckpt_lib
     from saacjax import trainer as trainer_lib
-    from saacjax.config import Config
 
-    run_dir = pathlib.Path(run_dir)
-    cfg_path = run_dir / "config.json"
-    if not cfg_path.exists():
-        raise ValueError(f"{run_dir} is not a run directory (no config.json)")
-    cfg = Config.from_json(cfg_path.read_text())
+    cfg, tr, ts, step = trainer_lib.load_run(run_dir, step)
     if not 0 <= seed < cfg.seeds:
         raise ValueError(f"--seed {seed}: the run has seeds 0..{cfg.seeds - 1} (an index, "
                          f"not the PRNG seed)")
-    ckpt_dir = run_dir / "checkpoints"
-    if step is None:
-        step, bad = ckpt_lib.latest_good(ckpt_dir)
-        for s, why in bad:
-            print(f"warning: skipping checkpoint {s}: {why}", file=sys.stderr)
-        if step is None:
-            raise ValueError(f"no good checkpoint in {ckpt_dir}")
-    elif step not in ckpt_lib.steps(ckpt_dir):
-        raise ValueError(f"no checkpoint at step {step} in {ckpt_dir}; available: "
-                         f"{ckpt_lib.steps(ckpt_dir)}")
-    tr = trainer_lib.Trainer(cfg)
-    ts = ckpt_lib.restore(ckpt_dir, step, tr.abstract_state())
     params = jax.tree.map(lambda x: jax.numpy.asarray(x[seed]), ts.learner.actor)
     episode = rollout_episode(tr, params, episode_key(tr, seed, step))
     names = tr.env.constraint_names

@@ -11,9 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import math
 import pathlib
-import shutil
 import time
 from typing import Any, Callable
 
@@ -57,6 +55,9 @@ def check_replay_memory(cfg: Config, env, device=None) -> int:
     per = replay.bytes_per_transition(env.observation_size, env.action_size,
                                       len(env.constraint_names))
     need = per * cfg.replay_capacity * cfg.seeds
+    n = cfg.devices or 1
+    if n > 1 and cfg.seeds % n == 0:  # seed-sharded: each device holds its seeds' buffers
+        need //= n
     device = device or jax.devices()[0]
     limit = None
     try:
@@ -72,11 +73,37 @@ def check_replay_memory(cfg: Config, env, device=None) -> int:
             limit = None
     if limit is not None and need > 0.6 * limit:
         raise ValueError(
-            f"the replay buffers need {need / 2**30:.2f} GiB ({cfg.seeds} seeds x "
-            f"{cfg.replay_capacity} transitions x {per} bytes) but {device.platform} device "
+            f"the replay buffers need {need / 2**30:.2f} GiB per device ({cfg.seeds} seeds x "
+            f"{cfg.replay_capacity} transitions x {per} bytes over {n} device(s)) but "
+            f"{device.platform} device "
             f"memory is {limit / 2**30:.2f} GiB (60 % may be used): lower replay_capacity or "
             f"seeds")
     return need
+
+
+def device_mesh(cfg: Config):
+    """(jax.sharding.Mesh over cfg.devices devices with axis 'd', sharded axis name), or
+    (None, None) on one device. The seed axis is sharded when the seeds divide evenly over
+    the devices, else the env axis when num_envs does; otherwise a ValueError (no padding:
+    a padded seed would cost a device's share of compute for nothing)."""
+    n = cfg.devices or 1
+    if n == 1:
+        return None, None
+    devices = jax.devices()
+    if n > len(devices):
+        raise ValueError(f"Config.devices={n} but JAX sees {len(devices)} "
+                         f"{devices[0].platform} device(s): lower devices, or on CPU set "
+                         f"XLA_FLAGS=--xla_force_host_platform_device_count={n}")
+    if cfg.seeds % n == 0:
+        axis = "seed"
+    elif cfg.num_envs % n == 0:
+        axis = "env"
+    else:
+        raise ValueError(f"seeds={cfg.seeds} and num_envs={cfg.num_envs} cannot be split over "
+                         f"devices={n}: make seeds (or, with fewer seeds than devices, "
+                         f"num_envs) a multiple of {n}")
+    from jax.sharding import Mesh
+    return Mesh(np.asarray(devices[:n]), ("d",)), axis
 
 
 class Trainer:
@@ -89,6 +116,7 @@ class Trainer:
         self.low, self.high = rollout.action_bounds(self.env)
         self.n_constraints = len(self.env.constraint_names)
         self.iters_per_chunk = cfg.log_interval // cfg.num_envs
+        self.mesh, self.shard_axis = device_mesh(cfg)
         self.chunk = jax.jit(self._chunk, donate_argnums=0)
         self._evaluate = jax.jit(rollout.make_evaluate(
             self.env, self.learner.mode_action, cfg.eval_episodes))
@@ -96,7 +124,28 @@ class Trainer:
 
     # ------------------------------------------------------------------ init
     def init(self) -> TrainState:
-        return jax.jit(self._init)(seed_keys(self.cfg))
+        return self.place(jax.jit(self._init)(seed_keys(self.cfg)))
+
+    # ------------------------------------------------------------------ devices
+    def state_sharding(self, tree):
+        """NamedShardings for a TrainState-shaped tree: the seed axis (or, when seeds are
+        fewer than devices, the env axis of env states and running episode sums) is split
+        over the mesh; everything else is replicated."""
+        from jax.sharding import NamedSharding, PartitionSpec as P
+        mesh = self.mesh
+        if self.shard_axis == "seed":
+            return jax.tree.map(lambda x: NamedSharding(mesh, P("d") if x.ndim else P()), tree)
+        rep = jax.tree.map(lambda x: NamedSharding(mesh, P()), tree)
+        per_env = jax.tree.map(lambda x: NamedSharding(mesh, P(None, "d")), tree.env_state)
+        stats = rep.stats.replace(
+            ep_return=NamedSharding(mesh, P(None, "d")), ep_cost=NamedSharding(mesh, P(None, "d")))
+        return rep.replace(env_state=per_env, stats=stats)
+
+    def place(self, ts: TrainState) -> TrainState:
+        """Put a train state on this run's devices (a no-op on one device)."""
+        if self.mesh is None:
+            return ts
+        return jax.device_put(ts, self.state_sharding(ts))
 
     def _init(self, keys) -> TrainState:
         cfg, env = self.cfg, self.env
@@ -162,6 +211,8 @@ class Trainer:
     def _chunk(self, ts: TrainState):
         ts, (metrics, learned) = jax.lax.scan(self._iteration, ts, None,
                                               length=self.iters_per_chunk)
+        if self.mesh is not None:
+            ts = jax.lax.with_sharding_constraint(ts, self.state_sharding(ts))
         w = learned.astype(jnp.float32)
         n = jnp.maximum(w.sum(), 1.0)
         mean = jax.tree.map(lambda m: jnp.tensordot(w, m, axes=1) / n, metrics)  # [S]
@@ -301,6 +352,33 @@ def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, 
     return row
 
 
+def load_run(run_dir, step: int | None = None, **config_changes):
+    """(config, Trainer, TrainState, step) of a run directory's checkpoint ``step`` (default:
+    the newest good one; newer corrupt ones are reported on stderr and skipped)."""
+    import sys
+    run_dir = pathlib.Path(run_dir)
+    cfg_path = run_dir / "config.json"
+    if not cfg_path.exists():
+        raise ValueError(f"{run_dir} is not a run directory (no config.json)")
+    cfg = Config.from_json(cfg_path.read_text())
+    if config_changes:
+        cfg = cfg.replace(**config_changes)
+    ckpt_dir = run_dir / "checkpoints"
+    if step is None:
+        step, bad = ckpt_lib.latest_good(ckpt_dir)
+        for s, why in bad:
+            print(f"warning: skipping checkpoint {s}: {why}", file=sys.stderr)
+        if step is None:
+            raise ValueError(f"no good checkpoint in {ckpt_dir}")
+    elif step not in ckpt_lib.steps(ckpt_dir):
+        raise ValueError(f"no checkpoint at step {step} in {ckpt_dir}; available: "
+                         f"{ckpt_lib.steps(ckpt_dir)}")
+    tr = Trainer(cfg)
+    ts = tr.place(jax.tree.map(jnp.asarray, ckpt_lib.restore(ckpt_dir, step,
+                                                             tr.abstract_state())))
+    return cfg, tr, ts, step
+
+
 # ---------------------------------------------------------------------- the host loop
 def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, env=None,
           callback: Callable[[str, dict], None] | None = None) -> Result:
@@ -335,7 +413,7 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
             env_steps = 0
         else:
             ts = ckpt_lib.restore(ckpt_dir, step, trainer.abstract_state())
-            ts = jax.tree.map(jnp.asarray, ts)
+            ts = trainer.place(jax.tree.map(jnp.asarray, ts))
             env_steps = int(ts.step) * cfg.num_envs
             if env_steps != step:
                 raise ckpt_lib.CheckpointError(
