@@ -86,7 +86,9 @@ def cmd_train(args) -> int:
               f"Full protocol (1M steps per seed) on a GPU machine:\n"
               f"  make train VARIANT={cfg.variant} TASK={cfg.task} SEEDS=9 STEPS=1000000\n"
               f"  (or: python -m saacjax train --variant {cfg.variant} --task {cfg.task} "
-              f"--seeds 9 --steps 1000000)", flush=True)
+              f"--seeds 9 --steps 1000000)\n"
+              f"  Measured GPU throughput, and the physics speed options, are in "
+              f"docs/benchmarks.md.", flush=True)
     try:
         result = trainer.train(cfg, resume=args.resume, resume_step=args.resume_step)
     except ValueError as e:
