@@ -36,6 +36,7 @@ class Config:
     updates_per_step: float = 1.0  # gradient updates per env step (per seed)
     batch_size: int = 256
     warmup_steps: int = 5_000  # uniform random actions, no updates, for this many env steps
+    # (updates also wait until the buffer holds batch_size transitions)
     replay_capacity: int = 1_000_000
 
     # Networks and optimisation.

@@ -7,6 +7,10 @@ critics or TQC-style quantile critics; an adversarial variant adds the adversary
 One gradient step follows Algorithm 1's order: adversary critic, adversary actor, beta,
 adversary targets; then agent critic, agent actor, alpha, agent targets. All functions are for
 one seed; the trainer ``vmap``s them over the seed axis.
+
+theta_old and omega_old in the repulsion are the parameters as they stand when the agent's
+actor is updated (design.md: "the current parameters under stop_gradient"): theta before its
+own step, omega after this step's adversary update.
 """
 from __future__ import annotations
 

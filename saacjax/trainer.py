@@ -198,7 +198,9 @@ class Trainer:
         env_state = rollout.auto_reset(
             env, nxt, jax.vmap(lambda k: jax.random.split(k, e))(k_reset))
 
-        learn = (ts.step + 1) * e > cfg.warmup_steps
+        # Learn after warm-up, once the buffer holds at least one batch.
+        filled = (ts.step + 1) * e
+        learn = (filled > cfg.warmup_steps) & (filled >= cfg.batch_size)
         upd = jax.vmap(self._updates)
         zeros = jax.tree.map(lambda s: jnp.zeros(s.shape, s.dtype),
                              jax.eval_shape(upd, ts.learner, buf, k_upd)[1])
@@ -429,7 +431,10 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
     logger = Logger(run_dir, cfg.log_backends)
     progress = Progress(cfg.total_steps, env_steps, cfg.progress)
     train_rows, eval_rows = [], []
-    t_start = time.perf_counter()
+    # A resumed run's clock continues from the last kept row.
+    kept = read_jsonl(run_dir / "train.jsonl") if resume and (run_dir / "train.jsonl").exists() \
+        else []
+    t_start = time.perf_counter() - (kept[-1].get("time_s", 0.0) if kept else 0.0)
     last_ret = float("nan")
 
     def emit(stream, row):
@@ -469,6 +474,8 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
     finally:
         logger.close()
     wall = time.perf_counter() - t_start
+    if not eval_rows and (run_dir / "eval.jsonl").exists():  # resumed after the last eval
+        eval_rows = read_jsonl(run_dir / "eval.jsonl")[-1:]
     (run_dir / "summary.json").write_text(json.dumps({
         "env_steps": env_steps, "wall_time_s": wall, "seeds": cfg.seeds,
         "device": str(jax.devices()[0]),

@@ -113,6 +113,8 @@ def test_resume_is_exact_and_corruption_is_detected(tmp_path, env):
     assert int(a.step) == int(b.step)
     rows_b = read_jsonl(tmp_path / "b" / "train.jsonl")
     assert [r["env_steps"] for r in rows_b] == [40, 80, 120, 160]
+    times = [r["time_s"] for r in rows_b]
+    assert times == sorted(times)  # the clock continues across the resume
 
     # Corrupt the newest checkpoint: a clear error naming the previous good step.
     ck = tmp_path / "b" / "checkpoints"
