@@ -90,11 +90,17 @@ def cmd_train(args) -> int:
               f"  Measured GPU throughput, and the physics speed options, are in "
               f"docs/benchmarks.md.", flush=True)
     try:
-        result = trainer.train(cfg, resume=args.resume, resume_step=args.resume_step)
+        result = trainer.train(cfg, resume=args.resume, resume_step=args.resume_step,
+                               max_wall_s=None if args.max_minutes is None
+                               else 60.0 * args.max_minutes)
     except ValueError as e:
         raise SystemExit(f"error: {e}")
     final = result.final_eval
     msg = f"run directory: {result.run_dir}  wall time {result.wall_time_s:.1f} s"
+    if not result.finished:
+        print(msg + f"\nstopped early (--max-minutes); continue with: python -m saacjax train "
+                    f"--run-dir {result.run_dir} --resume")
+        return 0
     if final:
         msg += (f"\nfinal evaluation at {final['env_steps']} env steps: return "
                 f"{final['return_mean']:.1f} +- {final['return_std']:.1f} over "
@@ -144,6 +150,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--run-dir")
     t.add_argument("--resume", action="store_true", help="continue the run in --run-dir")
     t.add_argument("--resume-step", type=int, help="resume from this checkpoint step")
+    t.add_argument("--max-minutes", type=float,
+                   help="stop cleanly (checkpoint, no summary) after this long; --resume goes on")
     t.add_argument("--full", action="store_true",
                    help="use the full protocol defaults even on a CPU")
     t.add_argument("--set", action="append", metavar="FIELD=VALUE",

@@ -311,6 +311,7 @@ class Result:
     train_rows: list
     eval_rows: list
     wall_time_s: float
+    finished: bool = True  # False when max_wall_s stopped it early
 
     @property
     def final_eval(self) -> dict | None:
@@ -383,12 +384,18 @@ def load_run(run_dir, step: int | None = None, **config_changes):
 
 # ---------------------------------------------------------------------- the host loop
 def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, env=None,
-          callback: Callable[[str, dict], None] | None = None) -> Result:
+          callback: Callable[[str, dict], None] | None = None,
+          max_wall_s: float | None = None) -> Result:
     """Train ``cfg.seeds`` seeds of ``cfg.variant`` on ``cfg.task``; see the module docstring.
 
     resume: continue the run in ``cfg.run_dir`` from its newest good checkpoint (or from
       ``resume_step``). callback(stream, row) is called with every logged row.
+    max_wall_s: stop at the first chunk boundary after this many seconds of this call, with
+      a checkpoint there and no summary.json (``Result.finished`` False); resume to go on.
+      For machines that allow only so long a command.
     """
+    if max_wall_s is not None and not max_wall_s > 0:
+        raise ValueError(f"max_wall_s={max_wall_s!r}: give a positive number of seconds")
     if not isinstance(cfg, Config):
         raise TypeError(f"train() takes a saacjax.Config, got {type(cfg).__name__}")
     env = env if env is not None else make_env(cfg)  # bad task / overrides fail here
@@ -453,6 +460,7 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
         emit("eval", eval_row(cfg, env, env_steps, out))
         return eval_rows[-1]["return_mean"]
 
+    t_call = time.perf_counter()
     try:
         if env_steps == 0 and 0 in cfg.eval_obs_steps:
             evaluate(ts, 0)
@@ -468,12 +476,22 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
             emit("train", row)
             if env_steps % cfg.eval_interval == 0 or env_steps == cfg.total_steps:
                 last_ret = evaluate(ts, env_steps)
-            if env_steps % cfg.checkpoint_interval == 0 or env_steps == cfg.total_steps:
+            out_of_time = (max_wall_s is not None and env_steps < cfg.total_steps
+                           and time.perf_counter() - t_call > max_wall_s)
+            if (env_steps % cfg.checkpoint_interval == 0 or env_steps == cfg.total_steps
+                    or out_of_time):
                 ckpt_lib.save(ckpt_dir, env_steps, ts)
             progress.update(env_steps, last_ret, row["failures"])
+            if out_of_time:
+                print(f"stopping at {env_steps} env steps after {max_wall_s:g} s (max_wall_s);"
+                      f" continue with resume=True (CLI: --resume --run-dir {run_dir})")
+                break
     finally:
         logger.close()
     wall = time.perf_counter() - t_start
+    if env_steps < cfg.total_steps:
+        return Result(run_dir=run_dir, config=cfg, state=ts, train_rows=train_rows,
+                      eval_rows=eval_rows, wall_time_s=wall, finished=False)
     if not eval_rows and (run_dir / "eval.jsonl").exists():  # resumed after the last eval
         eval_rows = read_jsonl(run_dir / "eval.jsonl")[-1:]
     (run_dir / "summary.json").write_text(json.dumps({

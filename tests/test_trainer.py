@@ -134,6 +134,20 @@ def test_resume_is_exact_and_corruption_is_detected(tmp_path, env):
     assert ckpt_lib.steps(ck) == [160, 200]
 
 
+def test_max_wall_time_stops_with_a_checkpoint_and_resume_finishes(tmp_path, env):
+    straight = saacjax.train(tiny(run_dir=str(tmp_path / "a")), env=env)
+    cfg = tiny(run_dir=str(tmp_path / "b"))
+    part = saacjax.train(cfg, env=env, max_wall_s=1e-6)  # stops after the first chunk
+    assert not part.finished and int(part.state.step) * 2 == 40
+    assert ckpt_lib.steps(tmp_path / "b" / "checkpoints") == [40]
+    assert not (tmp_path / "b" / "summary.json").exists()
+    rest = saacjax.train(cfg, resume=True, env=env)
+    assert rest.finished and (tmp_path / "b" / "summary.json").exists()
+    assert _max_diff(straight.state.learner.actor, rest.state.learner.actor) == 0.0
+    with pytest.raises(ValueError, match="max_wall_s"):
+        saacjax.train(tiny(run_dir=str(tmp_path / "c")), env=env, max_wall_s=0)
+
+
 def test_truncated_step_stores_final_obs_and_resets(env):
     reset = jax.jit(jax.vmap(env.reset))
     states = reset(jax.random.split(jax.random.PRNGKey(0), 2))
