@@ -118,27 +118,28 @@ class SeedSummary:
     env_steps: int  # the row the numbers were read from
 
 
-def failures_summary(train_rows: Sequence[Mapping], ddof: int = 0) -> SeedSummary:
-    """# Failures: cumulative training failures at the end of training (the last train row's
-    failures_per_seed), mean and std across seeds."""
-    if not train_rows:
-        raise ValueError("no train rows: the run has not logged yet")
-    last = max(train_rows, key=lambda r: r["env_steps"])
-    per = np.asarray(last["failures_per_seed"], dtype=np.float64)
+def _last_row_summary(rows: Sequence[Mapping], key: str, ddof: int, empty: str) -> SeedSummary:
+    """Mean and std across seeds of the per-seed list ``key`` in the latest row."""
+    if not rows:
+        raise ValueError(empty)
+    last = max(rows, key=lambda r: r["env_steps"])
+    per = np.asarray(last[key], dtype=np.float64)
     mean, std = mean_std(per[None], ddof)
     return SeedSummary(float(mean[0]), float(std[0]), tuple(per.tolist()),
                        int(last["env_steps"]))
+
+
+def failures_summary(train_rows: Sequence[Mapping], ddof: int = 0) -> SeedSummary:
+    """# Failures: cumulative training failures at the end of training (the last train row's
+    failures_per_seed), mean and std across seeds."""
+    return _last_row_summary(train_rows, "failures_per_seed", ddof,
+                             "no train rows: the run has not logged yet")
 
 
 def final_return(eval_rows: Sequence[Mapping], ddof: int = 0) -> SeedSummary:
     """The last evaluation's per-seed mean returns, mean and std across seeds."""
-    if not eval_rows:
-        raise ValueError("no eval rows: the run has not evaluated yet")
-    last = max(eval_rows, key=lambda r: r["env_steps"])
-    per = np.asarray(last["return"], dtype=np.float64)
-    mean, std = mean_std(per[None], ddof)
-    return SeedSummary(float(mean[0]), float(std[0]), tuple(per.tolist()),
-                       int(last["env_steps"]))
+    return _last_row_summary(eval_rows, "return", ddof,
+                             "no eval rows: the run has not evaluated yet")
 
 
 # ---------------------------------------------------------------------- PCA

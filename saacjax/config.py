@@ -126,13 +126,10 @@ class Config:
         for f in ("log_interval", "eval_interval", "checkpoint_interval", "total_steps"):
             if getattr(self, f) % n:
                 _fail(f, getattr(self, f), f"it must be a multiple of num_envs={n}")
-        for f in ("eval_interval", "checkpoint_interval"):
+        for f in ("eval_interval", "checkpoint_interval", "total_steps"):
             if getattr(self, f) % self.log_interval:
                 _fail(f, getattr(self, f),
                       f"it must be a multiple of log_interval={self.log_interval}")
-        if self.total_steps % self.log_interval:
-            _fail("total_steps", self.total_steps,
-                  f"it must be a multiple of log_interval={self.log_interval}")
         if self.warmup_steps % n:
             _fail("warmup_steps", self.warmup_steps, f"it must be a multiple of num_envs={n}")
         if self.replay_capacity < self.batch_size:

@@ -489,14 +489,13 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
     finally:
         logger.close()
     wall = time.perf_counter() - t_start
-    if env_steps < cfg.total_steps:
-        return Result(run_dir=run_dir, config=cfg, state=ts, train_rows=train_rows,
-                      eval_rows=eval_rows, wall_time_s=wall, finished=False)
-    if not eval_rows and (run_dir / "eval.jsonl").exists():  # resumed after the last eval
-        eval_rows = read_jsonl(run_dir / "eval.jsonl")[-1:]
-    (run_dir / "summary.json").write_text(json.dumps({
-        "env_steps": env_steps, "wall_time_s": wall, "seeds": cfg.seeds,
-        "device": str(jax.devices()[0]),
-        "final_eval": eval_rows[-1] if eval_rows else None}, indent=2))
+    finished = env_steps >= cfg.total_steps
+    if finished:
+        if not eval_rows and (run_dir / "eval.jsonl").exists():  # resumed after the last eval
+            eval_rows = read_jsonl(run_dir / "eval.jsonl")[-1:]
+        (run_dir / "summary.json").write_text(json.dumps({
+            "env_steps": env_steps, "wall_time_s": wall, "seeds": cfg.seeds,
+            "device": str(jax.devices()[0]),
+            "final_eval": eval_rows[-1] if eval_rows else None}, indent=2))
     return Result(run_dir=run_dir, config=cfg, state=ts, train_rows=train_rows,
-                  eval_rows=eval_rows, wall_time_s=wall)
+                  eval_rows=eval_rows, wall_time_s=wall, finished=finished)
