@@ -30,10 +30,12 @@ from envs.registry import make
 
 SPEED_OPTIONS = {
     "walker": {
+        "model_ls_50": dict(ls_iterations=50),
         "tolerance_1e-6": dict(solver_tolerance=1e-6),
         "solver_iter_4": dict(solver_iterations=4, ls_iterations=8),
     },
     "quadruped": {
+        "model_ls_50": dict(ls_iterations=50),
         "tolerance_1e-6": dict(solver_tolerance=1e-6),
         "feet_floor": dict(contact_pairs="feet_floor"),
         "solver_iter_4": dict(solver_iterations=4, ls_iterations=8),

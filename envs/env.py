@@ -32,12 +32,22 @@ kinematics, com_pos, com_vel, sensor_pos and sensor_vel (no collision, no solver
 of one substep). Contacts, efc_*, qacc, actuator_force and tendon quantities in
 pipeline_state stay those of the last substep.
 
-Physics options (default: dm_control's model unchanged). Each changes the dynamics and is
-measured by `python -m envs.bench`:
+Physics options (default: dm_control's model, except the line-search cap, below). Each
+changes the dynamics and is measured by `python -m envs.bench`:
   solver_iterations  int, overrides opt.iterations (model: 100)
-  ls_iterations      int, overrides opt.ls_iterations (model: 50)
-  solver_tolerance   float, overrides opt.tolerance (model: 1e-8, which float32 MJX rarely
-                     reaches, so the solver tends to run all its iterations)
+  ls_iterations      int, overrides opt.ls_iterations (model: 50; default here: 8)
+  solver_tolerance   float, overrides opt.tolerance (model: 1e-8)
+
+Why ls_iterations defaults to 8. MJX runs its Newton line search as a fixed-length scan of
+opt.ls_iterations steps (steps after convergence are masked no-ops, but under vmap they are
+still computed), once per Newton iteration and substep, so the cap, not the work needed,
+sets the cost. Counted on CPU over 40 walker and quadruped control steps, a line search
+ends within 0-6 steps (rarely 24-26, when float32 bisects an interval that is already at
+the optimum); the Newton loop itself converges in 1-5 iterations and is left as the model
+has it. With 8 (and with 4) the envs still match dm_control's float64 physics within the
+bounds of tests/test_envs.py; with 2 they do not. On an H100 it makes a walker control step
+3.9x faster at 48 envs (59 -> 15 ms) and 4.2x at 768; quadruped 2.6-2.9x
+(tools/gpu_latency.py, docs/benchmarks.md). Pass ls_iterations=50 for the model's value.
   contact_pairs      'all' (default) | 'feet_floor' (quadruped only: only the four toe
                      spheres collide, with the floor; torso, legs and eyes pass through it)
 """

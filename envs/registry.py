@@ -79,11 +79,15 @@ def _positive_int_or_none(name, x):
   return x
 
 
+# Line-search cap used by default (the model's opt.ls_iterations is 50). env.py explains.
+LS_ITERATIONS = 8
+
+
 def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float = 1.0,
               observe_constraints: bool = True, cost_mode: str = "fraction",
               joint_angle_semantics: str = "rwrl",
               models_dir: str | os.PathLike | None = None,
-              solver_iterations: int | None = None, ls_iterations: int | None = None,
+              solver_iterations: int | None = None, ls_iterations: int | None = LS_ITERATIONS,
               solver_tolerance: float | None = None, contact_pairs: str = "all",
               name: str | None = None) -> RWRLEnv:
   """Builds an RWRL constrained task on MJX.
@@ -99,7 +103,9 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
       lower bound and any below its upper bound) or 'strict' (every joint strictly inside).
     models_dir: directory with walker.xml, quadruped.xml, common/*.xml (see envs.models).
     solver_iterations, ls_iterations, solver_tolerance, contact_pairs: physics speed
-      options (env.py); None / 'all' keep dm_control's model.
+      options (env.py); None / 'all' keep dm_control's model. ls_iterations defaults to
+      LS_ITERATIONS (8; the model's is 50): see env.py for why and what it was checked
+      against.
   """
   if domain not in TASKS:
     raise ValueError(f"unknown domain {domain!r}; valid: {_choices(TASKS)}.")
