@@ -51,7 +51,10 @@ class Config:
 
     # SAAC (adversary) and distributional critics; None picks the variant's default.
     beta_lr: float = 3e-4
-    init_beta: float = 1.0
+    # beta multiplies an unbounded repulsion whose theta_old half cancels beta of alpha's
+    # entropy weight (learner.py), so it starts well below init_alpha: 1.0 diverged on the
+    # walker (H100 run) and 0.1 collapsed the entropy for a while (CPU); docs/benchmarks.md.
+    init_beta: float = 0.01
     target_kl: float | None = None  # A_bar; None: 1 nat per action dimension (|A|)
     msd_lambda: float = -1.0
     cvar_lambda: float = 0.25
@@ -68,7 +71,7 @@ class Config:
     run_dir: str | None = None  # None: runs/<task>-<variant>-<seed>-<time>
     log_backends: tuple[str, ...] = LOG_BACKENDS
     progress: bool = True
-    devices: int | None = None  # shard seeds over this many local devices (None: 1)
+    devices: int | None = None  # shard seeds over this many devices, all hosts' (None: 1)
 
     def __post_init__(self):
         # Normalise the types that come from a CLI or JSON before checking them.

@@ -11,6 +11,15 @@ one seed; the trainer ``vmap``s them over the seed axis.
 theta_old and omega_old in the repulsion are the parameters as they stand when the agent's
 actor is updated (design.md: "the current parameters under stop_gradient"): theta before its
 own step, omega after this step's adversary update.
+
+Two properties of the repulsion -beta (log pi_theta_old(a) - log pi_omega_old(a)) matter
+numerically. (1) Its theta_old half, differentiated through a only, has the gradient of
++beta * entropy (the score term has mean zero), so the agent's net entropy weight is
+alpha - beta: beta starts small (Config.init_beta) and alpha's tuning absorbs it. (2) Its
+omega_old half grows as (u - mu_omega)^2 / (2 sigma_omega^2) without bound in the pre-tanh
+action u; both densities are therefore compared at u clipped to [-U_MAX, U_MAX]
+(networks.at_action), past which the env's float32 action cannot change, and the log-std
+floor is -5. Without these, SAAC-MSD diverged within 1000 updates (docs/benchmarks.md).
 """
 from __future__ import annotations
 
@@ -224,8 +233,9 @@ class Learner:
         logp = networks.log_prob_at(mean, log_std, u)
         q = self.value(critic_params, obs, jnp.tanh(u))
         if old_adv is not None:
-            rep = losses.repulsion(networks.log_prob_at(*self.dist_params(old_actor, obs), u),
-                                   networks.log_prob_at(*self.dist_params(old_adv, obs), u))
+            at = networks.at_action(u)
+            rep = losses.repulsion(networks.log_prob_at(*self.dist_params(old_actor, obs), at),
+                                   networks.log_prob_at(*self.dist_params(old_adv, obs), at))
         else:
             rep = jnp.zeros_like(logp)
         loss = jax.vmap(losses.actor_loss, in_axes=(None, 0, 0, None, 0))(
@@ -268,7 +278,7 @@ class Learner:
 
         # ---- beta on KL(pi_theta || pi_omega), estimated at the agent's own samples
         mean, log_std = self.dist_params(state.actor, batch.obs)
-        u = sg(mean + jnp.exp(log_std) * eps)
+        u = networks.at_action(sg(mean + jnp.exp(log_std) * eps))
         logp_agent = networks.log_prob_at(mean, log_std, u)
         logp_adv = networks.log_prob_at(*self.dist_params(adv_actor, batch.obs), u)
         kl = sg(logp_agent - logp_adv).mean()

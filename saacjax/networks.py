@@ -14,8 +14,15 @@ import distrax
 import flax.linen as nn
 import jax.numpy as jnp
 
-LOG_STD_MIN = -20.0
+# log std is clipped to [LOG_STD_MIN, LOG_STD_MAX]. The reference SAC code uses -20 as the
+# floor; here it is -5 (std >= 6.7e-3 in pre-tanh units), because SAAC's repulsion scales
+# with 1 / std_adversary^2: with -20 an adversary that turns nearly deterministic (std 2e-9)
+# made the agent's gradient ~1e17 and SAAC-MSD diverge within 1000 updates (measured,
+# docs/benchmarks.md). A plain SAC agent at its target entropy (-|A|) sits far above -5.
+LOG_STD_MIN = -5.0
 LOG_STD_MAX = 2.0
+# Past this pre-tanh |u| the action tanh(u) is within 1.01e-6 of +-1 (of a range of 2).
+U_MAX = 7.25
 
 
 class MLP(nn.Module):
@@ -79,6 +86,17 @@ def log_prob_at(mean, log_std, u):
     """
     base = distrax.MultivariateNormalDiag(mean, jnp.exp(log_std))
     return base.log_prob(u) - _TANH.forward_log_det_jacobian(u)
+
+
+def at_action(u):
+    """``u`` clipped to [-U_MAX, U_MAX]: where densities are compared in the repulsion and KL.
+
+    Past U_MAX the action tanh(u) moves by less than 1.01e-6, so moving ``u`` further
+    barely changes the agent's action relative to the adversary's; without the clip the
+    quadratic Gaussian log-density rewards pushing ``u`` to infinity. The clip stops the
+    gradient there.
+    """
+    return jnp.clip(u, -U_MAX, U_MAX)
 
 
 def deterministic_action(mean):

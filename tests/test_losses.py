@@ -140,6 +140,60 @@ def test_repulsion_gradient_closed_form_and_finite_differences():
     assert np.all(np.abs(g_adv) > 1e-2)
 
 
+def test_repulsion_is_compared_at_the_clipped_action_and_stops_there():
+    """Past U_MAX the action tanh(u) is within 1.01e-6 of +-1: the densities are
+    compared at the clipped point, so pushing u further gains nothing and has no gradient."""
+    assert float(jnp.tanh(networks.U_MAX)) < 1.0
+    assert 1.0 - math.tanh(networks.U_MAX) < 1.01e-6
+    mu_w, ls_w = jnp.zeros(2), jnp.full(2, networks.LOG_STD_MIN)
+
+    def rep(u):
+        at = networks.at_action(u)
+        return losses.repulsion(networks.log_prob_at(jnp.zeros(2), jnp.zeros(2), at),
+                                networks.log_prob_at(mu_w, ls_w, at))
+
+    far, farther = jnp.array([9.0, -30.0]), jnp.array([900.0, -3000.0])
+    assert float(rep(far)) == pytest.approx(float(rep(farther)))
+    np.testing.assert_array_equal(jax.grad(rep)(far), [0.0, 0.0])
+    # inside the range the gradient is the unclipped one (closed form as above, beta = -1)
+    u = jnp.array([0.5, -1.0])
+    closed = -u + u / jnp.exp(2 * ls_w)
+    np.testing.assert_allclose(jax.grad(rep)(u), closed, rtol=1e-5)
+    # the bound: per dimension at most (U_MAX^2 / 2) (1 / sigma_w^2 - 1) + log(1 / sigma_w)
+    bound = 2 * (networks.U_MAX ** 2 / 2 * (math.exp(-2 * networks.LOG_STD_MIN) - 1)
+                 - networks.LOG_STD_MIN)
+    assert float(rep(farther)) == pytest.approx(bound, rel=1e-4)  # float32 sums
+
+
+def test_saac_update_keeps_the_agent_entropy_and_kl_bounded():
+    """600 SAAC-MSD steps on one fixed batch (tiny nets, 3-dim actions, default config).
+
+    Before the clipped comparison, the log-std floor of -5 and init_beta 0.01, this run had
+    agent entropy -574 and KL 5e4 at step 600 (and -3084 / 2.9e6 at 900): the agent pushed
+    its pre-tanh action away from a near-deterministic adversary without bound. Target
+    entropy here is -3."""
+    obs_size, a, b = 8, 3, 64
+    cfg = Config(variant="saac-msd", batch_size=b, hidden=(32, 32))
+    learner = Learner(cfg, obs_size, a)
+    k = jax.random.PRNGKey(1)
+    obs = jax.random.normal(k, (b, obs_size))
+    batch = Transition(obs=obs, action=jnp.tanh(jax.random.normal(k, (b, a))),
+                       reward=obs[:, 0], cost=jnp.zeros(b), constraints=jnp.ones((b, 1), bool),
+                       next_obs=jax.random.normal(jax.random.PRNGKey(2), (b, obs_size)),
+                       terminal=jnp.zeros(b, bool), truncated=jnp.zeros(b, bool))
+
+    def body(st, key):
+        st, m = learner.update(st, batch, key)
+        return st, (m["entropy"], m["kl"])
+
+    _, (ent, kl) = jax.jit(lambda st: jax.lax.scan(
+        body, st, jax.random.split(jax.random.PRNGKey(3), 600)))(
+        learner.init(jax.random.PRNGKey(0)))
+    assert np.all(np.isfinite(ent)) and np.all(np.isfinite(kl))
+    assert float(ent.min()) > -5 * a
+    assert float(kl.max()) < 100.0
+
+
 @pytest.fixture(scope="module")
 def tiny():
     cfg = Config(variant="saac-msd", hidden=(8,), batch_size=4)
