@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 import pathlib
 import sys
 import time
@@ -40,14 +41,21 @@ def _clean(v):
 
 
 class Logger:
-    def __init__(self, run_dir, backends=("jsonl", "csv", "tensorboard")):
+    def __init__(self, run_dir, backends=("jsonl", "csv", "tensorboard"),
+                 purge_step: int | None = None):
+        """purge_step: a resumed run's first new step; TensorBoard then hides the points
+        at or after it that earlier event files hold (the rows the resume set aside), so
+        the curves carry no duplicates. The old event files stay on disk untouched."""
         self.dir = pathlib.Path(run_dir)
         self.backends = tuple(backends)
         self._csv_fields: dict[str, list[str]] = {}
         self._tb = None
         if "tensorboard" in self.backends:
             from tensorboardX import SummaryWriter
-            self._tb = SummaryWriter(str(self.dir / "tensorboard"))
+            # A unique suffix: event file names carry whole seconds only, and a second
+            # writer within the same second would otherwise truncate the first's file.
+            self._tb = SummaryWriter(str(self.dir / "tensorboard"), purge_step=purge_step,
+                                     filename_suffix=f".{os.getpid()}.{time.time_ns()}")
 
     def write(self, stream: str, row: Mapping, step: int) -> None:
         row = {k: _clean(v) for k, v in row.items()}
