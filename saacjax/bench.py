@@ -7,12 +7,16 @@ Measured on whatever device JAX finds, side by side in one process:
             saac-msd under (a) the paper protocol (1 env per seed, one update per env step)
             and (b) a high-throughput setting (128 envs per seed, batch 512, 8 updates per
             iteration);
-  envs:     env control steps per second vs raw mjx.step (``envs.bench``).
+  envs:     env control steps per second vs raw mjx.step (``envs.bench``);
+  brax:     Brax's own SAC (``brax.training.agents.sac.train``) next to our trainer's sac
+            chunk on our walker_walk env, same networks, batch, num_envs, updates per env
+            step and timed env steps (setting (b) on a GPU); see ``bench_brax``.
 Timings exclude compilation (each function runs once before the clock starts).
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import platform
 import time
@@ -75,8 +79,10 @@ def bench_updates(variant: str, seeds: int, batch_size: int = 256, n_updates: in
 
 def bench_train(variant: str, task: str, seeds: int, num_envs: int, batch_size: int,
                 updates_per_step: float, log_interval: int, hidden=(256, 256),
-                chunks: int = 2, replay_capacity: int = 100_000) -> dict:
-    """Env steps/s (all seeds) of the trainer's jitted chunk, past warm-up and compile."""
+                chunks: int = 2, replay_capacity: int = 100_000, env=None) -> dict:
+    """Env steps/s (all seeds) of the trainer's jitted chunk, past warm-up and compile: the
+    first chunk (compile included) is reported as ``first_chunk_s``, then the best of
+    ``chunks`` more chunks of ``log_interval`` env steps per seed is ``seconds``."""
     from saacjax.trainer import Trainer
 
     cfg = Config(variant=variant, task=task, seeds=seeds, num_envs=num_envs,
@@ -84,7 +90,7 @@ def bench_train(variant: str, task: str, seeds: int, num_envs: int, batch_size: 
                  log_interval=log_interval, eval_interval=log_interval,
                  checkpoint_interval=log_interval, total_steps=log_interval * 10,
                  replay_capacity=replay_capacity, hidden=tuple(hidden), progress=False)
-    tr = Trainer(cfg)
+    tr = Trainer(cfg, env)
     ts = tr.init()
     t0 = time.perf_counter()
     ts, _, _ = tr.chunk(ts)
@@ -100,10 +106,169 @@ def bench_train(variant: str, task: str, seeds: int, num_envs: int, batch_size: 
     return {"variant": variant, "task": task, "seeds": seeds, "num_envs": num_envs,
             "batch_size": batch_size, "updates_per_step": updates_per_step,
             "env_steps_per_s": steps / best, "iterations_per_s": (log_interval / num_envs) / best,
-            "first_chunk_s": compile_s}
+            "seconds": best, "first_chunk_s": compile_s}
 
 
-def run(cpu_smoke: bool = False, sections=("updates", "train", "envs")) -> dict:
+# ---------------------------------------------------------------------- Brax's own SAC
+@contextlib.contextmanager
+def _device_put_replicated_shim():
+    """brax 0.14.2's SAC calls ``jax.device_put_replicated(tree, devices)``, which current
+    JAX removed. Inside this block only (and only if JAX lacks it), it is defined as its old
+    meaning: every leaf stacked ``len(devices)`` times on a new leading axis, that axis
+    sharded one slice per device (what ``jax.pmap`` takes). Removed again on exit."""
+    if hasattr(jax, "device_put_replicated"):
+        yield
+        return
+    import numpy as np
+    from jax.sharding import Mesh, NamedSharding, PartitionSpec
+
+    def device_put_replicated(x, devices):
+        devices = list(devices)
+        sharding = NamedSharding(Mesh(np.asarray(devices), ("i",)), PartitionSpec("i"))
+        return jax.tree.map(
+            lambda a: jax.device_put(jnp.stack([jnp.asarray(a)] * len(devices)), sharding), x)
+
+    jax.device_put_replicated = device_put_replicated
+    try:
+        yield
+    finally:
+        del jax.device_put_replicated
+
+
+def _stub_eval_env(observation_size: int, action_size: int):
+    """A physics-free Brax Env of the given sizes (zero observations and rewards, done
+    never): Brax's evaluator, which is untimed, runs on it instead of re-tracing and
+    compiling the MJX step twice more (see ``bench_brax``)."""
+    from brax.envs.base import Env, State
+
+    class StubEvalEnv(Env):
+        observation_size = property(lambda self: observation_size)
+        action_size = property(lambda self: action_size)
+        backend = property(lambda self: "none")
+
+        def reset(self, rng):
+            z = jnp.zeros((), jnp.float32)
+            return State(pipeline_state=None, obs=jnp.zeros(observation_size, jnp.float32),
+                         reward=z, done=z, metrics={}, info={"steps": jnp.zeros((), jnp.int32)})
+
+        def step(self, state, action):
+            info = {**state.info, "steps": state.info["steps"] + 1}
+            return state.replace(info=info)
+
+    return StubEvalEnv()
+
+
+def bench_brax(task: str = "walker_walk", num_envs: int = 128, batch_size: int = 512,
+               grad_updates_per_iteration: int = 8, iterations: int = 200,
+               hidden=(256, 256), timed: int = 2, eval_steps: int = 10, seed: int = 0,
+               stub_eval: bool = True) -> dict:
+    """Brax's SAC and our trainer (variant sac), one seed each, on our ``envs.make(task)``.
+
+    Shared settings: ``num_envs`` envs, ``grad_updates_per_iteration`` gradient updates of
+    ``batch_size`` after each step of all envs (updates per env step =
+    grad_updates_per_iteration / num_envs), MLPs of ``hidden`` for the actor and both Q
+    networks, a replay as large as Brax's whole run (never full, so Brax's queue never rolls),
+    updates from the first iteration whose replay holds one batch (Brax: min_replay_size =
+    batch_size, filled by its policy; ours: warmup_steps=0), no observation normalisation,
+    action_repeat 1. Each side runs 1 + ``timed`` blocks of ``iterations`` iterations
+    (``num_envs * iterations`` env steps): Brax's training epochs (num_evals = timed + 2),
+    our trainer's jitted chunks.
+
+    What the timings hold. ``seconds`` is the best timed block, the first block (compile
+    included) excluded, as ``first_s``; ``env_steps_per_s`` = block env steps / seconds.
+    Brax's block time is its own ``training/sps`` of each epoch (``progress_fn`` metrics:
+    the pmapped epoch, blocked on its metrics); its prefill and its evaluations between
+    epochs are outside it. Ours is the wall time of one ``Trainer.chunk`` call blocked on its
+    output, as ``bench_train``. ``wall_s`` is the whole call of each side (init, compiles,
+    Brax's prefill and evaluations). ``ratio_ours_over_brax`` = ours / brax env steps/s
+    (> 1: ours faster).
+
+    How Brax runs our env. Our RWRLEnv counts its own steps and sets ``done`` = truncation
+    at its 1000th step, so Brax's EpisodeWrapper (which would count ``info['steps']`` again)
+    is left out: Brax's ``wrap_env_fn`` is given a wrap into Brax's VmapWrapper then
+    AutoResetWrapper only (resets ``info['steps']`` of finished envs to 0 and restores the
+    env's first reset state, Brax's usual auto-reset; ours draws a fresh reset instead).
+    (``wrap_env=False`` would do the same but brax 0.14.2's train then fails on an unbound
+    ``rng``.) Without the EpisodeWrapper, Brax's ``episode_length`` only sets its
+    evaluator's unroll, here ``eval_steps`` steps of one env. The evaluations (timed_blocks
+    + 2 of them, none inside a timed block) run by default on a physics-free stub env of our
+    sizes (``stub_eval``): on the real env, Brax traces and compiles its eval unroll twice,
+    14 s of 37 s in one CPU smoke run; ``stub_eval=False`` uses our env.
+    ``jax.device_put_replicated`` is shimmed for the call (``_device_put_replicated_shim``);
+    one device (``max_devices_per_host=1``). The CPU smoke setting has 2 envs and 1 update
+    per iteration (0.5 per env step: 8/128 is no whole number of updates with 2 envs).
+    Learning rates 3e-4, discount 0.99 and tau 0.005 on both sides (not timing-relevant).
+    """
+    import envs
+    from brax.envs.wrappers.training import AutoResetWrapper, VmapWrapper
+    from brax.training.agents.sac import networks as sac_networks
+    from brax.training.agents.sac import train as sac_train
+
+    env = envs.make(task)
+    block = num_envs * iterations
+    prefill_iters = -(-batch_size // num_envs)
+    num_timesteps = prefill_iters * num_envs + (1 + timed) * block
+    common = {"task": task, "num_envs": num_envs, "batch_size": batch_size,
+              "grad_updates_per_iteration": grad_updates_per_iteration,
+              "updates_per_step": grad_updates_per_iteration / num_envs,
+              "hidden": list(hidden), "seeds": 1, "env_steps": block, "timed_blocks": timed,
+              "brax_eval_env": "stub" if stub_eval else task}
+
+    # --- Brax
+    epochs = []  # (env_steps, metrics) after each training epoch
+
+    def progress(step, metrics):
+        if "training/sps" in metrics:
+            epochs.append((int(step), {k: float(v) for k, v in metrics.items()}))
+
+    def wrap(e, episode_length, action_repeat, randomization_fn=None):
+        # Brax's own wrap minus its EpisodeWrapper (see the docstring).
+        assert action_repeat == 1 and randomization_fn is None
+        return AutoResetWrapper(VmapWrapper(e))
+
+    t0 = time.perf_counter()
+    with _device_put_replicated_shim():
+        sac_train.train(
+            environment=env, wrap_env=True, wrap_env_fn=wrap, num_eval_envs=1,
+            eval_env=_stub_eval_env(env.observation_size, env.action_size) if stub_eval
+            else None,
+            episode_length=eval_steps,
+            num_timesteps=num_timesteps, num_evals=timed + 2, action_repeat=1,
+            num_envs=num_envs, batch_size=batch_size,
+            grad_updates_per_step=grad_updates_per_iteration,
+            min_replay_size=batch_size, max_replay_size=num_timesteps,
+            network_factory=lambda **kw: sac_networks.make_sac_networks(
+                hidden_layer_sizes=tuple(hidden), **kw),
+            normalize_observations=False, learning_rate=3e-4, discounting=0.99, tau=0.005,
+            seed=seed, max_devices_per_host=1, progress_fn=progress)
+    brax_wall = time.perf_counter() - t0
+    if len(epochs) != 1 + timed:
+        raise RuntimeError(f"Brax SAC ran {len(epochs)} epochs, expected {1 + timed}")
+    brax_secs = [block / m["training/sps"] for _, m in epochs]
+    brax_best = min(brax_secs[1:])
+
+    # --- ours
+    t0 = time.perf_counter()
+    ours = bench_train("sac", task, seeds=1, num_envs=num_envs, batch_size=batch_size,
+                       updates_per_step=grad_updates_per_iteration / num_envs,
+                       log_interval=block, hidden=hidden, chunks=timed,
+                       replay_capacity=num_timesteps, env=env)
+    ours_wall = time.perf_counter() - t0
+
+    brax_sps, ours_sps = block / brax_best, ours["env_steps_per_s"]
+    return {**common, "variant": "sac",
+            "brax_seconds": brax_best, "brax_env_steps_per_s": brax_sps,
+            "brax_first_s": brax_secs[0], "brax_wall_s": brax_wall,
+            "brax_env_steps_total": epochs[-1][0],
+            "ours_seconds": ours["seconds"], "ours_env_steps_per_s": ours_sps,
+            "ours_first_s": ours["first_chunk_s"], "ours_wall_s": ours_wall,
+            "ratio_ours_over_brax": ours_sps / brax_sps}
+
+
+SECTIONS = ("updates", "train", "envs", "brax")
+
+
+def run(cpu_smoke: bool = False, sections=SECTIONS) -> dict:
     out = {"device": _device(), "jax": jax.__version__, "python": platform.python_version(),
            "cpu_smoke": cpu_smoke}
     if cpu_smoke:
@@ -147,6 +312,24 @@ def run(cpu_smoke: bool = False, sections=("updates", "train", "envs")) -> dict:
             steps = 3 if cpu_smoke else 100
             out["envs"] = env_bench.bench_envs(("walker_walk", "quadruped_joint_walk"),
                                                batches, steps)
+    if "brax" in sections:
+        if cpu_smoke:
+            kw = dict(num_envs=2, batch_size=32, grad_updates_per_iteration=1, iterations=20,
+                      hidden=(32, 32), timed=2, eval_steps=2)
+            settings = {"smoke": kw}
+        else:
+            settings = {"b": dict(num_envs=128, batch_size=512, grad_updates_per_iteration=8,
+                                  iterations=200, hidden=(256, 256), timed=2, eval_steps=10)}
+        rows = []
+        for name, kw in settings.items():
+            r = bench_brax("walker_walk", **kw)
+            r["setting"] = name
+            rows.append(r)
+            print(f"brax     ({name}) sac envs={r['num_envs']} batch={r['batch_size']} "
+                  f"updates/iter={r['grad_updates_per_iteration']}  brax "
+                  f"{r['brax_env_steps_per_s']:10.1f}  ours {r['ours_env_steps_per_s']:10.1f} "
+                  f"env steps/s  ours/brax {r['ratio_ours_over_brax']:.2f}x", flush=True)
+        out["brax"] = rows
     return out
 
 
@@ -154,8 +337,7 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m saacjax.bench", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--cpu-smoke", action="store_true", help="tiny sizes: tests the harness")
-    p.add_argument("--only", nargs="+", choices=("updates", "train", "envs"),
-                   default=("updates", "train", "envs"))
+    p.add_argument("--only", nargs="+", choices=SECTIONS, default=SECTIONS)
     p.add_argument("--json", help="write the results here")
     a = p.parse_args(argv)
     res = run(a.cpu_smoke, tuple(a.only))
