@@ -20,13 +20,9 @@ from saacjax.logger import read_jsonl
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
-# The smallest real run: tiny nets, a 500-transition buffer, 2 evaluations (steps 0 and
-# 200, both saving states), checkpoints at 100 and 200 (so a kill after 100 can be faked).
-TINY = dict(hidden=(16, 16), batch_size=16, log_interval=100, eval_interval=200,
-            checkpoint_interval=100, eval_episodes=1, warmup_steps=50, replay_capacity=500,
-            num_envs=2, log_backends=("jsonl",))
-TINY_ARGS = ["--seeds", "2", "--steps", "200"] + [
-    a for k, v in TINY.items() for a in ("--set", f"{k}={v!r}")]
+# The smallest real run (tests/tiny.py): 2 evaluations (steps 0 and 200, both saving states
+# for figure5), checkpoints at 100 and 200 (so a kill after 100 can be faked).
+from tiny import TINY, TINY_ARGS  # noqa: E402
 
 
 # ---------------------------------------------------------------------- protocols

@@ -11,10 +11,10 @@ import pytest
 import saacjax
 from saacjax.logger import read_jsonl
 
-SMALL = dict(task="walker_walk", hidden=(16, 16), batch_size=16, num_envs=2, seeds=1,
-             warmup_steps=20, replay_capacity=300, log_interval=40, eval_interval=120,
-             checkpoint_interval=120, total_steps=120, eval_episodes=1, progress=False,
-             n_quantiles=5)
+from tiny import SEEDS, STEPS, TINY, TINY_ARGS
+
+# The experiments tests train the same variants with these settings: one compile each.
+SMALL = dict(task="walker_walk", seeds=SEEDS, total_steps=STEPS, progress=False, **TINY)
 
 ADVERSARY_METRICS = ("beta", "kl", "risk_adv", "risk_agent", "repulsion", "adv_actor_loss")
 
@@ -41,28 +41,23 @@ def test_variant_trains_with_finite_losses(variant, tmp_path, env):
         assert "beta" not in last
     if variant == "saac-cons":
         assert np.isfinite(last["cost_critic_loss"]) and np.isfinite(last["cost_q"])
-    assert result.eval_rows[-1]["env_steps"] == 120
+    assert result.eval_rows[-1]["env_steps"] == STEPS
 
 
 def test_cli_train_cvar_alias_and_eval(tmp_path):
     run = tmp_path / "cli"
-    sets = ["--set", "hidden=(16,16)", "--set", "warmup_steps=20", "--set",
-            "replay_capacity=300", "--set", "log_interval=40", "--set", "eval_interval=120",
-            "--set", "checkpoint_interval=120", "--set", "eval_episodes=1", "--set",
-            "n_quantiles=5"]
     cmd = [sys.executable, "-m", "saacjax", "train", "--variant", "cvar", "--task",
-           "walker_walk", "--seeds", "1", "--steps", "120", "--num-envs", "2",
-           "--batch-size", "16", "--run-dir", str(run), "--no-progress"] + sets
+           "walker_walk", "--run-dir", str(run), "--no-progress"] + TINY_ARGS
     out = subprocess.run(cmd, capture_output=True, text=True, env=os.environ.copy(),
                          timeout=900)
     assert out.returncode == 0, out.stderr[-3000:]
-    assert "final evaluation at 120 env steps" in out.stdout
+    assert f"final evaluation at {STEPS} env steps" in out.stdout
     cfg = json.loads((run / "config.json").read_text())
-    assert cfg["variant"] == "saac-cvar" and cfg["total_steps"] == 120
+    assert cfg["variant"] == "saac-cvar" and cfg["total_steps"] == STEPS
     ev = subprocess.run([sys.executable, "-m", "saacjax", "eval", str(run)],
                         capture_output=True, text=True, timeout=900)
     assert ev.returncode == 0, ev.stderr[-3000:]
-    assert "mean return" in ev.stdout and (run / "eval-120.json").exists()
+    assert "mean return" in ev.stdout and (run / f"eval-{STEPS}.json").exists()
     # a second train into the same directory is refused before any work
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert again.returncode != 0 and "already holds a run" in again.stderr + again.stdout
