@@ -435,7 +435,8 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
         ts = trainer.init()
         env_steps = 0
 
-    logger = Logger(run_dir, cfg.log_backends)
+    # A resumed run: TensorBoard drops earlier files' points after the resumed step.
+    logger = Logger(run_dir, cfg.log_backends, purge_step=env_steps + 1 if resume else None)
     progress = Progress(cfg.total_steps, env_steps, cfg.progress)
     train_rows, eval_rows = [], []
     # A resumed run's clock continues from the last kept row.
