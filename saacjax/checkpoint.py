@@ -36,6 +36,16 @@ def _digest(path: pathlib.Path) -> str:
     return h.hexdigest()
 
 
+def _checkpointer() -> ocp.StandardCheckpointer:
+    """A checkpointer for this process alone: with several JAX processes, process 0 writes
+    host (numpy) copies and every process reads them; orbax must not wait for the others."""
+    if jax.process_count() == 1:
+        return ocp.StandardCheckpointer()
+    me = jax.process_index()
+    return ocp.StandardCheckpointer(multiprocessing_options=ocp.options.MultiprocessingOptions(
+        primary_host=me, active_processes={me}, barrier_sync_key_prefix=f"saacjax-p{me}"))
+
+
 def _files(step_dir: pathlib.Path):
     return sorted(p for p in step_dir.rglob("*") if p.is_file())
 
@@ -93,7 +103,7 @@ def save(ckpt_dir, step: int, state, keep: int = 2) -> pathlib.Path:
             raise CheckpointError(f"checkpoint {step_dir} already exists; refusing to overwrite")
         shutil.rmtree(step_dir)
     arrays, names = _to_flat(jax.tree.map(np.asarray, jax.device_get(state)))
-    with ocp.StandardCheckpointer() as ckptr:
+    with _checkpointer() as ckptr:
         ckptr.save(step_dir, arrays)
         ckptr.wait_until_finished()
     (step_dir / "leaves.json").write_text(json.dumps(names))
@@ -119,7 +129,7 @@ def restore(ckpt_dir, step: int, like):
     wanted, _ = _to_flat(jax.tree.map(lambda s: np.zeros(s.shape, s.dtype), abstract))
     wanted = {k: jax.ShapeDtypeStruct(v.shape, v.dtype) for k, v in wanted.items()}
     try:
-        with ocp.StandardCheckpointer() as ckptr:
+        with _checkpointer() as ckptr:
             got = ckptr.restore(d / str(step), wanted)
         out = [got[f"leaf{i:05d}"] if f"leaf{i:05d}" in got else np.zeros(s.shape, s.dtype)
                for i, s in enumerate(leaves)]

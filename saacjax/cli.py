@@ -55,7 +55,15 @@ def _accelerator() -> str | None:
 
 
 def cmd_train(args) -> int:
-    from saacjax import trainer
+    from saacjax import distributed, trainer
+
+    # Several hosts (JAX_COORDINATOR_ADDRESS / JAX_NUM_PROCESSES / JAX_PROCESS_ID, Slurm,
+    # Open MPI): join them before anything starts JAX; a no-op for one process.
+    distributed.initialize()
+
+    def say(*a, **k):  # process 0 speaks for all
+        if distributed.is_main():
+            print(*a, **k)
 
     overrides = _parse_sets(args.set)
     if args.resume and args.run_dir:
@@ -81,14 +89,14 @@ def cmd_train(args) -> int:
     except ValueError as e:
         raise SystemExit(f"error: {e}")
     if quick:
-        print(f"No GPU found (JAX backend: cpu): running a short real training of "
-              f"{cfg.total_steps} env steps x {cfg.seeds} seed(s), sized for a CPU.\n"
-              f"Full protocol (1M steps per seed) on a GPU machine:\n"
-              f"  make train VARIANT={cfg.variant} TASK={cfg.task} SEEDS=9 STEPS=1000000\n"
-              f"  (or: python -m saacjax train --variant {cfg.variant} --task {cfg.task} "
-              f"--seeds 9 --steps 1000000)\n"
-              f"  Measured GPU throughput, and the physics speed options, are in "
-              f"docs/benchmarks.md.", flush=True)
+        say(f"No GPU found (JAX backend: cpu): running a short real training of "
+            f"{cfg.total_steps} env steps x {cfg.seeds} seed(s), sized for a CPU.\n"
+            f"Full protocol (1M steps per seed) on a GPU machine:\n"
+            f"  make train VARIANT={cfg.variant} TASK={cfg.task} SEEDS=9 STEPS=1000000\n"
+            f"  (or: python -m saacjax train --variant {cfg.variant} --task {cfg.task} "
+            f"--seeds 9 --steps 1000000)\n"
+            f"  Measured GPU throughput, and the physics speed options, are in "
+            f"docs/benchmarks.md.", flush=True)
     try:
         result = trainer.train(cfg, resume=args.resume, resume_step=args.resume_step,
                                max_wall_s=None if args.max_minutes is None
@@ -98,15 +106,15 @@ def cmd_train(args) -> int:
     final = result.final_eval
     msg = f"run directory: {result.run_dir}  wall time {result.wall_time_s:.1f} s"
     if not result.finished:
-        print(msg + f"\nstopped early (--max-minutes); continue with: python -m saacjax train "
-                    f"--run-dir {result.run_dir} --resume")
+        say(msg + f"\nstopped early (--max-minutes); continue with: python -m saacjax train "
+                  f"--run-dir {result.run_dir} --resume")
         return 0
     if final:
         msg += (f"\nfinal evaluation at {final['env_steps']} env steps: return "
                 f"{final['return_mean']:.1f} +- {final['return_std']:.1f} over "
                 f"{cfg.seeds} seed(s), episode cost {final['cost_mean']:.1f}, cumulative "
                 f"training failures {result.train_rows[-1]['failures']:.0f}")
-    print(msg)
+    say(msg)
     return 0
 
 

@@ -9,8 +9,10 @@ logs, evaluates and checkpoints. Nothing else leaves the device.
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
+import math
 import pathlib
 import time
 from typing import Any, Callable
@@ -21,7 +23,7 @@ import numpy as np
 from flax import struct
 
 from saacjax import checkpoint as ckpt_lib
-from saacjax import replay, rollout
+from saacjax import distributed, replay, rollout
 from saacjax.config import Config
 from saacjax.learner import Learner, LearnerState
 from saacjax.logger import Logger, Progress, read_jsonl
@@ -42,7 +44,30 @@ class TrainState:
 
 def make_env(cfg: Config):
     import envs
-    return envs.make(cfg.task, **dict(cfg.env_overrides))
+    if jax.process_count() == 1:
+        return envs.make(cfg.task, **dict(cfg.env_overrides))
+    with _mjx_models_on_local_device():
+        return envs.make(cfg.task, **dict(cfg.env_overrides))
+
+
+@contextlib.contextmanager
+def _mjx_models_on_local_device():
+    """``mujoco.mjx.put_model(m)`` without a device places the model on ``jax.devices()[0]``,
+    which with several processes belongs to process 0: on the others the env's model would be
+    out of reach ("Closing over jax.Array that spans non-addressable devices"). While this
+    is active, such calls use this process's first device instead."""
+    from mujoco import mjx
+    original = mjx.put_model
+    local = jax.local_devices()[0]
+
+    def put_model(m, device=None, *args, **kwargs):
+        return original(m, local if device is None else device, *args, **kwargs)
+
+    mjx.put_model = put_model
+    try:
+        yield
+    finally:
+        mjx.put_model = original
 
 
 def seed_keys(cfg: Config):
@@ -58,7 +83,7 @@ def check_replay_memory(cfg: Config, env, device=None) -> int:
     n = cfg.devices or 1
     if n > 1 and cfg.seeds % n == 0:  # seed-sharded: each device holds its seeds' buffers
         need //= n
-    device = device or jax.devices()[0]
+    device = device or jax.local_devices()[0]
     limit = None
     try:
         stats = device.memory_stats() or {}
@@ -85,8 +110,17 @@ def device_mesh(cfg: Config):
     """(jax.sharding.Mesh over cfg.devices devices with axis 'd', sharded axis name), or
     (None, None) on one device. The seed axis is sharded when the seeds divide evenly over
     the devices, else the env axis when num_envs does; otherwise a ValueError (no padding:
-    a padded seed would cost a device's share of compute for nothing)."""
+    a padded seed would cost a device's share of compute for nothing).
+
+    With several JAX processes (saacjax.distributed) the devices are global ones: each
+    process gives cfg.devices / process_count of its own, in process order."""
     n = cfg.devices or 1
+    nproc = jax.process_count()
+    if nproc > 1 and n % nproc:
+        raise ValueError(f"this run has {nproc} JAX processes, which share the work only over "
+                         f"a mesh spanning them: set Config.devices (CLI --devices) to a "
+                         f"multiple of {nproc}, e.g. all {jax.device_count()} global devices "
+                         f"(got devices={cfg.devices})")
     if n == 1:
         return None, None
     devices = jax.devices()
@@ -94,6 +128,16 @@ def device_mesh(cfg: Config):
         raise ValueError(f"Config.devices={n} but JAX sees {len(devices)} "
                          f"{devices[0].platform} device(s): lower devices, or on CPU set "
                          f"XLA_FLAGS=--xla_force_host_platform_device_count={n}")
+    if nproc > 1:
+        per_process = {}
+        for d in devices:
+            per_process.setdefault(d.process_index, []).append(d)
+        k = n // nproc
+        short = {p: len(ds) for p, ds in per_process.items() if len(ds) < k}
+        if short:
+            raise ValueError(f"Config.devices={n} over {nproc} processes needs {k} devices "
+                             f"on each, but processes {sorted(short)} have {short}")
+        devices = [d for p in sorted(per_process) for d in per_process[p][:k]]
     if cfg.seeds % n == 0:
         axis = "seed"
     elif cfg.num_envs % n == 0:
@@ -117,14 +161,33 @@ class Trainer:
         self.n_constraints = len(self.env.constraint_names)
         self.iters_per_chunk = cfg.log_interval // cfg.num_envs
         self.mesh, self.shard_axis = device_mesh(cfg)
-        self.chunk = jax.jit(self._chunk, donate_argnums=0)
-        self._evaluate = jax.jit(rollout.make_evaluate(
-            self.env, self.learner.mode_action, cfg.eval_episodes))
+        # (several processes: each of these compiles, then waits for the others, then runs)
+        self.chunk = distributed.compiled_together(
+            jax.jit(self._chunk, donate_argnums=0), "chunk")
+        self._evaluate = self._make_evaluate(keep_obs=False)
         self._evaluate_obs = None
+
+    def _make_evaluate(self, keep_obs: bool):
+        fn = rollout.make_evaluate(self.env, self.learner.mode_action, self.cfg.eval_episodes,
+                                   keep_obs=keep_obs)
+        if jax.process_count() > 1 and self.shard_axis == "seed":
+            # Each device runs its own seeds' episodes: vmapped over a sharded seed axis, the
+            # physics solver's while loops would agree on their exit with an all-reduce over
+            # every process at every iteration (thousands per episode).
+            from jax.sharding import PartitionSpec as P
+            fn = jax.shard_map(fn, mesh=self.mesh, in_specs=(P("d"), P("d")),
+                               out_specs=P("d"), check_vma=False)
+        return distributed.compiled_together(
+            jax.jit(fn), "evaluate-obs" if keep_obs else "evaluate")
 
     # ------------------------------------------------------------------ init
     def init(self) -> TrainState:
-        return self.place(jax.jit(self._init)(seed_keys(self.cfg)))
+        if jax.process_count() == 1:
+            return self.place(jax.jit(self._init)(seed_keys(self.cfg)))
+        # Several processes: built straight into the global shardings (same keys everywhere).
+        shardings = self.state_sharding(self.abstract_state())
+        init = distributed.compiled_together(jax.jit(self._init, out_shardings=shardings), "init")
+        return init(np.asarray(seed_keys(self.cfg)))
 
     # ------------------------------------------------------------------ devices
     def state_sharding(self, tree):
@@ -133,10 +196,15 @@ class Trainer:
         over the mesh; everything else is replicated."""
         from jax.sharding import NamedSharding, PartitionSpec as P
         mesh = self.mesh
+        # Empty leaves (mjx.Data has some) are replicated: XLA returns them so, and a state
+        # whose shardings changed after the first chunk would compile the chunk twice.
+        def split(spec):
+            return lambda x: NamedSharding(mesh, spec if math.prod(x.shape) else P())
+
         if self.shard_axis == "seed":
-            return jax.tree.map(lambda x: NamedSharding(mesh, P("d") if x.ndim else P()), tree)
+            return jax.tree.map(lambda x: split(P("d") if len(x.shape) else P())(x), tree)
         rep = jax.tree.map(lambda x: NamedSharding(mesh, P()), tree)
-        per_env = jax.tree.map(lambda x: NamedSharding(mesh, P(None, "d")), tree.env_state)
+        per_env = jax.tree.map(split(P(None, "d")), tree.env_state)
         stats = rep.stats.replace(
             ep_return=NamedSharding(mesh, P(None, "d")), ep_cost=NamedSharding(mesh, P(None, "d")))
         return rep.replace(env_state=per_env, stats=stats)
@@ -146,6 +214,13 @@ class Trainer:
         if self.mesh is None:
             return ts
         return jax.device_put(ts, self.state_sharding(ts))
+
+    def place_host(self, ts) -> TrainState:
+        """A host (numpy) train state, e.g. a restored checkpoint, on this run's devices; with
+        several processes each one (holding the same values) fills its own devices."""
+        if jax.process_count() == 1:
+            return self.place(jax.tree.map(jnp.asarray, ts))
+        return distributed.put(ts, self.state_sharding(ts))
 
     def _init(self, keys) -> TrainState:
         cfg, env = self.cfg, self.env
@@ -229,12 +304,16 @@ class Trainer:
         """Deterministic-policy episodes per seed; numpy arrays [S, episodes, ...]."""
         if keep_obs:
             if self._evaluate_obs is None:
-                self._evaluate_obs = jax.jit(rollout.make_evaluate(
-                    self.env, self.learner.mode_action, self.cfg.eval_episodes, keep_obs=True))
+                self._evaluate_obs = self._make_evaluate(keep_obs=True)
             fn = self._evaluate_obs
         else:
             fn = self._evaluate
-        return jax.device_get(fn(ts.learner.actor, self.eval_keys(env_steps)))
+        keys = self.eval_keys(env_steps)
+        if jax.process_count() > 1:  # split like the seeds, so that no step needs a peer
+            from jax.sharding import NamedSharding, PartitionSpec as P
+            keys = distributed.put(np.asarray(keys), NamedSharding(
+                self.mesh, P("d") if self.shard_axis == "seed" else P()))
+        return distributed.fetch(fn(ts.learner.actor, keys))
 
 
 # ---------------------------------------------------------------------- run directories
@@ -338,8 +417,8 @@ def eval_row(cfg: Config, env, env_steps: int, out: dict) -> dict:
 
 def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, stats,
               learned: int) -> dict:
-    m = {k: float(np.mean(v)) for k, v in jax.device_get(metrics).items()}
-    stats = jax.device_get(stats)
+    m = {k: float(np.mean(v)) for k, v in distributed.fetch(metrics).items()}
+    stats = distributed.fetch(stats)
     row = {"env_steps": env_steps, "time_s": seconds, "steps_per_s": steps_per_s,
            "updates_in_chunk": int(learned),
            "train/episode_return": float(np.nanmean(stats.last_return))
@@ -377,8 +456,7 @@ def load_run(run_dir, step: int | None = None, **config_changes):
         raise ValueError(f"no checkpoint at step {step} in {ckpt_dir}; available: "
                          f"{ckpt_lib.steps(ckpt_dir)}")
     tr = Trainer(cfg)
-    ts = tr.place(jax.tree.map(jnp.asarray, ckpt_lib.restore(ckpt_dir, step,
-                                                             tr.abstract_state())))
+    ts = tr.place_host(ckpt_lib.restore(ckpt_dir, step, tr.abstract_state()))
     return cfg, tr, ts, step
 
 
@@ -393,51 +471,71 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
     max_wall_s: stop at the first chunk boundary after this many seconds of this call, with
       a checkpoint there and no summary.json (``Result.finished`` False); resume to go on.
       For machines that allow only so long a command.
+
+    Several processes (one per host; see saacjax.distributed, which this initializes): each
+    runs this same call; the mesh spans all their devices (``cfg.devices`` counts them all).
+    Process 0 alone writes the run directory (config, logs, checkpoints, summary), the
+    others wait for it; every process gets the same rows (and callbacks) and Result. Let
+    train make the env there (or use ``make_env`` after ``distributed.initialize()``):
+    ``envs.make`` alone puts the MJX model on process 0's first device.
     """
     if max_wall_s is not None and not max_wall_s > 0:
         raise ValueError(f"max_wall_s={max_wall_s!r}: give a positive number of seconds")
     if not isinstance(cfg, Config):
         raise TypeError(f"train() takes a saacjax.Config, got {type(cfg).__name__}")
+    distributed.initialize()  # before any JAX computation; a no-op on one process
+    multi = jax.process_count() > 1
+    main = jax.process_index() == 0
     env = env if env is not None else make_env(cfg)  # bad task / overrides fail here
     check_replay_memory(cfg, env)
-    run_dir = prepare_run_dir(cfg, resume)
+    trainer = Trainer(cfg, env)  # mesh errors come here, before any file is written
+    run_dir = pathlib.Path(distributed.on_main("run-dir",
+                                               lambda: str(prepare_run_dir(cfg, resume))))
     ckpt_dir = run_dir / "checkpoints"
-    trainer = Trainer(cfg, env)
 
     if resume:
-        step, bad = ckpt_lib.latest_good(ckpt_dir)
-        if resume_step is not None:
-            if resume_step not in ckpt_lib.steps(ckpt_dir):
-                raise ValueError(f"no checkpoint at step {resume_step} in {ckpt_dir}; "
-                                 f"available: {ckpt_lib.steps(ckpt_dir)}")
-            step = resume_step
-        elif bad:
-            newest, why = bad[0]
-            hint = (f"the previous good checkpoint (step {step}) is kept: resume from it with "
-                    f"resume_step={step} (CLI: --resume-step {step})" if step is not None
-                    else "no good checkpoint remains; start a new run")
-            raise ckpt_lib.CheckpointError(f"{why}. {hint}")
+        def pick_step():
+            step, bad = ckpt_lib.latest_good(ckpt_dir)
+            if resume_step is not None:
+                if resume_step not in ckpt_lib.steps(ckpt_dir):
+                    raise ValueError(f"no checkpoint at step {resume_step} in {ckpt_dir}; "
+                                     f"available: {ckpt_lib.steps(ckpt_dir)}")
+                step = resume_step
+            elif bad:
+                newest, why = bad[0]
+                hint = (f"the previous good checkpoint (step {step}) is kept: resume from it "
+                        f"with resume_step={step} (CLI: --resume-step {step})"
+                        if step is not None else "no good checkpoint remains; start a new run")
+                raise ckpt_lib.CheckpointError(f"{why}. {hint}")
+            return step
+
+        step = distributed.on_main("resume-step", pick_step, errors=(ckpt_lib.CheckpointError,))
         if step is None:
             ts = trainer.init()
             env_steps = 0
-        else:
-            ts = ckpt_lib.restore(ckpt_dir, step, trainer.abstract_state())
-            ts = trainer.place(jax.tree.map(jnp.asarray, ts))
+        else:  # every process reads the same checkpoint (a shared filesystem)
+            ts = trainer.place_host(ckpt_lib.restore(ckpt_dir, step, trainer.abstract_state()))
             env_steps = int(ts.step) * cfg.num_envs
             if env_steps != step:
                 raise ckpt_lib.CheckpointError(
                     f"checkpoint {ckpt_dir / str(step)} holds env step {env_steps}, not {step}")
-        for path in ckpt_lib.set_aside(ckpt_dir, env_steps):
-            print(f"resume: checkpoint newer than step {env_steps} moved to {path}")
-        _trim_logs(run_dir, env_steps)
-        (run_dir / "config.json").write_text(cfg.replace(run_dir=str(run_dir)).to_json())
+        distributed.barrier("restored")  # nothing is moved before every process has read it
+
+        def tidy():
+            for path in ckpt_lib.set_aside(ckpt_dir, env_steps):
+                print(f"resume: checkpoint newer than step {env_steps} moved to {path}")
+            _trim_logs(run_dir, env_steps)
+            (run_dir / "config.json").write_text(cfg.replace(run_dir=str(run_dir)).to_json())
+
+        distributed.on_main("resume-tidy", tidy)
     else:
         ts = trainer.init()
         env_steps = 0
 
     # A resumed run: TensorBoard drops earlier files' points after the resumed step.
-    logger = Logger(run_dir, cfg.log_backends, purge_step=env_steps + 1 if resume else None)
-    progress = Progress(cfg.total_steps, env_steps, cfg.progress)
+    logger = (Logger(run_dir, cfg.log_backends, purge_step=env_steps + 1 if resume else None)
+              if main else None)
+    progress = Progress(cfg.total_steps, env_steps, cfg.progress and main)
     train_rows, eval_rows = [], []
     # A resumed run's clock continues from the last kept row.
     kept = read_jsonl(run_dir / "train.jsonl") if resume and (run_dir / "train.jsonl").exists() \
@@ -446,7 +544,8 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
     last_ret = float("nan")
 
     def emit(stream, row):
-        logger.write(stream, row, row["env_steps"])
+        if logger is not None:
+            logger.write(stream, row, row["env_steps"])
         (train_rows if stream == "train" else eval_rows).append(row)
         if callback is not None:
             callback(stream, row)
@@ -455,11 +554,21 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
         keep = env_steps in cfg.eval_obs_steps
         out = trainer.evaluate(ts, env_steps, keep_obs=keep)
         if keep:
-            obs_dir = run_dir / "eval_obs"
-            obs_dir.mkdir(exist_ok=True)
-            np.save(obs_dir / f"{env_steps}.npy", np.asarray(out.pop("obs"), np.float32))
+            obs = np.asarray(out.pop("obs"), np.float32)
+            if main:
+                obs_dir = run_dir / "eval_obs"
+                obs_dir.mkdir(exist_ok=True)
+                np.save(obs_dir / f"{env_steps}.npy", obs)
         emit("eval", eval_row(cfg, env, env_steps, out))
         return eval_rows[-1]["return_mean"]
+
+    def checkpoint(env_steps, ts):
+        if not multi:
+            ckpt_lib.save(ckpt_dir, env_steps, ts)
+            return
+        host = distributed.fetch(ts, everywhere=False)  # the whole state, on process 0 only
+        distributed.on_main("checkpoint", lambda: str(ckpt_lib.save(ckpt_dir, env_steps, host)),
+                            errors=(ckpt_lib.CheckpointError,))
 
     t_call = time.perf_counter()
     try:
@@ -479,24 +588,36 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
                 last_ret = evaluate(ts, env_steps)
             out_of_time = (max_wall_s is not None and env_steps < cfg.total_steps
                            and time.perf_counter() - t_call > max_wall_s)
+            if multi and max_wall_s is not None:  # process 0's clock decides for all
+                out_of_time = distributed.broadcast("out-of-time", bool(out_of_time))
             if (env_steps % cfg.checkpoint_interval == 0 or env_steps == cfg.total_steps
                     or out_of_time):
-                ckpt_lib.save(ckpt_dir, env_steps, ts)
+                checkpoint(env_steps, ts)
             progress.update(env_steps, last_ret, row["failures"])
             if out_of_time:
-                print(f"stopping at {env_steps} env steps after {max_wall_s:g} s (max_wall_s);"
-                      f" continue with resume=True (CLI: --resume --run-dir {run_dir})")
+                if main:
+                    print(f"stopping at {env_steps} env steps after {max_wall_s:g} s "
+                          f"(max_wall_s); continue with resume=True (CLI: --resume --run-dir "
+                          f"{run_dir})")
                 break
     finally:
-        logger.close()
+        if logger is not None:
+            logger.close()
     wall = time.perf_counter() - t_start
     finished = env_steps >= cfg.total_steps
     if finished:
         if not eval_rows and (run_dir / "eval.jsonl").exists():  # resumed after the last eval
             eval_rows = read_jsonl(run_dir / "eval.jsonl")[-1:]
-        (run_dir / "summary.json").write_text(json.dumps({
-            "env_steps": env_steps, "wall_time_s": wall, "seeds": cfg.seeds,
-            "device": str(jax.devices()[0]),
-            "final_eval": eval_rows[-1] if eval_rows else None}, indent=2))
+        summary = {"env_steps": env_steps, "wall_time_s": wall, "seeds": cfg.seeds,
+                   "device": str(jax.devices()[0]),
+                   "final_eval": eval_rows[-1] if eval_rows else None}
+        if multi:
+            summary["processes"] = jax.process_count()
+            summary["devices"] = jax.device_count()
+
+        def write_summary():
+            (run_dir / "summary.json").write_text(json.dumps(summary, indent=2))
+
+        distributed.on_main("summary", write_summary)
     return Result(run_dir=run_dir, config=cfg, state=ts, train_rows=train_rows,
                   eval_rows=eval_rows, wall_time_s=wall, finished=finished)
