@@ -10,7 +10,10 @@ Measured on whatever device JAX finds, side by side in one process:
   envs:     env control steps per second vs raw mjx.step (``envs.bench``);
   brax:     Brax's own SAC (``brax.training.agents.sac.train``) next to our trainer's sac
             chunk on our walker_walk env, same networks, batch, num_envs, updates per env
-            step and timed env steps (setting (b) on a GPU); see ``bench_brax``.
+            step and timed env steps (setting (b) on a GPU); see ``bench_brax``;
+  scaling:  saac-msd under the paper protocol with 9 x n seeds sharded over n = 1, 2, 4, ...
+            of the devices JAX sees (Config.devices), and each count's efficiency: its env
+            steps/s over n times the 1-device figure (target 0.85); see ``bench_scaling``.
 Timings exclude compilation (each function runs once before the clock starts).
 """
 from __future__ import annotations
@@ -79,7 +82,8 @@ def bench_updates(variant: str, seeds: int, batch_size: int = 256, n_updates: in
 
 def bench_train(variant: str, task: str, seeds: int, num_envs: int, batch_size: int,
                 updates_per_step: float, log_interval: int, hidden=(256, 256),
-                chunks: int = 2, replay_capacity: int = 100_000, env=None) -> dict:
+                chunks: int = 2, replay_capacity: int = 100_000, env=None,
+                devices: int | None = None) -> dict:
     """Env steps/s (all seeds) of the trainer's jitted chunk, past warm-up and compile: the
     first chunk (compile included) is reported as ``first_chunk_s``, then the best of
     ``chunks`` more chunks of ``log_interval`` env steps per seed is ``seconds``."""
@@ -89,7 +93,8 @@ def bench_train(variant: str, task: str, seeds: int, num_envs: int, batch_size: 
                  batch_size=batch_size, updates_per_step=updates_per_step, warmup_steps=0,
                  log_interval=log_interval, eval_interval=log_interval,
                  checkpoint_interval=log_interval, total_steps=log_interval * 10,
-                 replay_capacity=replay_capacity, hidden=tuple(hidden), progress=False)
+                 replay_capacity=replay_capacity, hidden=tuple(hidden), progress=False,
+                 devices=devices)
     tr = Trainer(cfg, env)
     ts = tr.init()
     t0 = time.perf_counter()
@@ -106,7 +111,39 @@ def bench_train(variant: str, task: str, seeds: int, num_envs: int, batch_size: 
     return {"variant": variant, "task": task, "seeds": seeds, "num_envs": num_envs,
             "batch_size": batch_size, "updates_per_step": updates_per_step,
             "env_steps_per_s": steps / best, "iterations_per_s": (log_interval / num_envs) / best,
-            "seconds": best, "first_chunk_s": compile_s}
+            "seconds": best, "first_chunk_s": compile_s, "devices": devices or 1}
+
+
+def device_counts(available: int) -> list[int]:
+    """1, 2, 4, ... up to ``available``, and ``available`` itself (e.g. 1, 2, 4, 6 of 6)."""
+    counts = [1]
+    while counts[-1] * 2 <= available:
+        counts.append(counts[-1] * 2)
+    if counts[-1] != available:
+        counts.append(available)
+    return counts
+
+
+def bench_scaling(variant: str = "saac-msd", seeds_per_device: int = 9, counts=None,
+                  **train_kw) -> list[dict]:
+    """The trainer's env steps/s with ``seeds_per_device * n`` seeds on ``n`` devices (the
+    seed axis sharded over a mesh of the first n), for n in ``counts`` (default: 1, 2, 4,
+    ... of all devices), with ``efficiency`` = steps/s / (n x the 1-device steps/s): 1.0 is
+    perfect scaling. ``train_kw`` go to ``bench_train`` (task, num_envs, batch, ...)."""
+    counts = list(counts or device_counts(jax.device_count()))
+    if counts[0] != 1:
+        raise ValueError(f"counts must start at 1 (the baseline), got {counts}")
+    if counts[-1] > jax.device_count():
+        raise ValueError(f"counts {counts} ask for {counts[-1]} devices but JAX sees "
+                         f"{jax.device_count()}")
+    rows = []
+    for n in counts:
+        r = bench_train(variant, seeds=seeds_per_device * n, devices=n if n > 1 else None,
+                        **train_kw)
+        r["efficiency"] = r["env_steps_per_s"] / (n * rows[0]["env_steps_per_s"]) if rows \
+            else 1.0
+        rows.append(r)
+    return rows
 
 
 # ---------------------------------------------------------------------- Brax's own SAC
@@ -265,7 +302,7 @@ def bench_brax(task: str = "walker_walk", num_envs: int = 128, batch_size: int =
             "ratio_ours_over_brax": ours_sps / brax_sps}
 
 
-SECTIONS = ("updates", "train", "envs", "brax")
+SECTIONS = ("updates", "train", "envs", "brax", "scaling")
 
 
 def run(cpu_smoke: bool = False, sections=SECTIONS) -> dict:
@@ -330,6 +367,20 @@ def run(cpu_smoke: bool = False, sections=SECTIONS) -> dict:
                   f"{r['brax_env_steps_per_s']:10.1f}  ours {r['ours_env_steps_per_s']:10.1f} "
                   f"env steps/s  ours/brax {r['ratio_ours_over_brax']:.2f}x", flush=True)
         out["brax"] = rows
+    if "scaling" in sections:
+        if cpu_smoke:
+            kw = dict(seeds_per_device=1, counts=device_counts(min(2, jax.device_count())),
+                      task="walker_walk", num_envs=1, batch_size=32, updates_per_step=1.0,
+                      log_interval=10, hidden=(32, 32))
+        else:
+            kw = dict(seeds_per_device=9, task="walker_walk", num_envs=1, batch_size=256,
+                      updates_per_step=1.0, log_interval=2000)
+        rows = bench_scaling("saac-msd", **kw)
+        for r in rows:
+            print(f"scaling  saac-msd devices={r['devices']} seeds={r['seeds']}  "
+                  f"{r['env_steps_per_s']:10.1f} env steps/s  efficiency "
+                  f"{r['efficiency']:.2f} (target 0.85)", flush=True)
+        out["scaling"] = rows
     return out
 
 

@@ -39,3 +39,28 @@ def test_brax_section_schema(brax_smoke):
     assert row["ratio_ours_over_brax"] == pytest.approx(
         row["ours_env_steps_per_s"] / row["brax_env_steps_per_s"])
 
+
+
+def test_device_counts_double_up_to_all_devices():
+    assert bench.device_counts(1) == [1]
+    assert bench.device_counts(2) == [1, 2]
+    assert bench.device_counts(6) == [1, 2, 4, 6]
+    assert bench.device_counts(8) == [1, 2, 4, 8]
+
+
+def test_scaling_section_schema_and_bad_counts():
+    out = bench.run(cpu_smoke=True, sections=("scaling",))
+    rows = out["scaling"]
+    n = jax.device_count()
+    assert [r["devices"] for r in rows] == bench.device_counts(min(2, n))
+    for r in rows:
+        assert r["variant"] == "saac-msd" and r["seeds"] == r["devices"]  # 1 seed per device
+        assert r["env_steps_per_s"] == pytest.approx(10 * r["seeds"] / r["seconds"])
+        assert r["efficiency"] == pytest.approx(
+            r["env_steps_per_s"] / (r["devices"] * rows[0]["env_steps_per_s"]))
+    assert rows[0]["efficiency"] == 1.0
+    with pytest.raises(ValueError, match="JAX sees"):
+        bench.bench_scaling(counts=[1, n + 1], task="walker_walk", num_envs=1, batch_size=32,
+                            updates_per_step=1.0, log_interval=10, hidden=(32, 32))
+    with pytest.raises(ValueError, match="start at 1"):
+        bench.bench_scaling(counts=[2])
