@@ -55,7 +55,9 @@ class Config:
     # entropy weight (learner.py), so it starts well below init_alpha: 1.0 diverged on the
     # walker (H100 run) and 0.1 collapsed the entropy for a while (CPU); docs/benchmarks.md.
     init_beta: float = 0.01
-    target_kl: float | None = None  # A_bar; None: 1 nat per action dimension (|A|)
+    # A_bar; None: 1 nat per action dimension (|A|). Kept by a measured sweep
+    # (docs/benchmarks.md): above the KL the game reaches, beta grows without bound.
+    target_kl: float | None = None
     msd_lambda: float = -1.0
     cvar_lambda: float = 0.25
     n_quantiles: int = 25
