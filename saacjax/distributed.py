@@ -78,22 +78,33 @@ def initialize(environ: Mapping[str, str] | None = None) -> bool:
     """Call ``jax.distributed.initialize`` if the environment describes a multi-process run
     (see the module docstring); a no-op otherwise and on every later call. Must come before
     any JAX computation. Returns whether JAX runs distributed."""
-    import jax
-    if jax.distributed.is_initialized():
+    if _is_initialized():
         return True
     kwargs = detect(environ)
     if kwargs is None:
         return False
     from jax._src import xla_bridge
-    if xla_bridge.backends_are_initialized():
+    started = getattr(xla_bridge, "backends_are_initialized", lambda: False)  # private API
+    if started():
         raise RuntimeError(
             "this is a multi-process run (see saacjax.distributed) but JAX already started "
             "on one process: call saacjax.distributed.initialize() before anything that uses "
             "JAX (envs.make, jax.devices, ...), or let saacjax.train make the env")
+    import jax
     if jax.config.jax_cpu_collectives_implementation is None:  # cross-process CPU arrays
         jax.config.update("jax_cpu_collectives_implementation", "gloo")
     jax.distributed.initialize(**kwargs)
     return True
+
+
+def _is_initialized() -> bool:
+    """Whether ``jax.distributed.initialize`` has run (by us or by the caller)."""
+    import jax
+    public = getattr(jax.distributed, "is_initialized", None)  # where this JAX has it
+    if public is not None:
+        return bool(public())
+    from jax._src import distributed as jax_dist
+    return jax_dist.global_state.client is not None
 
 
 # ---------------------------------------------------------------------- process roles
