@@ -97,11 +97,14 @@ class RWRLEnv(Env):
                name: str, options: dict):
     self._task = task_logic
     self._mj_model = model
-    self._mjx_model = mjx.put_model(model)
+    # This process's first device: put_model's default, jax.devices()[0], belongs to process
+    # 0 in a multi-process run (saacjax.distributed) and is out of reach of the others.
+    device = jax.local_devices()[0]
+    self._mjx_model = mjx.put_model(model, device)
     # dm_control's reset runs mj_forward with actuation disabled (Physics.after_reset).
     noact = copy.deepcopy(model)
     noact.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_ACTUATION
-    self._mjx_model_noact = mjx.put_model(noact)
+    self._mjx_model_noact = mjx.put_model(noact, device)
     self._constraint_names = tuple(constraints)
     self._safety_coeff = float(safety_coeff)
     self._limits = C.limits(task_logic.domain, task_logic.task, self._safety_coeff)

@@ -9,7 +9,6 @@ logs, evaluates and checkpoints. Nothing else leaves the device.
 """
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import json
 import math
@@ -44,30 +43,7 @@ class TrainState:
 
 def make_env(cfg: Config):
     import envs
-    if jax.process_count() == 1:
-        return envs.make(cfg.task, **dict(cfg.env_overrides))
-    with _mjx_models_on_local_device():
-        return envs.make(cfg.task, **dict(cfg.env_overrides))
-
-
-@contextlib.contextmanager
-def _mjx_models_on_local_device():
-    """``mujoco.mjx.put_model(m)`` without a device places the model on ``jax.devices()[0]``,
-    which with several processes belongs to process 0: on the others the env's model would be
-    out of reach ("Closing over jax.Array that spans non-addressable devices"). While this
-    is active, such calls use this process's first device instead."""
-    from mujoco import mjx
-    original = mjx.put_model
-    local = jax.local_devices()[0]
-
-    def put_model(m, device=None, *args, **kwargs):
-        return original(m, local if device is None else device, *args, **kwargs)
-
-    mjx.put_model = put_model
-    try:
-        yield
-    finally:
-        mjx.put_model = original
+    return envs.make(cfg.task, **dict(cfg.env_overrides))
 
 
 def seed_keys(cfg: Config):
@@ -475,9 +451,8 @@ def train(cfg: Config, *, resume: bool = False, resume_step: int | None = None, 
     Several processes (one per host; see saacjax.distributed, which this initializes): each
     runs this same call; the mesh spans all their devices (``cfg.devices`` counts them all).
     Process 0 alone writes the run directory (config, logs, checkpoints, summary), the
-    others wait for it; every process gets the same rows (and callbacks) and Result. Let
-    train make the env there (or use ``make_env`` after ``distributed.initialize()``):
-    ``envs.make`` alone puts the MJX model on process 0's first device.
+    others wait for it; every process gets the same rows (and callbacks) and Result. An env
+    passed in must be made after ``distributed.initialize()`` (or let train make it).
     """
     if max_wall_s is not None and not max_wall_s > 0:
         raise ValueError(f"max_wall_s={max_wall_s!r}: give a positive number of seconds")
