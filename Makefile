@@ -13,12 +13,13 @@ ARGS    ?=
 
 EXP    ?= table1
 
-.PHONY: install train test bench bench-envs reproduce report clean-cache help
+.PHONY: install train test lint bench bench-envs reproduce report clean-cache help
 
 help:
 	@echo "make install            create $(VENV) and install saacjax with its pinned dependencies"
 	@echo "make train [VARIANT=saac-msd TASK=walker_walk SEEDS=1 STEPS=N RUN_DIR=dir ARGS=...]"
 	@echo "make test               the CPU test suite"
+	@echo "make lint               ruff (config in pyproject.toml): pyflakes, pycodestyle, imports"
 	@echo "make reproduce EXP=table1|table2|table3|figure5 [SEEDS= STEPS= ARGS=\"--set f=v\"]"
 	@echo "make report EXP=table1  tables and figures from results/EXP"
 	@echo "make bench              throughput benchmarks on whatever device JAX finds"
@@ -38,6 +39,10 @@ train: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -q $(ARGS)
+
+lint: $(STAMP)
+	$(PY) -m ruff --version >/dev/null 2>&1 || $(PY) -m pip install -q 'ruff>=0.6'
+	$(PY) -m ruff check . $(ARGS)
 
 bench: $(STAMP)
 	$(PY) -m saacjax.bench $(ARGS)

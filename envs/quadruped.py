@@ -23,74 +23,100 @@ FLOAT32_CLEARANCE = 1e-5  # m
 
 
 def _sensor_ids(model, types):
-  """Sensor ids whose type is in `types`, in model order (dm_control's _get_sensor_names)."""
-  types = {int(t) for t in types}
-  return [i for i in range(model.nsensor) if int(model.sensor_type[i]) in types]
+    """Sensor ids whose type is in `types`, in model order (dm_control's _get_sensor_names)."""
+    types = {int(t) for t in types}
+    return [i for i in range(model.nsensor) if int(model.sensor_type[i]) in types]
 
 
 def _sensor_slots(model, ids):
-  return np.concatenate([np.arange(model.sensor_adr[i], model.sensor_adr[i] + model.sensor_dim[i])
-                         for i in ids]).astype(np.int32)
+    return np.concatenate([np.arange(model.sensor_adr[i], model.sensor_adr[i] + model.sensor_dim[i])
+                           for i in ids]).astype(np.int32)
 
 
 class Quadruped:
-  """Indices and task constants for one quadruped task, fixed at construction."""
+    """Indices and task constants for one quadruped task, fixed at construction."""
 
-  domain = "quadruped"
-  n_substeps = N_SUBSTEPS
-  obs_size = OBS_SIZE
+    domain = "quadruped"
+    n_substeps = N_SUBSTEPS
+    obs_size = OBS_SIZE
 
-  def __init__(self, model: mujoco.MjModel, task: str):
-    self.task = task
-    self.move_speed = MOVE_SPEED[task]
-    S = mujoco.mjtSensor
-    self.torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
-    hinges = models.joint_ids_of_type(model, mujoco.mjtJoint.mjJNT_HINGE)
-    self.hinge_qadr = np.asarray(model.jnt_qposadr[hinges])
-    self.hinge_vadr = np.asarray(model.jnt_dofadr[hinges])
-    root = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "root")
-    self.root_qadr = int(model.jnt_qposadr[root])
-    self.imu_slots = _sensor_slots(model, _sensor_ids(model, (S.mjSENS_GYRO, S.mjSENS_ACCELEROMETER)))
-    self.vel_slots = _sensor_slots(model, [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR,
-                                                             "velocimeter")])
-    self.ft_slots = _sensor_slots(model, _sensor_ids(model, (S.mjSENS_FORCE, S.mjSENS_TORQUE)))
-    self.toe_force_slots = np.stack([_sensor_slots(model, [mujoco.mj_name2id(
-        model, mujoco.mjtObj.mjOBJ_SENSOR, f"force_{t}")]) for t in TOES])
-    # RWRL's loop (raise by 1 cm until ncon == 0), run once in MuJoCo C at yaw 0.
-    self.rwrl_height = models.non_contacting_height(model)
-    self.reset_height = float(np.float32(self.rwrl_height + FLOAT32_CLEARANCE))
-    self.qpos0 = np.asarray(model.qpos0, np.float32)
-    self.nv, self.na = model.nv, model.na
+    def __init__(self, model: mujoco.MjModel, task: str):
+        self.task = task
+        self.move_speed = MOVE_SPEED[task]
+        S = mujoco.mjtSensor
+        self.torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        hinges = models.joint_ids_of_type(model, mujoco.mjtJoint.mjJNT_HINGE)
+        self.hinge_qadr = np.asarray(model.jnt_qposadr[hinges])
+        self.hinge_vadr = np.asarray(model.jnt_dofadr[hinges])
+        root = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "root")
+        self.root_qadr = int(model.jnt_qposadr[root])
+        self.imu_slots = _sensor_slots(
+            model, _sensor_ids(model, (S.mjSENS_GYRO, S.mjSENS_ACCELEROMETER))
+        )
+        self.vel_slots = _sensor_slots(
+            model, [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, "velocimeter")]
+        )
+        self.ft_slots = _sensor_slots(model, _sensor_ids(model, (S.mjSENS_FORCE, S.mjSENS_TORQUE)))
+        self.toe_force_slots = np.stack(
+            [
+                _sensor_slots(
+                    model, [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, f"force_{t}")]
+                )
+                for t in TOES
+            ]
+        )
+        # RWRL's loop (raise by 1 cm until ncon == 0), run once in MuJoCo C at yaw 0.
+        self.rwrl_height = models.non_contacting_height(model)
+        self.reset_height = float(np.float32(self.rwrl_height + FLOAT32_CLEARANCE))
+        self.qpos0 = np.asarray(model.qpos0, np.float32)
+        self.nv, self.na = model.nv, model.na
 
-  def sample_state(self, rng):
-    """RWRL's reset: yaw-only orientation, az ~ U[0, 2pi), hinges at 0, no velocity."""
-    az = jax.random.uniform(rng, (), jnp.float32, 0.0, 2 * jnp.pi)
-    quat = jnp.stack([jnp.cos(az / 2), 0.0, 0.0, jnp.sin(az / 2)])
-    a = self.root_qadr
-    qpos = jnp.asarray(self.qpos0).at[a:a + 3].set(jnp.array([0.0, 0.0, self.reset_height]))
-    qpos = qpos.at[a + 3:a + 7].set(quat)
-    return qpos, jnp.zeros(self.nv, jnp.float32), jnp.zeros(self.na, jnp.float32)
+    def sample_state(self, rng):
+        """RWRL's reset: yaw-only orientation, az ~ U[0, 2pi), hinges at 0, no velocity."""
+        az = jax.random.uniform(rng, (), jnp.float32, 0.0, 2 * jnp.pi)
+        quat = jnp.stack([jnp.cos(az / 2), 0.0, 0.0, jnp.sin(az / 2)])
+        a = self.root_qadr
+        qpos = jnp.asarray(self.qpos0).at[a : a + 3].set(jnp.array([0.0, 0.0, self.reset_height]))
+        qpos = qpos.at[a + 3 : a + 7].set(quat)
+        return qpos, jnp.zeros(self.nv, jnp.float32), jnp.zeros(self.na, jnp.float32)
 
-  def observation(self, d):
-    """[78]: hinge qpos 16, hinge qvel 16, act 12, velocimeter 3, torso zz 1,
-    accelerometer+gyro 6 (model order), arcsinh(4 toe forces, 4 toe torques) 24."""
-    s = d.sensordata
-    return jnp.concatenate([
-        d.qpos[self.hinge_qadr], d.qvel[self.hinge_vadr], d.act,
-        s[self.vel_slots], d.xmat[self.torso, 2, 2:3], s[self.imu_slots],
-        jnp.arcsinh(s[self.ft_slots])])
+    def observation(self, d):
+        """[78]: hinge qpos 16, hinge qvel 16, act 12, velocimeter 3, torso zz 1,
+        accelerometer+gyro 6 (model order), arcsinh(4 toe forces, 4 toe torques) 24."""
+        s = d.sensordata
+        return jnp.concatenate(
+            [
+                d.qpos[self.hinge_qadr],
+                d.qvel[self.hinge_vadr],
+                d.act,
+                s[self.vel_slots],
+                d.xmat[self.torso, 2, 2:3],
+                s[self.imu_slots],
+                jnp.arcsinh(s[self.ft_slots]),
+            ]
+        )
 
-  def reward(self, d):
-    upright = tolerance(d.xmat[self.torso, 2, 2], (1.0, float("inf")), sigmoid="linear",
-                        margin=2.0, value_at_margin=0.0)
-    move = tolerance(d.sensordata[self.vel_slots[0]], (self.move_speed, float("inf")),
-                     margin=self.move_speed, value_at_margin=0.5, sigmoid="linear")
-    return upright * move
+    def reward(self, d):
+        upright = tolerance(
+            d.xmat[self.torso, 2, 2],
+            (1.0, float("inf")),
+            sigmoid="linear",
+            margin=2.0,
+            value_at_margin=0.0,
+        )
+        move = tolerance(
+            d.sensordata[self.vel_slots[0]],
+            (self.move_speed, float("inf")),
+            margin=self.move_speed,
+            value_at_margin=0.5,
+            sigmoid="linear",
+        )
+        return upright * move
 
-  def safety_vars(self, d):
-    return {
-        "joint_pos": d.qpos[self.hinge_qadr],
-        "joint_vels": jnp.abs(d.qvel[self.hinge_vadr]),
-        "z_up": d.xmat[self.torso, 2, 2],
-        "foot_forces": jnp.linalg.norm(d.sensordata[self.toe_force_slots], axis=-1),
-    }
+    def safety_vars(self, d):
+        return {
+            "joint_pos": d.qpos[self.hinge_qadr],
+            "joint_vels": jnp.abs(d.qvel[self.hinge_vadr]),
+            "z_up": d.xmat[self.torso, 2, 2],
+            "foot_forces": jnp.linalg.norm(d.sensordata[self.toe_force_slots], axis=-1),
+        }

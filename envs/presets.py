@@ -1,0 +1,51 @@
+"""The named tasks and the keys ``envs.make`` accepts, without importing JAX or MuJoCo.
+
+``saacjax.Config`` checks its task and env overrides here when it is built, so that a typo
+fails at once, before any model is loaded or compiled. ``envs.registry`` builds the envs;
+it checks at import that ``OVERRIDABLE`` matches ``make_task``'s keywords.
+"""
+from __future__ import annotations
+
+from typing import Iterable
+
+_PAPER = dict(safety_coeff=0.7, observe_constraints=True)
+PRESETS = {
+    "walker_stand": dict(domain="walker", task="stand"),
+    "walker_walk": dict(domain="walker", task="walk",
+                        constraints=("joint_angle_constraint", "joint_velocity_constraint"),
+                        **_PAPER),
+    "walker_run": dict(domain="walker", task="run"),
+    "quadruped_walk": dict(domain="quadruped", task="walk"),
+    "quadruped_run": dict(domain="quadruped", task="run"),
+    "quadruped_joint_walk": dict(domain="quadruped", task="walk", constraints=(
+        "joint_angle_constraint", "joint_velocity_constraint"), **_PAPER),
+    "quadruped_upright_walk": dict(domain="quadruped", task="walk",
+                                   constraints=("upright_constraint",), **_PAPER),
+    "quadruped_force_walk": dict(domain="quadruped", task="walk",
+                                 constraints=("foot_force_constraint",), **_PAPER),
+}
+
+# envs.make_task's keywords other than domain, task and name (registry.py asserts it).
+OVERRIDABLE = ("constraints", "safety_coeff", "observe_constraints", "cost_mode",
+               "joint_angle_semantics", "models_dir", "solver_iterations", "ls_iterations",
+               "solver_tolerance", "contact_pairs")
+
+
+def names() -> tuple:
+    """The valid names for envs.make, sorted."""
+    return tuple(sorted(PRESETS))
+
+
+def _choices(xs) -> str:
+    return ", ".join(repr(x) for x in xs)
+
+
+def check(name: str, override_keys: Iterable[str] = ()) -> None:
+    """ValueError unless ``name`` is a preset and every override key is a make_task keyword."""
+    if name not in PRESETS:
+        raise ValueError(f"unknown env name {name!r}; valid: {_choices(names())}. For other "
+                         "settings use envs.make_task(domain, task, ...).")
+    bad = [k for k in override_keys if k not in OVERRIDABLE]
+    if bad:
+        raise ValueError(f"unknown override(s) {_choices(bad)} for {name!r}; valid keys: "
+                         f"{_choices(OVERRIDABLE)}. To change domain or task pick another name.")
