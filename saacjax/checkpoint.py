@@ -75,10 +75,14 @@ def verify(ckpt_dir, step: int) -> None:
         p = step_dir / rel
         if not p.is_file():
             raise CheckpointError(f"checkpoint {step_dir} is incomplete: {rel} is missing")
-        if p.stat().st_size != size or _digest(p) != digest:
+        if p.stat().st_size != size:
             raise CheckpointError(
                 f"checkpoint {step_dir} is corrupt: {rel} does not match its manifest "
                 f"(size {p.stat().st_size} vs {size} bytes)")
+        if _digest(p) != digest:
+            raise CheckpointError(
+                f"checkpoint {step_dir} is corrupt: {rel} does not match its manifest "
+                "(its sha256 checksum differs)")
 
 
 def _to_flat(tree) -> tuple[dict, dict]:

@@ -1,9 +1,12 @@
-"""Command line: ``python -m saacjax {train,eval} ...``.
+"""Command line: ``python -m saacjax {train,eval,render,plot,list} ...``.
 
     python -m saacjax train --variant sac --task walker_walk --seeds 3 --steps 200000
     python -m saacjax train --run-dir runs/x --resume
+    python -m saacjax train --set hidden=64,64 --set target_kl=3.0   (any Config field)
     python -m saacjax eval RUN_DIR [--episodes 10]
     python -m saacjax render RUN_DIR --out walker.mp4 [--seed K] [--step N]
+    python -m saacjax plot RUN_DIR [RUN_DIR ...] [--out DIR]
+    python -m saacjax list                  (tasks, their constraints, and the variants)
 
 On a machine without an accelerator, ``train`` without ``--steps`` runs a short real
 training sized for a CPU (minutes) and prints how to run the full protocol on a GPU.
@@ -27,10 +30,42 @@ CPU_QUICK = dict(total_steps=24_000, num_envs=8, updates_per_step=0.25, batch_si
 
 
 def _value(text: str):
+    """A Python literal (3, 1e-3, None, 32,32 or (32, 32) for a tuple) or else the string."""
     try:
-        return ast.literal_eval(text)
+        return ast.literal_eval(text.strip())
     except (ValueError, SyntaxError):
         return text
+
+
+def _fail(message: str, fix: str | None = None):
+    """One line on stderr, exit status 2 (argparse's for usage errors)."""
+    print(f"error: {message}" + (f". Fix: {fix}" if fix else ""), file=sys.stderr)
+    raise SystemExit(2)
+
+
+def _precheck_checkpoint(ckpt_dir, step: int | None, flag: str) -> None:
+    """Fail in one line, before any model is built or compiled, when checkpoint ``step`` (or,
+    for None, the newest one) does not match its manifest."""
+    from saacjax import checkpoint as ckpt_lib
+    if step is None:
+        have = ckpt_lib.steps(ckpt_dir)
+        if not have:
+            return
+        step = have[-1]
+    elif step not in ckpt_lib.steps(ckpt_dir):
+        return  # the trainer names the available steps
+    try:
+        ckpt_lib.verify(ckpt_dir, step)
+    except ckpt_lib.CheckpointError as e:
+        _fail(str(e), _checkpoint_fix(ckpt_dir, flag))
+
+
+def _checkpoint_fix(ckpt_dir, flag: str) -> str:
+    from saacjax import checkpoint as ckpt_lib
+    good, _ = ckpt_lib.latest_good(ckpt_dir)
+    if good is None:
+        return "no good checkpoint remains in this run; start a new run"
+    return f"use the newest good checkpoint with {flag} {good}"
 
 
 def _parse_sets(items) -> dict:
@@ -66,11 +101,19 @@ def cmd_train(args) -> int:
             print(*a, **k)
 
     overrides = _parse_sets(args.set)
+    if args.resume and not args.run_dir:
+        _fail("--resume needs the run to continue", "add --run-dir DIR (the run's directory)")
     if args.resume and args.run_dir:
         saved = pathlib.Path(args.run_dir) / "config.json"
         if not saved.exists():
-            raise SystemExit(f"--resume: {saved} does not exist; nothing to resume")
-        base = Config.from_json(saved.read_text()).to_dict()
+            _fail(f"--resume: {saved} does not exist; nothing to resume",
+                  "start a new run without --resume, or give the run's --run-dir")
+        _precheck_checkpoint(pathlib.Path(args.run_dir) / "checkpoints", args.resume_step,
+                             "--resume-step")
+        try:
+            base = Config.from_json(saved.read_text()).to_dict()
+        except ValueError as e:
+            _fail(f"{saved}: {e}", "fix the saved config.json, or start a new run")
     else:
         base = {}
     fields = dict(task=args.task, variant=args.variant, seeds=args.seeds, seed=args.seed,
@@ -87,7 +130,7 @@ def cmd_train(args) -> int:
     try:
         cfg = Config.from_dict(base)
     except ValueError as e:
-        raise SystemExit(f"error: {e}")
+        _fail(str(e))
     if quick:
         say(f"No GPU found (JAX backend: cpu): running a short real training of "
             f"{cfg.total_steps} env steps x {cfg.seeds} seed(s), sized for a CPU.\n"
@@ -97,12 +140,19 @@ def cmd_train(args) -> int:
             f"--seeds 9 --steps 1000000)\n"
             f"  Measured GPU throughput, and the physics speed options, are in "
             f"docs/benchmarks.md.", flush=True)
+    from saacjax.checkpoint import CheckpointError
     try:
         result = trainer.train(cfg, resume=args.resume, resume_step=args.resume_step,
                                max_wall_s=None if args.max_minutes is None
                                else 60.0 * args.max_minutes)
     except ValueError as e:
-        raise SystemExit(f"error: {e}")
+        _fail(str(e))
+    except CheckpointError as e:
+        text = str(e)
+        # the trainer's message names the fix when the newest checkpoint is the bad one
+        _fail(text, None if "resume from it" in text or "start a new run" in text else
+              _checkpoint_fix(pathlib.Path(cfg.run_dir) / "checkpoints", "--resume-step")
+              if cfg.run_dir else None)
     final = result.final_eval
     msg = f"run directory: {result.run_dir}  wall time {result.wall_time_s:.1f} s"
     if not result.finished:
@@ -110,52 +160,117 @@ def cmd_train(args) -> int:
                   f"--run-dir {result.run_dir} --resume")
         return 0
     if final:
+        spread = ("(1 seed)" if cfg.seeds == 1 else
+                  f"+- {final['return_std']:.1f} over {cfg.seeds} seeds")
         msg += (f"\nfinal evaluation at {final['env_steps']} env steps: return "
-                f"{final['return_mean']:.1f} +- {final['return_std']:.1f} over "
-                f"{cfg.seeds} seed(s), episode cost {final['cost_mean']:.1f}, cumulative "
-                f"training failures {result.train_rows[-1]['failures']:.0f}")
+                f"{final['return_mean']:.1f} {spread}, episode cost "
+                f"{final['cost_mean']:.1f}, cumulative training failures "
+                f"{result.train_rows[-1]['failures']:.0f}")
     say(msg)
     return 0
 
 
 def cmd_eval(args) -> int:
     from saacjax import trainer
+    from saacjax.checkpoint import CheckpointError
 
     changes = {"eval_episodes": args.episodes} if args.episodes else {}
+    if args.step is not None:
+        _precheck_checkpoint(pathlib.Path(args.run_dir) / "checkpoints", args.step, "--step")
     try:
         cfg, tr, ts, step = trainer.load_run(args.run_dir, args.step, **changes)
     except ValueError as e:
-        raise SystemExit(f"error: {e}")
+        _fail(str(e))
+    except CheckpointError as e:
+        _fail(str(e), _checkpoint_fix(pathlib.Path(args.run_dir) / "checkpoints", "--step"))
     run_dir = pathlib.Path(args.run_dir)
     out = tr.evaluate(ts, step)
     row = trainer.eval_row(cfg, tr.env, step, out)
     for k, r in enumerate(row["return"]):
         print(f"seed {cfg.seed + k}: return {r:8.1f}  cost {row['cost'][k]:7.1f}  "
               f"failing steps {row['failures'][k]:6.1f}")
-    print(f"mean return {row['return_mean']:.1f} +- {row['return_std']:.1f} "
-          f"({cfg.eval_episodes} episodes per seed, checkpoint {step})")
+    spread = "1 seed" if cfg.seeds == 1 else f"+- {row['return_std']:.1f} over {cfg.seeds} seeds"
+    print(f"mean return {row['return_mean']:.1f} ({spread}, {cfg.eval_episodes} episodes per "
+          f"seed, checkpoint {step})")
     out_path = run_dir / f"eval-{step}.json"
     out_path.write_text(json.dumps(row, indent=2))
     print(f"written: {out_path}")
     return 0
 
 
+def cmd_list(args) -> int:
+    """Tasks (with their constraints and safety coefficient) and variants; loads no model."""
+    from envs import constraints, presets
+    from saacjax import variants
+
+    print("tasks (--task NAME; env overrides: --set env_overrides={'safety_coeff': 0.5}):")
+    for name in presets.names():
+        p = presets.PRESETS[name]
+        chosen = p.get("constraints") or constraints.DEFAULT_CONSTRAINTS[p["domain"]]
+        print(f"  {name:<24} {p['domain']} {p['task']}, safety_coeff "
+              f"{p.get('safety_coeff', 1.0):g}; constraints: "
+              f"{', '.join(c.removesuffix('_constraint') for c in chosen)}")
+    print("variants (--variant NAME):")
+    aliases = {}
+    for a, v in variants.ALIASES.items():
+        aliases.setdefault(v, []).append(a)
+    for v in variants.VARIANTS:
+        sp = variants.spec(v)
+        parts = [f"{sp.critic} critics"] + ([f"adversary risk: {sp.risk}"] if sp.risk else [])
+        alias = f" (alias: {', '.join(aliases[v])})" if v in aliases else ""
+        print(f"  {v:<10} {'; '.join(parts)}{alias}")
+    return 0
+
+
+def cmd_plot(args) -> int:
+    """Return and failure curves of one or more single runs, with the report's plotting code."""
+    from experiments import report
+
+    runs = {}
+    try:
+        loaded = [report.load_run(d) for d in args.run_dirs]
+    except ValueError as e:
+        _fail(str(e), "give run directories (each holds config.json), e.g. runs/<name>")
+    for r in loaded:
+        label = r.method if sum(x.method == r.method for x in loaded) == 1 else \
+            f"{r.method} ({r.dir.name})"
+        runs[label] = r
+    out = pathlib.Path(args.out) if args.out else (
+        loaded[0].dir if len(loaded) == 1 else pathlib.Path("."))
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        paths = report.plot_run_curves(runs, out)
+    except ValueError as e:
+        _fail(str(e), "plot a run once it has logged (after its first log_interval steps)")
+    for p in paths:
+        print(f"written: {p}")
+    return 0
+
+
+def _version() -> str:
+    from saacjax import __version__
+    return f"saacjax {__version__}"
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m saacjax", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--version", action="version", version=_version())
     sub = p.add_subparsers(dest="command", required=True)
     t = sub.add_parser("train", help="train a variant on a task")
     t.add_argument("--variant", help="sac, saac-cons, saac-msd, saac-cvar, tqc, tqc-cvar "
-                                     "(aliases cons, msd, cvar)")
-    t.add_argument("--task", help="an envs.names() task, e.g. walker_walk")
-    t.add_argument("--seeds", type=int, help="seeds trained side by side (vmapped)")
-    t.add_argument("--seed", type=int, help="first PRNG seed")
+                                     "(aliases cons, msd, cvar); default saac-msd")
+    t.add_argument("--task", help="a task of `python -m saacjax list`, e.g. walker_walk "
+                                  "(the default)")
+    t.add_argument("--seeds", type=int, help="seeds trained side by side (vmapped); default 1")
+    t.add_argument("--seed", type=int, help="first PRNG seed; default 0")
     t.add_argument("--steps", type=int, help="env steps per seed (default: 1M on a GPU; a "
                                              "short run on a CPU)")
-    t.add_argument("--num-envs", type=int, help="envs per seed")
-    t.add_argument("--batch-size", type=int)
+    t.add_argument("--num-envs", type=int, help="envs per seed; default 1")
+    t.add_argument("--batch-size", type=int, help="gradient batch size; default 256")
     t.add_argument("--devices", type=int, help="shard seeds (or envs) over this many devices")
-    t.add_argument("--run-dir")
+    t.add_argument("--run-dir", help="where the run's config, logs and checkpoints go "
+                                     "(default: runs/<task>-<variant>-s<seed>x<seeds>-<time>)")
     t.add_argument("--resume", action="store_true", help="continue the run in --run-dir")
     t.add_argument("--resume-step", type=int, help="resume from this checkpoint step")
     t.add_argument("--max-minutes", type=float,
@@ -163,16 +278,28 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--full", action="store_true",
                    help="use the full protocol defaults even on a CPU")
     t.add_argument("--set", action="append", metavar="FIELD=VALUE",
-                   help="any other Config field, e.g. --set target_kl=3.0")
-    t.add_argument("--no-progress", action="store_true")
+                   help="any other Config field, repeatable, e.g. --set target_kl=3.0 or "
+                        "--set hidden=64,64 (a tuple; through make: ARGS=\"--set "
+                        "hidden=64,64\")")
+    t.add_argument("--no-progress", action="store_true",
+                   help="no live progress line (logs are still written)")
     t.set_defaults(fn=cmd_train)
     e = sub.add_parser("eval", help="evaluate a run's checkpoint")
-    e.add_argument("run_dir")
-    e.add_argument("--episodes", type=int)
+    e.add_argument("run_dir", help="the run's directory (it holds config.json)")
+    e.add_argument("--episodes", type=int,
+                   help="episodes per seed (default: the run's eval_episodes)")
     e.add_argument("--step", type=int, help="checkpoint step (default: newest good one)")
     e.set_defaults(fn=cmd_eval)
     sub.add_parser("render", help="video of one evaluation episode: render RUN_DIR --out x.mp4 "
-                                  "[--seed K] [--step N]")
+                                  "[--seed K] [--step N]; see render -h")
+    pl = sub.add_parser("plot", help="return and failure curves of single runs (PNG)")
+    pl.add_argument("run_dirs", nargs="+", metavar="RUN_DIR",
+                    help="one or more run directories, drawn on the same axes")
+    pl.add_argument("--out", help="directory for return.png and failures.png (default: the "
+                                  "run directory for one run, else the current directory)")
+    pl.set_defaults(fn=cmd_plot)
+    ls = sub.add_parser("list", help="tasks with their constraints, and the variants")
+    ls.set_defaults(fn=cmd_list)
     return p
 
 

@@ -40,6 +40,12 @@ def _clean(v):
     return v
 
 
+def tb_tag(stream: str, key: str) -> str:
+    """The TensorBoard tag of ``key`` in ``stream``: ``train/critic_loss``, and
+    ``train/episode_return`` (not ``train/train/...``) for keys that carry the prefix."""
+    return key if key.startswith(f"{stream}/") else f"{stream}/{key}"
+
+
 class Logger:
     def __init__(self, run_dir, backends=("jsonl", "csv", "tensorboard"),
                  purge_step: int | None = None):
@@ -67,7 +73,7 @@ class Logger:
         if self._tb is not None:
             for k, v in _flat(row).items():
                 if isinstance(v, (int, float)) and not isinstance(v, bool) and k != "env_steps":
-                    self._tb.add_scalar(f"{stream}/{k}", v, step)
+                    self._tb.add_scalar(tb_tag(stream, k), v, step)
             self._tb.flush()
 
     def _write_csv(self, stream: str, row: dict) -> None:

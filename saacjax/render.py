@@ -60,6 +60,33 @@ def _setup_gl() -> str:
     return os.environ.get("MUJOCO_GL", "")
 
 
+def gl_error_message(e: BaseException) -> str:
+    return (f"no OpenGL context for rendering (MUJOCO_GL={os.environ.get('MUJOCO_GL', '')!r}"
+            f", {type(e).__name__}: {e}). Set MUJOCO_GL=egl (GPU drivers or Mesa's EGL) or "
+            f"MUJOCO_GL=osmesa (apt-get install libosmesa6) before mujoco is first imported, "
+            f"e.g. run `python -m saacjax render` in its own process")
+
+
+def check_gl(width: int = 64, height: int = 64) -> None:
+    """RuntimeError naming the fix unless an OpenGL context can be made (checked before the
+    run is loaded and rolled out, so a machine without GL fails in a second, not minutes)."""
+    import warnings
+
+    import mujoco
+    model = mujoco.MjModel.from_xml_string(
+        '<mujoco><worldbody><geom size=".1"/></worldbody></mujoco>')
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # GLFW reports "no DISPLAY" as a warning only
+            with mujoco.Renderer(model, height=min(height, 64), width=min(width, 64)) as r:
+                r.update_scene(data)
+                r.render()
+    except Exception as e:  # noqa: BLE001 - GL errors come in many types
+        raise RuntimeError(gl_error_message(e)) from e
+
+
 # ---------------------------------------------------------------------- the episode
 def rollout_episode(trainer, actor_params, key) -> dict:
     """One deterministic episode of one seed (actor_params without a seed axis).
@@ -160,11 +187,7 @@ def render_frames(mj_model, episode: dict, constraint_names, *, width: int = 320
     try:
         renderer = mujoco.Renderer(mj_model, height=height, width=width)
     except Exception as e:  # noqa: BLE001 - GL errors come in many types
-        raise RuntimeError(
-            f"no OpenGL context for rendering (MUJOCO_GL={os.environ.get('MUJOCO_GL', '')!r}"
-            f", {type(e).__name__}: {e}). Set MUJOCO_GL=egl (GPU drivers or Mesa's EGL) or "
-            f"MUJOCO_GL=osmesa (apt-get install libosmesa6) before mujoco is first imported, "
-            f"e.g. run `python -m saacjax render` in its own process") from e
+        raise RuntimeError(gl_error_message(e)) from e
     with renderer:
         for t in range(n):
             data.qpos[:] = episode["qpos"][t]
@@ -235,11 +258,19 @@ def render(run_dir, out, *, seed: int = 0, step: int | None = None, width: int =
     """Render one evaluation episode of a run; returns a summary dict (also printed by
     main): path, checkpoint step, seed, frames, episode return, violated steps."""
     _setup_gl()
+    if not (pathlib.Path(run_dir) / "config.json").exists():
+        raise ValueError(f"{run_dir} is not a run directory (no config.json)")
+    check_gl(width, height)  # before the minutes of loading, compiling and rolling out
     import jax
 
     from saacjax import trainer as trainer_lib
+    from saacjax.checkpoint import CheckpointError
 
-    cfg, tr, ts, step = trainer_lib.load_run(run_dir, step)
+    try:
+        cfg, tr, ts, step = trainer_lib.load_run(run_dir, step)
+    except CheckpointError as e:
+        raise ValueError(f"{e}; render another checkpoint with --step, or leave --step out "
+                         f"for the newest good one") from e
     if not 0 <= seed < cfg.seeds:
         raise ValueError(f"--seed {seed}: the run has seeds 0..{cfg.seeds - 1} (an index, "
                          f"not the PRNG seed)")
@@ -263,12 +294,12 @@ def render(run_dir, out, *, seed: int = 0, step: int | None = None, width: int =
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m saacjax render", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("run_dir")
+    p.add_argument("run_dir", help="the run's directory (it holds config.json)")
     p.add_argument("--out", default="episode.mp4", help=".mp4 or .gif (default episode.mp4)")
     p.add_argument("--seed", type=int, default=0, help="seed index in the run (default 0)")
     p.add_argument("--step", type=int, help="checkpoint step (default: newest good one)")
-    p.add_argument("--width", type=int, default=320)
-    p.add_argument("--height", type=int, default=240)
+    p.add_argument("--width", type=int, default=320, help="frame width in px (default 320)")
+    p.add_argument("--height", type=int, default=240, help="frame height in px (default 240)")
     p.add_argument("--camera", help="camera name or id (default: a tracking camera)")
     p.add_argument("--max-frames", type=int, help="render only the first N states")
     p.add_argument("--summary", help="also write the summary as JSON to this file")
@@ -277,7 +308,7 @@ def main(argv=None) -> int:
         summary = render(args.run_dir, args.out, seed=args.seed, step=args.step,
                          width=args.width, height=args.height, camera=args.camera,
                          max_frames=args.max_frames)
-    except ValueError as e:
+    except (ValueError, RuntimeError) as e:  # bad input, no GL, ffmpeg failure: one line
         print(f"error: {e}", file=sys.stderr)
         return 2
     if args.summary:

@@ -133,7 +133,7 @@ def _fake_run(root: pathlib.Path, method: str, task: str, returns, failures, *,
     run = root / method
     run.mkdir(parents=True)
     total = total or eval_every * len(returns)
-    cfg = Config(task=task, variant=method, seeds=seeds, total_steps=total,
+    cfg = Config(task=task, variant=method, seeds=seeds, total_steps=total, warmup_steps=0,
                  eval_interval=eval_every, log_interval=eval_every, checkpoint_interval=total,
                  run_dir=str(run), eval_obs_steps=tuple(states or ()))
     (run / "config.json").write_text(cfg.to_json())
