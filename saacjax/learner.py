@@ -20,6 +20,14 @@ omega_old half grows as (u - mu_omega)^2 / (2 sigma_omega^2) without bound in th
 action u; both densities are therefore compared at u clipped to [-U_MAX, U_MAX]
 (networks.at_action), past which the env's float32 action cannot change, and the log-std
 floor is -5. Without these, SAAC-MSD diverged within 1000 updates (docs/benchmarks.md).
+
+Config knobs of the repulsion (issue 12, README "Variants"; their defaults are the behaviour
+above): ``beta_rule`` ("paper": J(beta) = log beta (KL - A_bar); "fixed": beta = init_beta;
+"author": the first author's code, ``losses.author_repulsion`` / ``losses.author_beta_loss``),
+``beta_max`` (log beta clipped after each beta step), ``adv_init`` ("agent": omega starts as a
+copy of theta), ``repulsion_clip`` (the U_MAX above) and ``adv_alpha`` (the adversary's
+temperature, "shared" = alpha). The metrics ``saturation``, ``kl_mean_term``,
+``kl_spread_term``, ``beta_kl`` and ``alpha_entropy`` show whether the repulsion acts.
 """
 from __future__ import annotations
 
@@ -31,8 +39,10 @@ import optax
 from flax import struct
 
 from saacjax import losses, networks
+from saacjax import risk as risk_lib
 from saacjax.config import Config
 from saacjax.replay import Transition
+from saacjax.state import opt_step
 
 sg = jax.lax.stop_gradient
 Params = Any
@@ -67,9 +77,10 @@ class Learner:
         self.action_size = action_size
         self.quantile = self.spec.critic == "quantile"
         self.actor_net = networks.Actor(cfg.hidden, action_size)
-        self.critic_net = networks.Critic(cfg.hidden, cfg.critics,
+        self.critic_net = networks.Critic(cfg.critic_widths, cfg.critics,
                                           cfg.n_quantiles if self.quantile else 1)
-        self.cost_net = networks.Critic(cfg.hidden, 2, 1) if self.spec.risk == "cons" else None
+        self.cost_net = (networks.Critic(cfg.critic_widths, 2, 1) if self.spec.risk == "cons"
+                         else None)
         self.target_entropy = (float(cfg.target_entropy) if cfg.target_entropy is not None
                                else -float(action_size))
         self.target_kl = float(cfg.target_kl) if cfg.target_kl is not None else float(action_size)
@@ -92,7 +103,10 @@ class Learner:
             log_alpha=log_alpha, alpha_opt=self.alpha_tx.init(log_alpha),
             updates=jnp.int32(0))
         if self.spec.adversarial:
-            adv = self.actor_net.init(k_adv, obs)
+            if self.cfg.adv_init == "agent":  # omega = theta: the first KL is 0
+                adv = jax.tree.map(jnp.copy, actor)
+            else:
+                adv = self.actor_net.init(k_adv, obs)
             log_beta = jnp.log(jnp.float32(self.cfg.init_beta))
             state.update(adv_actor=adv, adv_actor_opt=self.actor_tx.init(adv),
                          log_beta=log_beta, beta_opt=self.beta_tx.init(log_beta))
@@ -130,14 +144,8 @@ class Learner:
     def risk(self, state: LearnerState, obs, act, critic_params=None):
         """The adversary's risk critic Q_psi(s,a) [B] (higher = riskier)."""
         critic_params = state.critic if critic_params is None else critic_params
-        risk = self.spec.risk
-        if risk == "cons":
-            return self.cost_net.apply(state.cost_critic, obs, act)[..., 0].min(axis=0)
-        if risk == "msd":
-            return losses.msd_risk(self.value(critic_params, obs, act), self.cfg.msd_lambda)
-        if risk == "cvar":
-            atoms = self.atoms(critic_params, obs, act)
-            return jax.vmap(losses.cvar_risk, in_axes=(0, None))(atoms, self.cfg.cvar_lambda)
+        if self.spec.risk in risk_lib.RISK_HEADS:
+            return risk_lib.RISK_HEADS[self.spec.risk](self, state, obs, act, critic_params)
         raise ValueError(f"variant {self.spec.name} has no risk critic")
 
     def _critic_loss(self, critic_params, state, batch: Transition, discount, next_act,
@@ -153,13 +161,26 @@ class Learner:
             loss = per.mean()
             q_data = pred.mean(axis=(1, 2))
         else:
-            next_q = self.critic_net.apply(state.critic_target, batch.next_obs,
-                                           next_act)[..., 0].min(axis=0)
-            target = losses.soft_bellman_target(batch.reward, discount, next_q, next_logp, alpha)
-            q = self.critic_net.apply(critic_params, obs, act)[..., 0]  # [2, B]
-            loss = jax.vmap(losses.twin_q_loss, in_axes=(1, 0))(q, target).mean()
+            loss, (q, target) = self.twin_soft_bellman(
+                self.critic_net, critic_params, state.critic_target, batch, batch.reward,
+                discount, next_act, next_logp, alpha)
             q_data = q.min(axis=0)
         return loss, (q_data, target)
+
+    @staticmethod
+    def twin_soft_bellman(net, params, target_params, batch: Transition, reward, discount,
+                          next_act, next_logp, temperature):
+        """The one soft-Bellman block of the twin critics (the agent's, and Cons' cost critic).
+
+        y = reward + discount (min_h Q_target,h(s', a') - temperature log pi(a'|s')), the loss
+        the batch mean of sum_h 1/2 (Q_h(s, a) - y)^2 with y held fixed.
+        Returns (loss, (Q [2, B], y [B])).
+        """
+        next_q = net.apply(target_params, batch.next_obs, next_act)[..., 0].min(axis=0)
+        target = losses.soft_bellman_target(reward, discount, next_q, next_logp, temperature)
+        q = net.apply(params, batch.obs, batch.action)[..., 0]  # [2, B]
+        loss = jax.vmap(losses.twin_q_loss, in_axes=(1, 0))(q, target).mean()
+        return loss, (q, target)
 
     # ------------------------------------------------------------------ the step
     def update(self, state: LearnerState, batch: Transition, key):
@@ -174,9 +195,10 @@ class Learner:
         mean_s, log_std_s = self.dist_params(state.actor, batch.obs)
         eps = jax.random.normal(k_pi, mean_s.shape)
 
+        adv_own_logp = None
         if self.spec.adversarial:
-            state, adv_metrics = self._adversary_step(state, batch, discount, alpha, eps,
-                                                      k_adv_next, k_adv)
+            state, adv_metrics, adv_own_logp = self._adversary_step(
+                state, batch, discount, alpha, eps, k_adv_next, k_adv)
             metrics.update(adv_metrics)
 
         # ---- agent critic
@@ -184,8 +206,7 @@ class Learner:
         _, next_act, next_logp = networks.sample(next_mean, next_log_std, k_next)
         (critic_loss, (q_data, _)), grads = jax.value_and_grad(self._critic_loss, has_aux=True)(
             state.critic, state, batch, discount, sg(next_act), sg(next_logp), alpha)
-        upd, critic_opt = self.critic_tx.update(grads, state.critic_opt, state.critic)
-        critic = optax.apply_updates(state.critic, upd)
+        critic, critic_opt = opt_step(self.critic_tx, grads, state.critic_opt, state.critic)
 
         # ---- agent actor (SAAC: with the repulsion from the adversary)
         beta = jnp.exp(sg(state.log_beta)) if self.spec.adversarial else 0.0
@@ -194,16 +215,14 @@ class Learner:
 
         (actor_loss, (logp, q_pi, rep)), grads = jax.value_and_grad(
             self.agent_actor_loss, has_aux=True)(state.actor, critic, old_actor, old_adv,
-                                                 batch.obs, eps, alpha, beta)
-        upd, actor_opt = self.actor_tx.update(grads, state.actor_opt, state.actor)
-        actor = optax.apply_updates(state.actor, upd)
+                                                 batch.obs, eps, alpha, beta, adv_own_logp)
+        actor, actor_opt = opt_step(self.actor_tx, grads, state.actor_opt, state.actor)
 
         # ---- alpha
         alpha_loss, g = jax.value_and_grad(
             lambda la: jax.vmap(losses.temperature_loss, in_axes=(None, 0, None))(
                 la, logp, self.target_entropy).mean())(state.log_alpha)
-        upd, alpha_opt = self.alpha_tx.update(g, state.alpha_opt, state.log_alpha)
-        log_alpha = optax.apply_updates(state.log_alpha, upd)
+        log_alpha, alpha_opt = opt_step(self.alpha_tx, g, state.alpha_opt, state.log_alpha)
 
         # ---- agent targets
         critic_target = optax.incremental_update(critic, state.critic_target, cfg.tau)
@@ -212,28 +231,39 @@ class Learner:
                               critic_target=critic_target, critic_opt=critic_opt,
                               log_alpha=log_alpha, alpha_opt=alpha_opt,
                               updates=state.updates + 1)
+        entropy = -logp.mean()
         metrics.update(critic_loss=critic_loss, actor_loss=actor_loss, alpha_loss=alpha_loss,
-                       alpha=alpha, entropy=-logp.mean(), q_data=q_data.mean(),
+                       alpha=alpha, entropy=entropy, q_data=q_data.mean(),
                        q_pi=q_pi.mean())
         if self.spec.adversarial:
             metrics["repulsion"] = (beta * rep).mean()
+            # The repulsion's weight beside the entropy's: beta x KL against alpha x entropy.
+            metrics["beta_kl"] = beta * metrics["kl"]
+            metrics["alpha_entropy"] = alpha * entropy
         return state, metrics
 
     def agent_actor_loss(self, actor_params, critic_params, old_actor, old_adv, obs, eps,
-                         alpha, beta):
+                         alpha, beta, adv_own_logp=None):
         """J(pi_theta) on a batch: mean of alpha log pi - Q_phi - beta * repulsion.
 
         a = tanh(mean + std * eps) is the reparameterised action of ``actor_params``;
         ``old_actor`` / ``old_adv`` (theta_old, omega_old: fixed parameters) give the two
-        densities of the repulsion at that same action; ``old_adv=None`` is plain SAC.
+        densities of the repulsion at that same action, compared at u clipped to
+        ``Config.repulsion_clip``; ``old_adv=None`` is plain SAC. With
+        ``beta_rule="author"`` the repulsion is ``losses.author_repulsion`` instead, with
+        ``adv_own_logp`` [B] the adversary's log-probability of its own samples.
         Returns (loss, (log pi [B], Q [B], repulsion [B])).
         """
         mean, log_std = self.dist_params(actor_params, obs)
         u = mean + jnp.exp(log_std) * eps
         logp = networks.log_prob_at(mean, log_std, u)
         q = self.value(critic_params, obs, jnp.tanh(u))
-        if old_adv is not None:
-            at = networks.at_action(u)
+        if old_adv is not None and risk_lib.BETA_RULES[self.cfg.beta_rule].repulsion == "author":
+            if adv_own_logp is None:
+                raise ValueError("beta_rule='author' needs the adversary's own log-probabilities")
+            rep = losses.author_repulsion(logp, adv_own_logp)
+        elif old_adv is not None:
+            at = networks.at_action(u, self.cfg.repulsion_clip)
             rep = losses.repulsion(networks.log_prob_at(*self.dist_params(old_actor, obs), at),
                                    networks.log_prob_at(*self.dist_params(old_adv, obs), at))
         else:
@@ -243,48 +273,64 @@ class Learner:
         return loss, (logp, q, rep)
 
     def _adversary_step(self, state, batch, discount, alpha, eps, k_next, k_adv):
+        """Cost critic (Cons), adversary actor, beta, cost targets.
+
+        Returns (state, metrics, adv_own_logp): the last is the adversary's log-probability
+        of its own samples [B] for ``beta_rule="author"``'s repulsion, else None.
+        """
         cfg = self.cfg
         metrics = {}
+        # The adversary's entropy temperature: the agent's alpha, or fixed (Config.adv_alpha).
+        adv_temp = alpha if cfg.adv_alpha == "shared" else jnp.float32(cfg.adv_alpha)
         # ---- adversary critic (Cons only: a twin soft critic on the constraint cost r_c)
         if self.cost_net is not None:
             m, ls = self.dist_params(state.adv_actor, batch.next_obs)
             _, next_act, next_logp = networks.sample(m, ls, k_next)
-            next_q = self.cost_net.apply(state.cost_critic_target, batch.next_obs,
-                                         next_act)[..., 0].min(axis=0)
-            target = losses.soft_bellman_target(batch.cost, discount, next_q, next_logp, alpha)
-
-            def cost_loss_fn(p):
-                q = self.cost_net.apply(p, batch.obs, batch.action)[..., 0]
-                return jax.vmap(losses.twin_q_loss, in_axes=(1, 0))(q, sg(target)).mean(), q
-
-            (cost_loss, cq), g = jax.value_and_grad(cost_loss_fn, has_aux=True)(state.cost_critic)
-            upd, opt = self.critic_tx.update(g, state.cost_critic_opt, state.cost_critic)
-            state = state.replace(cost_critic=optax.apply_updates(state.cost_critic, upd),
-                                  cost_critic_opt=opt)
+            (cost_loss, (cq, _)), g = jax.value_and_grad(self.twin_soft_bellman, argnums=1,
+                                                         has_aux=True)(
+                self.cost_net, state.cost_critic, state.cost_critic_target, batch, batch.cost,
+                discount, next_act, next_logp, adv_temp)
+            cost, opt = opt_step(self.critic_tx, g, state.cost_critic_opt, state.cost_critic)
+            state = state.replace(cost_critic=cost, cost_critic_opt=opt)
             metrics.update(cost_critic_loss=cost_loss, cost_q=cq.min(axis=0).mean())
 
-        # ---- adversary actor: maximise Q_psi with the shared entropy temperature
+        # ---- adversary actor: maximise Q_psi with the (shared or fixed) entropy temperature
         def adv_loss_fn(p):
             m, ls = self.dist_params(p, batch.obs)
             _, act, logp = networks.sample(m, ls, k_adv)
             risk = self.risk(state, batch.obs, act)
-            return (alpha * logp - risk).mean(), (risk, logp)
+            return (adv_temp * logp - risk).mean(), (risk, logp)
 
         (adv_loss, (risk_adv, adv_logp)), g = jax.value_and_grad(adv_loss_fn, has_aux=True)(
             state.adv_actor)
-        upd, opt = self.actor_tx.update(g, state.adv_actor_opt, state.adv_actor)
-        adv_actor = optax.apply_updates(state.adv_actor, upd)
+        adv_actor, opt = opt_step(self.actor_tx, g, state.adv_actor_opt, state.adv_actor)
         state = state.replace(adv_actor=adv_actor, adv_actor_opt=opt)
 
-        # ---- beta on KL(pi_theta || pi_omega), estimated at the agent's own samples
+        # ---- beta (Config.beta_rule); KL(pi_theta || pi_omega) estimated at the agent's own
+        # samples (its reparameterised sample of this step, u_raw, clipped for the comparison)
         mean, log_std = self.dist_params(state.actor, batch.obs)
-        u = networks.at_action(sg(mean + jnp.exp(log_std) * eps))
+        u_raw = sg(mean + jnp.exp(log_std) * eps)
+        u = networks.at_action(u_raw, cfg.repulsion_clip)
         logp_agent = networks.log_prob_at(mean, log_std, u)
-        logp_adv = networks.log_prob_at(*self.dist_params(adv_actor, batch.obs), u)
+        adv_mean, adv_log_std = self.dist_params(adv_actor, batch.obs)
+        logp_adv = networks.log_prob_at(adv_mean, adv_log_std, u)
         kl = sg(logp_agent - logp_adv).mean()
-        beta_loss, g = jax.value_and_grad(losses.beta_loss)(state.log_beta, kl, self.target_kl)
-        upd, opt = self.beta_tx.update(g, state.beta_opt, state.log_beta)
-        state = state.replace(log_beta=optax.apply_updates(state.log_beta, upd), beta_opt=opt)
+        rule = risk_lib.BETA_RULES[cfg.beta_rule]
+        stats, adv_own_logp = {"kl": kl}, None
+        if rule.own_samples:
+            # Both policies' log-probabilities of their own samples (omega after its step).
+            eps_w = jax.random.normal(jax.random.fold_in(k_adv, 1), adv_mean.shape)
+            u_w = sg(adv_mean + jnp.exp(adv_log_std) * eps_w)
+            adv_own_logp = sg(networks.log_prob_at(adv_mean, adv_log_std, u_w))
+            agent_own_logp = sg(networks.log_prob_at(mean, log_std, u_raw))
+            stats.update(agent_own_logp=agent_own_logp.mean(), adv_own_logp=adv_own_logp.mean())
+        if rule.loss is None:  # a fixed beta (= init_beta)
+            beta_loss = jnp.zeros_like(state.log_beta)
+        else:
+            beta_loss, g = jax.value_and_grad(rule.loss)(state.log_beta, stats, self.target_kl)
+            log_beta, opt = opt_step(self.beta_tx, g, state.beta_opt, state.log_beta)
+            log_beta = losses.clip_log_beta(log_beta, cfg.beta_max)
+            state = state.replace(log_beta=log_beta, beta_opt=opt)
 
         # ---- adversary targets
         if self.cost_net is not None:
@@ -293,7 +339,12 @@ class Learner:
 
         # Is the adversary riskier than the agent? Q_psi at both policies' actions, same psi.
         risk_agent = self.risk(state, batch.obs, jnp.tanh(u))
+        # Does the repulsion act? The closed-form KL of the two pre-tanh Gaussians, split into
+        # its mean-difference and spread terms, and the agent's saturated dimensions.
+        kl_mean, kl_spread = losses.gaussian_kl_terms(sg(mean), sg(log_std), sg(adv_mean),
+                                                      sg(adv_log_std))
         metrics.update(adv_actor_loss=adv_loss, beta=jnp.exp(state.log_beta), beta_loss=beta_loss,
                        kl=kl, risk_adv=risk_adv.mean(), risk_agent=risk_agent.mean(),
-                       adv_entropy=-adv_logp.mean())
-        return state, metrics
+                       adv_entropy=-adv_logp.mean(), kl_mean_term=kl_mean.mean(),
+                       kl_spread_term=kl_spread.mean(), saturation=losses.saturation(u_raw))
+        return state, metrics, adv_own_logp

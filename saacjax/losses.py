@@ -88,6 +88,68 @@ def beta_loss(log_beta, kl, target_kl):
     return log_beta * sg(kl - target_kl)
 
 
+def clip_log_beta(log_beta, beta_max):
+    """``Config.beta_max``: log beta clipped from above at log(beta_max); None: unchanged.
+
+    Applied after each beta step, so a target KL above the KL the game reaches runs at
+    beta = beta_max instead of growing without bound.
+    """
+    if beta_max is None:
+        return log_beta
+    return jnp.minimum(log_beta, jnp.log(jnp.asarray(beta_max, jnp.float32)))
+
+
+def author_repulsion(log_prob_agent, log_prob_adversary_own):
+    """``beta_rule="author"``: the repulsion of the first author's public code, NOT the paper's.
+
+    log pi_theta(a|s) - log pi_omega(a_omega|s), the agent's log-probability of its own
+    action a (WITH its full gradient: the same term as the entropy's) minus the adversary's
+    log-probability of ITS OWN sample a_omega ~ pi_omega, held fixed. No gradient flows through
+    the adversary's density, so in the actor loss alpha log pi - Q - beta * this the adversary
+    adds a constant per state and the gradient is that of (alpha - beta) log pi - Q: the
+    "repulsion" only lowers the agent's temperature from alpha to alpha - beta. The paper's
+    repulsion (``repulsion``) compares both densities at the agent's action, so the agent is
+    pushed away from where the adversary puts its mass. Kept for an ablation against the paper.
+    """
+    return log_prob_agent - sg(log_prob_adversary_own)
+
+
+def author_beta_loss(log_beta, mean_log_prob_agent, mean_log_prob_adversary):
+    """``beta_rule="author"``: J(beta) = -log beta * exp(m_t) * (m_w - m_t), target 0.
+
+    m_t = batch mean of log pi_theta(a|s) at the agent's own samples, m_w = batch mean of
+    log pi_omega(a_omega|s) at the adversary's own samples (both without gradient). This is
+    the first author's public code, not the paper's J(beta) = log beta (KL - A_bar): it has no
+    KL and no target KL. d J / d log beta = -exp(m_t) (m_w - m_t), so descent raises beta
+    while the adversary's entropy (-m_w) is below the agent's (-m_t); with
+    ``author_repulsion`` a larger beta lowers the agent's effective temperature alpha - beta
+    and with it the agent's entropy. The rule matches the two entropies: SAC with another
+    temperature path.
+    """
+    m_t, m_w = sg(mean_log_prob_agent), sg(mean_log_prob_adversary)
+    return -log_beta * jnp.exp(m_t) * (m_w - m_t)
+
+
+def gaussian_kl_terms(mean_p, log_std_p, mean_q, log_std_q):
+    """Closed-form KL(N_p || N_q) of two diagonal Gaussians (pre-tanh), split in two.
+
+    Per dimension KL = log(s_q/s_p) + (s_p^2 + (mu_p - mu_q)^2) / (2 s_q^2) - 1/2. Returns
+    (mean term, spread term) summed over the last axis: mean = sum (mu_p - mu_q)^2 / (2 s_q^2),
+    spread = sum log(s_q/s_p) + s_p^2 / (2 s_q^2) - 1/2 (zero when the stds agree). The tanh
+    is the same bijection for both, so their sum is also the KL of the two tanh-Gaussians.
+    """
+    var_q = jnp.exp(2.0 * log_std_q)
+    mean_term = jnp.sum(jnp.square(mean_p - mean_q) / (2.0 * var_q), axis=-1)
+    spread_term = jnp.sum(log_std_q - log_std_p + jnp.exp(2.0 * log_std_p) / (2.0 * var_q) - 0.5,
+                          axis=-1)
+    return mean_term, spread_term
+
+
+def saturation(u, bound: float = 3.0):
+    """Fraction of pre-tanh action dimensions with |u| > bound (3: |a| > 0.995); any shape."""
+    return jnp.mean((jnp.abs(u) > bound).astype(jnp.float32))
+
+
 # ----------------------------------------------------------------------------- risk heads
 def msd_risk(q, lam: float):
     """Batch MSD head: Q_psi = -(Q_phi(s,a) + lambda * std_batch(Q_phi)),  q [B] -> [B].

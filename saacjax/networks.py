@@ -88,15 +88,18 @@ def log_prob_at(mean, log_std, u):
     return base.log_prob(u) - _TANH.forward_log_det_jacobian(u)
 
 
-def at_action(u):
-    """``u`` clipped to [-U_MAX, U_MAX]: where densities are compared in the repulsion and KL.
+def at_action(u, bound: float = U_MAX):
+    """``u`` clipped to [-bound, bound]: where densities are compared in the repulsion and KL.
+
+    ``bound`` is ``Config.repulsion_clip`` (default U_MAX). With 3.0 (|a| <= 0.995) the
+    repulsion gains nothing from pushing the agent's action into tanh's flat tail.
 
     Past U_MAX the action tanh(u) moves by less than 1.01e-6, so moving ``u`` further
     barely changes the agent's action relative to the adversary's; without the clip the
     quadratic Gaussian log-density rewards pushing ``u`` to infinity. The clip stops the
     gradient there.
     """
-    return jnp.clip(u, -U_MAX, U_MAX)
+    return jnp.clip(u, -bound, bound)
 
 
 def deterministic_action(mean):

@@ -2,6 +2,8 @@
 
 A variant is an agent critic kind (twin soft Q critics, or TQC-style quantile critics) times an
 adversary risk head (none, ``cons``, ``msd``, ``cvar``). See ``docs/design.md`` ("Algorithms").
+The risk heads' functions and the beta rules (``Config.beta_rule``) are registered in
+``saacjax.risk``.
 """
 from __future__ import annotations
 
@@ -24,6 +26,8 @@ class VariantSpec:
       (``n_critics`` x ``n_quantiles`` atoms, pooled, sorted, top ``drop_per_critic`` x
       ``n_critics`` atoms dropped in the target; actor on the mean of all atoms).
     risk: None (plain agent), 'cons', 'msd' or 'cvar' (the adversary's risk critic Q_psi).
+    critic_hidden: the agent critics' layer widths, or None for ``Config.hidden`` (the actor
+      always uses ``Config.hidden``); ``Config.critic_hidden`` overrides it.
     """
 
     name: str
@@ -31,23 +35,29 @@ class VariantSpec:
     risk: str | None
     n_critics: int
     drop_per_critic: int
+    critic_hidden: tuple[int, ...] | None = None
 
     @property
     def adversarial(self) -> bool:
         return self.risk is not None
 
 
-# TQC: 5 critics x 25 quantiles, top 2 per critic dropped (Kuznetsov et al. 2020).
-# TQC-CVaR: 4 per critic dropped (16 % of the atoms; the paper's Sec. 5.2).
+# TQC: 5 critics x 25 quantiles, top 2 per critic dropped (Kuznetsov et al. 2020), with the
+# TQC authors' network sizes: critics 3 x 512, actor 2 x 256 (Config.hidden's default); the
+# SAAC paper says it used TQC's hyperparameters. TQC-CVaR: the same, 4 per critic dropped
+# (16 % of the atoms; the paper's Sec. 5.2).
 # SAAC-CVaR needs a distributional agent critic for its CVaR head; it keeps SAC's two
-# critics, as quantile critics with TQC's per-critic truncation of 2.
+# critics and sizes, as quantile critics that keep all atoms (drop 0): TQC's truncation
+# belongs to TQC, not to the SAAC-vs-SAC comparison, and the first author's code keeps them
+# all too (issue 12).
+_TQC_CRITIC = (512, 512, 512)
 _SPECS = {
     "sac": VariantSpec("sac", "twin", None, 2, 0),
     "saac-cons": VariantSpec("saac-cons", "twin", "cons", 2, 0),
     "saac-msd": VariantSpec("saac-msd", "twin", "msd", 2, 0),
-    "saac-cvar": VariantSpec("saac-cvar", "quantile", "cvar", 2, 2),
-    "tqc": VariantSpec("tqc", "quantile", None, 5, 2),
-    "tqc-cvar": VariantSpec("tqc-cvar", "quantile", None, 5, 4),
+    "saac-cvar": VariantSpec("saac-cvar", "quantile", "cvar", 2, 0),
+    "tqc": VariantSpec("tqc", "quantile", None, 5, 2, _TQC_CRITIC),
+    "tqc-cvar": VariantSpec("tqc-cvar", "quantile", None, 5, 4, _TQC_CRITIC),
 }
 
 

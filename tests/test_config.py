@@ -75,3 +75,50 @@ def test_json_round_trip_and_unknown_fields():
     d["learning_rate"] = 1e-3
     with pytest.raises(ValueError, match="unknown Config fields"):
         Config.from_dict(d)
+
+
+def test_issue12_defaults_change_nothing():
+    c = Config()
+    assert (c.beta_rule, c.beta_max, c.adv_init, c.repulsion_clip, c.adv_alpha,
+            c.critic_hidden) == ("paper", None, "independent", 7.25, "shared", None)
+    assert c.critic_widths == c.hidden == (256, 256)
+    for v in ("sac", "saac-cons", "saac-msd", "saac-cvar"):
+        assert Config(variant=v).critic_widths == (256, 256)
+    # TQC's own sizes: critics 3 x 512, the actor keeps hidden (2 x 256)
+    for v in ("tqc", "tqc-cvar"):
+        c = Config(variant=v)
+        assert c.critic_widths == (512, 512, 512) and c.hidden == (256, 256)
+    assert Config(variant="tqc", critic_hidden=[64, 64]).critic_widths == (64, 64)
+    # saac-cvar's agent critic keeps all atoms; TQC's truncation is unchanged
+    assert Config(variant="saac-cvar").drop == 0 and variants.spec("saac-cvar").drop_per_critic == 0
+    assert (Config(variant="tqc").drop, Config(variant="tqc-cvar").drop) == (2, 4)
+    assert Config(beta_rule="fixed", beta_max=0.01).beta_max == 0.01  # = init_beta: allowed
+    assert Config(adv_alpha=0.2).adv_alpha == 0.2
+
+
+@pytest.mark.parametrize("kw,words", [
+    (dict(beta_rule="magic"), ["beta_rule", "'magic'", "paper", "fixed", "author"]),
+    (dict(beta_max=0.0), ["beta_max", "> 0"]),
+    (dict(beta_max=float("inf")), ["beta_max", "finite"]),
+    (dict(beta_max=1e-3), ["beta_max", "init_beta=0.01", "raise beta_max"]),
+    (dict(beta_rule="fixed", init_beta=0.5, beta_max=0.1), ["beta_max", "init_beta=0.5"]),
+    (dict(adv_init="copy"), ["adv_init", "'copy'", "independent", "agent"]),
+    (dict(repulsion_clip=0.0), ["repulsion_clip", "> 0", "7.25"]),
+    (dict(repulsion_clip=True), ["repulsion_clip"]),
+    (dict(adv_alpha="fixed"), ["adv_alpha", "'fixed'", "shared", "> 0"]),
+    (dict(adv_alpha=-0.1), ["adv_alpha", "-0.1"]),
+    (dict(critic_hidden=()), ["critic_hidden", "positive layer widths"]),
+    (dict(critic_hidden=(0, 4)), ["critic_hidden"]),
+])
+def test_issue12_bad_fields_name_the_field_and_fix(kw, words):
+    with pytest.raises(ValueError) as e:
+        Config(**kw)
+    for w in words:
+        assert w in str(e.value)
+
+
+def test_issue12_fields_round_trip_json():
+    c = Config(variant="tqc", critic_hidden=(64, 32), beta_rule="author", beta_max=0.1,
+               adv_init="agent", repulsion_clip=3.0, adv_alpha=0.05)
+    back = Config.from_json(c.to_json())
+    assert back == c and back.critic_hidden == (64, 32)

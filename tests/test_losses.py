@@ -266,3 +266,258 @@ def test_bootstrapping_truncated_uses_final_obs_terminal_does_not(variant):
                                            next_logp, 0.1)
     assert not np.allclose(np.asarray(target2)[0], target[0])
     np.testing.assert_allclose(np.asarray(target2)[1], target[1])
+
+
+# ----------------------------------------------------------------------------- issue 12
+def _fixed_batch(obs_size, a, b):
+    k = jax.random.PRNGKey(1)
+    obs = jax.random.normal(k, (b, obs_size))
+    return Transition(obs=obs, action=jnp.tanh(jax.random.normal(k, (b, a))),
+                      reward=obs[:, 0], cost=(obs[:, 1] > 0).astype(jnp.float32),
+                      constraints=jnp.ones((b, 1), bool),
+                      next_obs=jax.random.normal(jax.random.PRNGKey(2), (b, obs_size)),
+                      terminal=jnp.zeros(b, bool), truncated=jnp.zeros(b, bool))
+
+
+def test_gaussian_kl_terms_by_hand():
+    # p: mu (1, 0), std (1, 2); q: mu (0, 0), std (1, 1).
+    # mean term: 1^2 / 2 + 0 = 0.5; spread: dim 0: 0 + 1/2 - 1/2 = 0, dim 1: log(1/2) + 4/2 - 1/2
+    mean_term, spread_term = losses.gaussian_kl_terms(
+        jnp.array([1.0, 0.0]), jnp.array([0.0, math.log(2.0)]), jnp.zeros(2), jnp.zeros(2))
+    assert float(mean_term) == pytest.approx(0.5)
+    assert float(spread_term) == pytest.approx(1.5 - math.log(2.0), rel=1e-6)
+    # q's std scales the mean term: (1 - 0)^2 / (2 * 0.5^2) = 2, and the sum is the KL
+    mu_p, ls_p = jnp.array([[0.3, -0.2]]), jnp.array([[-0.5, 0.1]])
+    mu_q, ls_q = jnp.array([[-0.4, 0.6]]), jnp.array([[0.2, -0.3]])
+    m, s = losses.gaussian_kl_terms(mu_p, ls_p, mu_q, ls_q)
+    assert m.shape == (1,)
+    import distrax
+    ref = distrax.MultivariateNormalDiag(mu_p, jnp.exp(ls_p)).kl_divergence(
+        distrax.MultivariateNormalDiag(mu_q, jnp.exp(ls_q)))
+    np.testing.assert_allclose(m + s, ref, rtol=1e-5)
+    assert float(losses.gaussian_kl_terms(jnp.ones(1), jnp.zeros(1), jnp.zeros(1),
+                                          jnp.full(1, math.log(0.5)))[0]) == pytest.approx(2.0)
+
+
+def test_saturation_by_hand():
+    # |u| > 3: -3.5 and 10 of 4 dimensions (3.0 itself is not saturated)
+    u = jnp.array([[0.5, -3.5], [3.0, 10.0]])
+    assert float(losses.saturation(u)) == 0.5
+    assert float(losses.saturation(jnp.zeros((4, 6)))) == 0.0
+
+
+def test_beta_max_clips_log_beta_by_hand():
+    lb = jnp.log(jnp.float32(0.5))
+    assert float(jnp.exp(losses.clip_log_beta(lb, 0.1))) == pytest.approx(0.1, rel=1e-6)
+    assert float(losses.clip_log_beta(jnp.log(jnp.float32(0.01)), 0.1)) == pytest.approx(
+        math.log(0.01), rel=1e-6)
+    assert losses.clip_log_beta(lb, None) is lb
+
+
+def test_at_action_takes_the_repulsion_clip():
+    np.testing.assert_array_equal(networks.at_action(jnp.array([-5.0, 2.0, 4.0]), 3.0),
+                                  [-3.0, 2.0, 3.0])
+    assert Config().repulsion_clip == networks.U_MAX  # the default changes nothing
+
+
+def test_author_repulsion_only_moves_alpha_to_alpha_minus_beta():
+    # rep = log pi_theta(a) - log pi_omega(a_omega) = -1 - (-4) = 3;
+    # loss = 0.2 * (-1) - 3 - 0.05 * 3 = -3.35
+    def loss(logp, adv_own):
+        return losses.actor_loss(0.2, logp, 3.0, 0.05, losses.author_repulsion(logp, adv_own))
+
+    assert float(loss(-1.0, -4.0)) == pytest.approx(-3.35)
+    g_logp, g_adv = jax.grad(loss, argnums=(0, 1))(-1.0, -4.0)
+    assert float(g_logp) == pytest.approx(0.2 - 0.05)  # alpha - beta
+    assert float(g_adv) == 0.0  # no gradient through the adversary
+
+
+def test_author_beta_loss_by_hand():
+    # log beta 0.5, m_t = 0, m_w = 2: J = -0.5 * e^0 * (2 - 0) = -1, dJ/dlog beta = -2
+    assert float(losses.author_beta_loss(0.5, 0.0, 2.0)) == pytest.approx(-1.0)
+    g = jax.grad(losses.author_beta_loss, argnums=(0, 1, 2))(0.5, 0.0, 2.0)
+    assert float(g[0]) == pytest.approx(-2.0) and float(g[1]) == 0.0 and float(g[2]) == 0.0
+    # the adversary's entropy (-m_w) below the agent's: beta rises; above: beta falls
+    up = _sgd_step(lambda b: losses.author_beta_loss(b, -3.0, -1.0), jnp.float32(0.0))
+    down = _sgd_step(lambda b: losses.author_beta_loss(b, math.log(2.0), math.log(2.0) - 1),
+                     jnp.float32(0.0))
+    # steps: 0.1 * e^-3 * 2 up; 0.1 * 2 * 1 down
+    assert float(up) == pytest.approx(0.2 * math.exp(-3.0), rel=1e-5)
+    assert float(down) == pytest.approx(-0.2, rel=1e-5)
+    # equal entropies: the rule's target, no step
+    assert float(jax.grad(losses.author_beta_loss)(0.3, -2.0, -2.0)) == 0.0
+
+
+def _learner(**kw):
+    cfg = Config(**{**dict(variant="saac-msd", hidden=(8,), batch_size=4), **kw})
+    return Learner(cfg, obs_size=3, action_size=2)
+
+
+def test_author_rule_actor_gradient_is_sac_at_alpha_minus_beta():
+    learner = _learner(beta_rule="author")
+    st = learner.init(jax.random.PRNGKey(0))
+    obs = jax.random.normal(jax.random.PRNGKey(1), (4, 3))
+    eps = jax.random.normal(jax.random.PRNGKey(2), (4, 2))
+    own = jnp.array([-1.0, 0.5, -2.0, 3.0])
+
+    def g(adv_own, alpha=0.2, beta=0.05, adv=st.adv_actor):
+        return jax.grad(lambda p: learner.agent_actor_loss(
+            p, st.critic, st.actor, adv, obs, eps, alpha, beta, adv_own)[0])(st.actor)
+
+    base = g(own)
+    other = g(own + 10.0, adv=learner.actor_net.init(jax.random.PRNGKey(9), obs))
+    sac = jax.grad(lambda p: learner.agent_actor_loss(
+        p, st.critic, st.actor, None, obs, eps, 0.2 - 0.05, 0.0)[0])(st.actor)
+    for a, b, c in zip(jax.tree.leaves(base), jax.tree.leaves(other), jax.tree.leaves(sac)):
+        np.testing.assert_allclose(a, b, rtol=1e-6, atol=1e-7)  # the adversary does not matter
+        np.testing.assert_allclose(a, c, rtol=1e-5, atol=1e-6)  # SAC with alpha - beta
+    with pytest.raises(ValueError, match="author"):
+        learner.agent_actor_loss(st.actor, st.critic, st.actor, st.adv_actor, obs, eps, 0.2,
+                                 0.05)
+
+
+def test_repulsion_clip_sets_where_the_densities_are_compared():
+    learner = _learner(repulsion_clip=0.25)
+    st = learner.init(jax.random.PRNGKey(0))
+    obs = jax.random.normal(jax.random.PRNGKey(1), (4, 3))
+    eps = 3.0 * jax.random.normal(jax.random.PRNGKey(2), (4, 2))
+    _, (_, _, rep) = learner.agent_actor_loss(st.actor, st.critic, st.actor, st.adv_actor, obs,
+                                              eps, 0.2, 0.5)
+    m, ls = learner.dist_params(st.actor, obs)
+    at = jnp.clip(m + jnp.exp(ls) * eps, -0.25, 0.25)
+    assert float(jnp.abs(at).max()) == 0.25  # some dimensions are clipped
+    expect = (networks.log_prob_at(m, ls, at) -
+              networks.log_prob_at(*learner.dist_params(st.adv_actor, obs), at))
+    np.testing.assert_allclose(rep, expect, rtol=1e-5)
+
+
+def test_adv_init_agent_copies_theta_so_the_repulsion_starts_at_zero():
+    learner = _learner(adv_init="agent")
+    st = learner.init(jax.random.PRNGKey(0))
+    for a, b in zip(jax.tree.leaves(st.actor), jax.tree.leaves(st.adv_actor)):
+        np.testing.assert_array_equal(a, b)
+    obs = jax.random.normal(jax.random.PRNGKey(1), (4, 3))
+    eps = jax.random.normal(jax.random.PRNGKey(2), (4, 2))
+    _, (_, _, rep) = learner.agent_actor_loss(st.actor, st.critic, st.actor, st.adv_actor, obs,
+                                              eps, 0.2, 0.5)
+    np.testing.assert_array_equal(rep, 0.0)
+    # the critics and the agent's actor are those of the independent init (same keys)
+    ind = _learner().init(jax.random.PRNGKey(0))
+    for a, b in zip(jax.tree.leaves((ind.actor, ind.critic)), jax.tree.leaves((st.actor,
+                                                                              st.critic))):
+        np.testing.assert_array_equal(a, b)
+    assert not all(np.array_equal(a, b) for a, b in zip(jax.tree.leaves(ind.adv_actor),
+                                                        jax.tree.leaves(st.actor)))
+
+
+SAAC_METRICS = {"saturation", "kl_mean_term", "kl_spread_term", "beta_kl", "alpha_entropy"}
+
+
+@pytest.mark.parametrize("variant", ["saac-msd", "saac-cons"])
+def test_beta_rules_adv_alpha_and_the_new_metrics(variant):
+    batch = _fixed_batch(3, 2, 4)
+    runs = {}
+    for name, kw in {"paper": {}, "fixed": dict(beta_rule="fixed"),
+                     "author": dict(beta_rule="author"),
+                     "adv03": dict(adv_alpha=0.3, init_alpha=0.3),
+                     "shared03": dict(init_alpha=0.3),
+                     "adv07": dict(adv_alpha=0.7, init_alpha=0.3),
+                     "bmax": dict(beta_max=0.01, adv_init="agent", repulsion_clip=3.0)}.items():
+        learner = _learner(variant=variant, **kw)
+        st = learner.init(jax.random.PRNGKey(0))
+        st, m = jax.jit(learner.update)(st, batch, jax.random.PRNGKey(4))
+        runs[name] = (learner, st, {k: float(v) for k, v in m.items()})
+    keys = {frozenset(m) for _, _, m in runs.values()}
+    assert len(keys) == 1  # every config of one variant logs the same metrics
+    assert SAAC_METRICS <= set(next(iter(keys)))
+    for name, (learner, st, m) in runs.items():
+        assert all(np.isfinite(v) for v in m.values()), name
+        assert m["beta_kl"] == pytest.approx(m["beta"] * m["kl"], rel=1e-6)
+        assert m["alpha_entropy"] == pytest.approx(m["alpha"] * m["entropy"], rel=1e-6)
+        assert 0.0 <= m["saturation"] <= 1.0
+        assert m["kl_mean_term"] >= 0.0 and m["kl_mean_term"] + m["kl_spread_term"] >= 0.0
+    # fixed: beta stays at init_beta, no beta loss, Adam untouched
+    _, st, m = runs["fixed"]
+    assert float(st.log_beta) == float(jnp.log(jnp.float32(0.01))) and m["beta_loss"] == 0.0
+    # paper at KL > A_bar = 2: beta falls; beta_max = init_beta: it cannot rise above it
+    assert runs["paper"][2]["beta"] < 0.01 and runs["bmax"][2]["beta"] <= 0.01
+    # author: beta moves by the sign of m_w - m_t, opposite to the loss's gradient
+    assert runs["author"][2]["beta"] != 0.01
+    # adv_alpha: a fixed temperature equal to the shared alpha gives the same step; another
+    # one changes the adversary's loss by (a1 - a2) * mean log pi = -(a1 - a2) * entropy
+    m03, ms, m07 = runs["adv03"][2], runs["shared03"][2], runs["adv07"][2]
+    assert m03["adv_actor_loss"] == ms["adv_actor_loss"] and m03["kl"] == ms["kl"]
+    assert m07["adv_entropy"] == m03["adv_entropy"]
+    if variant == "saac-msd":  # Q_psi at the adversary's sample does not depend on it
+        assert m07["adv_actor_loss"] - m03["adv_actor_loss"] == pytest.approx(
+            -(0.7 - 0.3) * m03["adv_entropy"], rel=1e-4)
+    else:  # Cons: the cost critic's soft target uses the adversary's temperature too
+        assert m03["cost_critic_loss"] == ms["cost_critic_loss"]
+        assert m07["cost_critic_loss"] != m03["cost_critic_loss"]
+
+
+def test_beta_max_pins_beta_with_a_target_above_the_kl():
+    """Issue 12: with adv_init=agent, beta_max=0.1 and target_kl=500 (far above the KL the
+    game reaches), the paper's rule pushes beta up every step; the clip holds it at beta_max
+    and training stays finite. 400 SAAC-MSD steps on one fixed batch (tiny nets, 3-dim actions,
+    beta_lr 0.02 so that log beta covers log(0.1 / 0.01) = 2.3 in about 120 steps)."""
+    obs_size, a, b = 8, 3, 64
+    cfg = Config(variant="saac-msd", batch_size=b, hidden=(32, 32), adv_init="agent",
+                 beta_max=0.1, target_kl=500.0, beta_lr=0.02)
+    learner = Learner(cfg, obs_size, a)
+    batch = _fixed_batch(obs_size, a, b)
+
+    def body(st, key):
+        st, m = learner.update(st, batch, key)
+        return st, m
+
+    st, m = jax.jit(lambda st: jax.lax.scan(
+        body, st, jax.random.split(jax.random.PRNGKey(3), 400)))(
+        learner.init(jax.random.PRNGKey(0)))
+    for k, v in m.items():
+        assert np.all(np.isfinite(v)), k
+    beta = np.asarray(m["beta"])
+    assert beta.max() <= np.float32(0.1) * (1 + 1e-6)
+    np.testing.assert_allclose(beta[-200:], 0.1, rtol=1e-6)  # pinned at beta_max
+    assert float(jnp.exp(st.log_beta)) == pytest.approx(0.1, rel=1e-6)
+    assert np.all(np.asarray(m["kl"]) < 500.0)  # the target stays out of reach
+    assert float(np.asarray(m["kl"])[0]) < 1.0  # omega = theta at the start
+    assert float(np.asarray(m["entropy"]).min()) > -5 * a
+
+
+def test_tqc_gets_tqc_network_sizes_and_saac_cvar_keeps_all_atoms():
+    def widths(params):
+        return [leaf.shape[-1] for path, leaf in jax.tree_util.tree_leaves_with_path(params)
+                if "kernel" in jax.tree_util.keystr(path)]
+
+    for variant in ("tqc", "tqc-cvar"):
+        learner = Learner(Config(variant=variant, hidden=(16, 16)), obs_size=3, action_size=2)
+        st = learner.init(jax.random.PRNGKey(0))
+        assert widths(st.critic) == [512, 512, 512, 25]  # 3 x 512 (per critic, stacked)
+        assert jax.tree.leaves(st.critic)[0].shape[0] == 5
+        assert widths(st.actor) == [16, 16, 4]  # the actor keeps hidden
+    learner = Learner(Config(variant="tqc", critic_hidden=(8,)), obs_size=3, action_size=2)
+    assert widths(learner.init(jax.random.PRNGKey(0)).critic) == [8, 25]
+    for variant in ("sac", "saac-msd", "saac-cons", "saac-cvar"):
+        c = Config(variant=variant, hidden=(16, 16))
+        assert c.critic_widths == (16, 16)
+    assert Config(variant="saac-cvar").drop == 0
+    # all 2 x 25 atoms in saac-cvar's target
+    learner = Learner(Config(variant="saac-cvar", hidden=(8,), batch_size=2), 3, 2)
+    st = learner.init(jax.random.PRNGKey(0))
+    batch = _fixed_batch(3, 2, 2)
+    discount = 0.99 * jnp.ones(2)
+    _, (_, target) = learner._critic_loss(st.critic, st, batch, discount, batch.action,
+                                          jnp.zeros(2), 0.1)
+    assert target.shape == (2, 50)
+
+
+def test_registries_cover_every_config_choice():
+    from saacjax import config as config_lib, risk, variants
+    assert set(risk.BETA_RULES) == set(config_lib.BETA_RULES)
+    assert {variants.spec(v).risk for v in variants.VARIANTS} - {None} == set(risk.RISK_HEADS)
+    assert risk.BETA_RULES["fixed"].loss is None
+    assert risk.BETA_RULES["author"].repulsion == "author" and risk.BETA_RULES["author"].own_samples
+    # the paper's entry is losses.beta_loss: KL 1 below target 2 -> gradient -1
+    g = jax.grad(risk.BETA_RULES["paper"].loss)(0.0, {"kl": 1.0}, 2.0)
+    assert float(g) == -1.0
