@@ -1,12 +1,20 @@
 """One declarative protocol per artefact of the paper (SAAC, Sec. 5, Tables 1-3, Fig. 5).
 
-Every protocol follows Sec. 5: 9 seeds, 1M env steps per seed, an evaluation every 1000 env
-steps; all other hyperparameters are saacjax.Config's defaults (SAC, Haarnoja et al. 2018,
-App. D). A protocol becomes one ``saacjax.Config`` per method with ``configs``; the number
-of seeds, the number of steps and any other Config field can be overridden there, and every
-override is checked before any training starts.
+Every protocol follows Sec. 5: 9 seeds, 1M env steps per seed, one gradient update per env
+step; all other hyperparameters are saacjax.Config's defaults (SAC, Haarnoja et al. 2018,
+App. D). Two things differ from the paper by default, and each is one setting away:
+  * the layout: the env steps of a seed are collected by ``num_envs = 100`` envs at a time
+    (still one update per env step), where the paper used 1 env per seed. One env per seed
+    makes 1M sequential physics steps, about 4 h on an H100 (docs/benchmarks.md); with
+    ``--set num_envs=1`` a protocol runs the paper's layout;
+  * the evaluation schedule: 10 episodes every 10,000 env steps, where the paper evaluated
+    every 1000 (``--paper-eval`` in experiments.run, i.e. ``eval_interval=1000``).
+Both are written into every run's config and summary, and the report names them.
 
-Method names are saacjax variant names; a method's run directory is
+A protocol becomes one ``saacjax.Config`` per method with ``configs``; the number of seeds,
+the number of steps and any other Config field can be overridden there, and every override is
+checked before any training starts. A method is a saacjax variant name, or a named setting
+of one (``Protocol.settings``: e.g. the repulsion sweep's ``msd-fixed``); its run directory is
 ``<results>/<protocol>/<method>``.
 """
 from __future__ import annotations
@@ -35,7 +43,11 @@ class Protocol:
     methods: tuple[str, ...]  # saacjax variants; "sac" is the efficiency baseline
     seeds: int = 9
     total_steps: int = 1_000_000
-    eval_interval: int = 1_000
+    eval_interval: int = 10_000  # the paper: PAPER_EVAL_INTERVAL
+    num_envs: int = 100  # envs per seed (the paper: 1)
+    log_interval: int = 10_000
+    # Methods that are not plain variants: method -> (variant, {Config field: value}).
+    settings: tuple[tuple[str, str, tuple[tuple[str, Any], ...]], ...] = ()
     # Fractions of total_steps at which the visited evaluation states are saved (Fig. 5).
     state_stages: tuple[float, ...] = ()
     # The paper's numbers: method -> (efficiency xSAC, # failures mean, # failures sigma).
@@ -52,6 +64,16 @@ class Protocol:
 
     def paper_rows(self) -> dict[str, tuple[float, float, float]]:
         return {m: (e, f, s) for m, e, f, s in self.paper}
+
+    def method(self, name: str) -> tuple[str, dict]:
+        """(variant, Config fields) of method ``name``."""
+        for m, variant, fields in self.settings:
+            if m == name:
+                return variant, dict(fields)
+        return name, {}
+
+
+PAPER_EVAL_INTERVAL = 1_000  # the paper's evaluation schedule (Sec. 5)
 
 
 PROTOCOLS: dict[str, Protocol] = {p.name: p for p in (
@@ -78,6 +100,25 @@ PROTOCOLS: dict[str, Protocol] = {p.name: p for p in (
         title="Visited evaluation states (PCA) at stages of training on walker_walk",
         task="walker_walk", methods=("sac", "saac-cons", "saac-msd"),
         state_stages=(0.0, 0.2, 0.4, 0.6, 1.0)),
+    # Issue 12: does SAAC-MSD's repulsion act, and is there a stable setting of beta in which
+    # it has fewer training failures than SAC at equal or better return? 3 seeds, 300k steps.
+    Protocol(
+        name="repulsion", artefact="no table (beta-rule sweep, docs/benchmarks.md)",
+        title="SAAC-MSD's beta rules against SAC on walker_walk",
+        task="walker_walk", seeds=3, total_steps=300_000,
+        methods=("sac", "msd-paper", "msd-paper-agent", "msd-bmax0.01", "msd-bmax0.1",
+                 "msd-fixed", "msd-author"),
+        settings=(
+            ("msd-paper", "saac-msd", ()),
+            ("msd-paper-agent", "saac-msd", (("adv_init", "agent"),)),
+            ("msd-bmax0.01", "saac-msd", (("adv_init", "agent"), ("beta_max", 0.01),
+                                          ("target_kl", 1000.0))),
+            ("msd-bmax0.1", "saac-msd", (("adv_init", "agent"), ("beta_max", 0.1),
+                                         ("target_kl", 1000.0))),
+            ("msd-fixed", "saac-msd", (("adv_init", "agent"), ("beta_rule", "fixed"),
+                                       ("init_beta", 0.01))),
+            ("msd-author", "saac-msd", (("adv_init", "agent"), ("beta_rule", "author"))),
+        )),
 )}
 
 
@@ -145,7 +186,8 @@ def configs(name: str, *, results="results", seeds: int | None = None,
         raise ValueError(f"protocol {name} has no method(s) {odd}; its methods: "
                          f"{', '.join(proto.methods)}")
     fields = dict(seeds=proto.seeds, total_steps=proto.total_steps,
-                  eval_interval=proto.eval_interval, progress=False)
+                  eval_interval=proto.eval_interval, num_envs=proto.num_envs,
+                  log_interval=proto.log_interval, progress=False)
     fields.update(overrides)
     if proto.state_stages and "eval_obs_steps" not in overrides:
         total, every = fields["total_steps"], fields["eval_interval"]
@@ -154,9 +196,10 @@ def configs(name: str, *, results="results", seeds: int | None = None,
     out = {}
     for method in chosen:
         run_dir = pathlib.Path(results) / name / method
+        variant, own = proto.method(method)
         try:
-            out[method] = Config(task=proto.task, variant=method, run_dir=str(run_dir),
-                                 **fields)
+            out[method] = Config(task=proto.task, variant=variant, run_dir=str(run_dir),
+                                 **{**fields, **own})
         except (ValueError, TypeError) as e:
             raise ValueError(f"protocol {name}, method {method}: {e}") from None
     return out

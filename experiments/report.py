@@ -119,6 +119,36 @@ def _num(x: float) -> str:
     return f"{x:,.2f}"
 
 
+def _pm(x: metrics.SeedSummary | None) -> str:
+    """"mean ± σ", or "mean (1 seed)" where σ over one seed would be a meaningless 0."""
+    if x is None:
+        return "n/a"
+    if len(x.per_seed) == 1:
+        return f"{_num(x.mean)} (1 seed)"
+    return f"{_num(x.mean)} ± {_num(x.std)}"
+
+
+# The paper's protocol (Sec. 5, experiments/protocols.py): what a run must use to be compared
+# with the paper's numbers.
+PAPER_PROTOCOL = {"seeds": 9, "total_steps": 1_000_000, "num_envs": 1, "eval_interval": 1_000}
+
+
+def protocol_deviations(runs: Mapping[str, Run], proto=None) -> list[str]:
+    """How the runs depart from the paper's protocol (empty when they follow it)."""
+    want = dict(PAPER_PROTOCOL)
+    if proto is not None:
+        want.update(seeds=proto.seeds, total_steps=proto.total_steps)
+    out = []
+    labels = {"seeds": "seeds", "total_steps": "env steps per seed",
+              "num_envs": "envs per seed", "eval_interval": "env steps between evaluations"}
+    for key, value in want.items():
+        got = sorted({r.config.get(key) for r in runs.values()}, key=str)
+        if got != [value]:
+            shown = ", ".join(f"{g:,}" if isinstance(g, int) else str(g) for g in got)
+            out.append(f"{labels[key]} {shown} (paper: {value:,})")
+    return out
+
+
 def _eff_cell(e: metrics.Efficiency | None) -> str:
     if e is None:
         return "n/a"
@@ -137,8 +167,8 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
     lines = [f"# {name}: {proto.title if proto else 'report'}", ""]
     if proto:
         lines += [f"Reproduces {proto.artefact} of the SAAC paper. Protocol: "
-                  f"{proto.seeds} seeds, {proto.total_steps:,} env steps per seed, an "
-                  f"evaluation every {proto.eval_interval:,} env steps.", ""]
+                  f"{proto.seeds} seeds, {proto.total_steps:,} env steps per seed, one "
+                  f"gradient update per env step.", ""]
     seeds = sorted({r.config["seeds"] for r in runs.values()})
     totals = sorted({r.config["total_steps"] for r in runs.values()})
     lines += [
@@ -148,10 +178,18 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         f"- env steps per seed: {', '.join(f'{t:,}' for t in totals)}; evaluation every "
         f"{cfg['eval_interval']:,} env steps, {cfg['eval_episodes']} episode(s) per seed "
         f"(deterministic policy)",
+        "- layout: " + "; ".join(sorted({
+            f"{r.config['num_envs']} env(s) per seed, "
+            f"{r.config.get('updates_per_step', 1.0):g} update(s) per env step"
+            for r in runs.values()})) + " (the paper: 1 env per seed, 1 update per env step)",
         f"- efficiency threshold: f = {f:g} of R* (SAC's maximum seed-mean evaluation "
         f"return)" + (f" = {eff0.target / f:,.2f}; f·R* = {eff0.target:,.2f}"
                       if eff0 else ""),
         "- σ: standard deviation across seeds (ddof = 0)", ""]
+    off = protocol_deviations(runs, proto)
+    if off:
+        lines += ["**Warning: not the paper's protocol** (" + "; ".join(off) + "). The numbers "
+                  "below are not comparable with the paper's.", ""]
     unfinished = [r for r in runs.values() if not r.finished]
     if unfinished:
         lines += ["**Incomplete:** " + ", ".join(
@@ -160,10 +198,7 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
     lines += ["| Method | Efficiency (xSAC) | # Failures ± σ | Final return ± σ |",
               "|---|---|---|---|"]
     for row in rows:
-        fail = (f"{_num(row.failures.mean)} ± {_num(row.failures.std)}"
-                if row.failures else "n/a")
-        ret = (f"{_num(row.final_return.mean)} ± {_num(row.final_return.std)}"
-               if row.final_return else "n/a")
+        fail, ret = _pm(row.failures), _pm(row.final_return)
         lines.append(f"| {_name(row.method)} | {_eff_cell(row.efficiency)} | {fail} | {ret} |")
     lines.append("")
     if note:
@@ -202,9 +237,16 @@ def _figure(ncols: int = 1, nrows: int = 1, size=(6.0, 4.0)):
     return fig, fig.subplots(nrows, ncols, squeeze=False)
 
 
-def _band(ax, steps, values, label, color):
+# Line style and marker per method, so that overlapping curves (failures often coincide)
+# stay apart in print and for colour-blind readers, not by colour alone.
+STYLES = (("-", "o"), ("--", "s"), ("-.", "^"), (":", "D"), ("-", "v"), ("--", "P"))
+
+
+def _band(ax, steps, values, label, color, style=("-", None)):
     mean, std = metrics.mean_std(values)
-    ax.plot(steps, mean, label=label, color=color)
+    line, marker = style
+    ax.plot(steps, mean, label=label, color=color, linestyle=line, marker=marker,
+            markersize=4, markevery=max(1, len(steps) // 10))
     ax.fill_between(steps, mean - std, mean + std, color=color, alpha=0.2, linewidth=0)
 
 
@@ -222,16 +264,39 @@ def plot_curves(runs: Mapping[str, Run], path, *, stream: str, key: str, ylabel:
     ax = axes[0, 0]
     if hline is not None:
         ax.axhline(hline[0], color="0.4", linestyle="--", linewidth=1, label=hline[1])
-    for (m, r), c in zip(runs.items(), _colors(runs)):
+    for i, ((m, r), c) in enumerate(zip(runs.items(), _colors(runs))):
         rows = r.eval_rows if stream == "eval" else r.train_rows
         if rows:
-            _band(ax, *metrics.eval_curve(rows, key), _name(m), c)
+            _band(ax, *metrics.eval_curve(rows, key), _name(m), c, STYLES[i % len(STYLES)])
     ax.set_xlabel("env steps (per seed)")
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(alpha=0.3)
-    ax.legend()
+    # outside the axes, right of them: it never covers a curve
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize="small")
     fig.savefig(path, dpi=110)
+
+
+RETURN_LABEL = "evaluation return (sum of rewards over a 1000-step episode)"
+FAILURES_LABEL = "cumulative failures (training env steps with a violated constraint)"
+
+
+def plot_run_curves(runs: Mapping[str, Run], out_dir) -> list[pathlib.Path]:
+    """return.png and failures.png of any runs (single runs: ``python -m saacjax plot``)."""
+    out_dir = pathlib.Path(out_dir)
+    paths = []
+    if any(r.eval_rows for r in runs.values()):
+        plot_curves(runs, out_dir / "return.png", stream="eval", key="return",
+                    ylabel=RETURN_LABEL, title="evaluation return (mean ± 1 std over seeds)")
+        paths.append(out_dir / "return.png")
+    if any(r.train_rows for r in runs.values()):
+        plot_curves(runs, out_dir / "failures.png", stream="train", key="failures_per_seed",
+                    ylabel=FAILURES_LABEL,
+                    title="cumulative training failures (mean ± 1 std over seeds)")
+        paths.append(out_dir / "failures.png")
+    if not paths:
+        raise ValueError("the runs have logged no rows yet (train.jsonl / eval.jsonl)")
+    return paths
 
 
 def state_stages(runs: Mapping[str, Run]) -> list[int]:
@@ -271,11 +336,11 @@ def write_report(exp_dir, f: float = 0.95, out: str = "report.md") -> pathlib.Pa
     eff0 = next((r.efficiency for r in rows if r.efficiency), None)
     figures = []
     plot_curves(runs, exp_dir / "return.png", stream="eval", key="return",
-                ylabel="evaluation return", title="evaluation return (mean ± 1 std over seeds)",
+                ylabel=RETURN_LABEL, title="evaluation return (mean ± 1 std over seeds)",
                 hline=(eff0.target, f"f·R* (f = {f:g})") if eff0 else None)
     figures.append("return.png")
     plot_curves(runs, exp_dir / "failures.png", stream="train", key="failures_per_seed",
-                ylabel="cumulative failures",
+                ylabel=FAILURES_LABEL,
                 title="cumulative training failures (mean ± 1 std over seeds)")
     figures.append("failures.png")
     stages = state_stages(runs)

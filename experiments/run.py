@@ -1,22 +1,26 @@
 """Run a protocol: ``python -m experiments.run PROTOCOL [options]``, then write its report.
 
-    python -m experiments.run table1                           # the paper: 9 seeds x 1M steps
+    python -m experiments.run table1                           # 9 seeds x 1M steps
     python -m experiments.run table1 --seeds 3 --steps 100000  # smaller
+    python -m experiments.run table1 --paper-eval              # evaluate every 1000 steps
     python -m experiments.run figure5 --set eval_episodes=5 --set num_envs=4
-    python -m experiments.run table2 --methods sac,saac-msd    # a subset (e.g. one per GPU)
+    python -m experiments.run table2 --methods sac,saac-msd    # a subset
 
-Each method of the protocol is one ``saacjax.train`` call (its seeds vmapped) into
-``<results>/<protocol>/<method>/``. Running the same command again is safe:
-  * a finished method (summary.json present) is skipped;
-  * a started one (config.json, no summary.json) is resumed from its newest good checkpoint;
-  * a method directory whose saved config differs from the requested one is an error that
-    names the differing fields: results are never overwritten or mixed silently.
+Every method of the protocol trains in one ``saacjax.train_many`` call: the methods, each
+with its seeds vmapped, are compiled into one program that steps all their envs in one
+batched physics step (docs/design.md, "Many runs in one program"); each method still gets
+its own directory ``<results>/<protocol>/<method>/``, exactly as ``saacjax.train`` writes
+it. Running the same command again is safe:
+  * a finished method (summary.json at its total_steps) is skipped;
+  * a started one (config.json, no summary.json) is resumed from its newest good checkpoint,
+    and so is a finished one asked for more steps (``saacjax.rundir.RESUMABLE_CHANGES``);
+  * a method directory whose saved config differs otherwise from the requested one is an
+    error that names the differing fields: results are never overwritten or mixed silently.
 Every method's directory is checked before any training starts.
 """
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import pathlib
 import sys
@@ -25,22 +29,7 @@ from typing import Any, Callable, Mapping
 
 from experiments import protocols
 from saacjax.config import Config
-
-# Fields that may differ between the saved and the requested config: they change neither
-# the run nor where it is (the trainer lets them change on resume too).
-IGNORED_FIELDS = ("run_dir", "progress", "log_backends")
-
-
-def config_diff(saved: Config, wanted: Config) -> dict[str, tuple[Any, Any]]:
-    """field -> (saved value, requested value) for every field that matters and differs."""
-    out = {}
-    for f in dataclasses.fields(Config):
-        if f.name in IGNORED_FIELDS:
-            continue
-        a, b = getattr(saved, f.name), getattr(wanted, f.name)
-        if a != b:
-            out[f.name] = (a, b)
-    return out
+from saacjax.rundir import RESUMABLE_CHANGES, config_diff  # noqa: F401 - one list for both
 
 
 def method_status(cfg: Config) -> str:
@@ -63,7 +52,14 @@ def method_status(cfg: Config) -> str:
         raise ValueError(f"{run_dir} holds a run with a different config ({detail}). "
                          f"Request the saved settings, or use another --results directory; "
                          f"nothing was overwritten")
-    return "finished" if (run_dir / "summary.json").exists() else "resume"
+    summary = run_dir / "summary.json"
+    if not summary.exists():
+        return "resume"
+    try:
+        done = json.loads(summary.read_text()).get("env_steps", saved.total_steps)
+    except ValueError:
+        done = 0
+    return "finished" if done >= cfg.total_steps else "resume"
 
 
 def _check_meta(exp_dir: pathlib.Path, meta: dict) -> None:
@@ -71,7 +67,7 @@ def _check_meta(exp_dir: pathlib.Path, meta: dict) -> None:
     if not path.exists():
         return
     old = json.loads(path.read_text())
-    keys = ("protocol", "seeds", "steps", "overrides")
+    keys = ("protocol", "seeds", "overrides")  # more steps continue the same protocol
     diff = [k for k in keys if old.get(k) != meta.get(k)]
     if diff:
         detail = "; ".join(f"{k}: saved {old.get(k)!r}, requested {meta.get(k)!r}" for k in diff)
@@ -81,9 +77,13 @@ def _check_meta(exp_dir: pathlib.Path, meta: dict) -> None:
 
 def run(name: str, *, results="results", seeds: int | None = None, steps: int | None = None,
         overrides: Mapping[str, Any] | None = None, methods=None, progress: bool = False,
-        train: Callable | None = None, log: Callable[[str], None] = print) -> dict[str, str]:
+        train: Callable | None = None, train_many: Callable | None = None,
+        max_wall_s: float | None = None, log: Callable[[str], None] = print) -> dict[str, str]:
     """Train every (chosen) method of protocol ``name``; returns method -> what was done
-    ('trained', 'resumed', 'skipped'). ``train`` defaults to saacjax.train."""
+    ('trained', 'resumed', 'skipped', or 'stopped' when max_wall_s ran out).
+
+    By default all of them go to one ``saacjax.train_many`` call (``train_many`` replaces
+    it); with ``train`` (a ``saacjax.train``-like callable) they train one after another."""
     overrides = dict(overrides or {})
     cfgs = protocols.configs(name, results=results, seeds=seeds, steps=steps,
                              overrides=overrides, methods=methods)
@@ -91,6 +91,10 @@ def run(name: str, *, results="results", seeds: int | None = None, steps: int | 
     first = next(iter(cfgs.values()))
     meta = {"protocol": name, "methods": list(protocols.get(name).methods),
             "seeds": first.seeds, "steps": first.total_steps,
+            "layout": {"num_envs_per_seed": first.num_envs,
+                       "updates_per_env_step": first.updates_per_step,
+                       "eval_interval": first.eval_interval,
+                       "eval_episodes": first.eval_episodes},
             "overrides": {k: v for k, v in sorted(overrides.items())
                           if k not in ("seeds", "total_steps", "progress")}}
     meta = json.loads(json.dumps(meta, default=list))  # tuples -> lists, as read back
@@ -98,9 +102,7 @@ def run(name: str, *, results="results", seeds: int | None = None, steps: int | 
     status = {m: method_status(c) for m, c in cfgs.items()}  # all checked before training
     exp_dir.mkdir(parents=True, exist_ok=True)
     (exp_dir / "protocol.json").write_text(json.dumps(meta, indent=2))
-    if train is None:
-        from saacjax import train
-    done = {}
+    done, todo = {}, []
     for m, cfg in cfgs.items():
         what = f"[{name}] {m}: {cfg.seeds} seeds x {cfg.total_steps:,} env steps on {cfg.task}"
         if status[m] == "finished":
@@ -109,11 +111,28 @@ def run(name: str, *, results="results", seeds: int | None = None, steps: int | 
             continue
         resume = status[m] == "resume"
         log(f"{what}: {'resuming' if resume else 'training'} -> {cfg.run_dir}")
+        todo.append(m)
+    if train is not None:
+        for m in todo:
+            t0 = time.perf_counter()
+            train(cfgs[m].replace(progress=progress), resume=status[m] == "resume")
+            log(f"[{name}] {m}: done in {time.perf_counter() - t0:.0f} s")
+            done[m] = "resumed" if status[m] == "resume" else "trained"
+        return {m: done[m] for m in cfgs}
+    if todo:
+        if train_many is None:
+            from saacjax import train_many
         t0 = time.perf_counter()
-        train(cfg.replace(progress=progress), resume=resume)
-        log(f"[{name}] {m}: done in {time.perf_counter() - t0:.0f} s")
-        done[m] = "resumed" if resume else "trained"
-    return done
+        out = train_many([cfgs[m].replace(progress=progress) for m in todo],
+                         resume=[status[m] == "resume" for m in todo], max_wall_s=max_wall_s,
+                         log=log)
+        log(f"[{name}] {', '.join(todo)}: {time.perf_counter() - t0:.0f} s")
+        for m, res in zip(todo, out or [None] * len(todo)):
+            if res is not None and not res.finished:
+                done[m] = "stopped"
+            else:
+                done[m] = "resumed" if status[m] == "resume" else "trained"
+    return {m: done[m] for m in cfgs}
 
 
 def main(argv=None) -> int:
@@ -127,14 +146,29 @@ def main(argv=None) -> int:
     p.add_argument("--methods", help="comma-separated subset of the protocol's methods")
     p.add_argument("--results", default="results", help="results root (default: results)")
     p.add_argument("--f", type=float, default=0.95, help="report's efficiency threshold")
-    p.add_argument("--progress", action="store_true", help="live progress line per method")
+    p.add_argument("--paper-eval", action="store_true",
+                   help=f"the paper's evaluation schedule: every "
+                        f"{protocols.PAPER_EVAL_INTERVAL} env steps (default: every 10,000)")
+    p.add_argument("--max-minutes", type=float,
+                   help="stop cleanly (checkpoints, no summaries) after this long; run the "
+                        "same command again to go on")
+    p.add_argument("--progress", action="store_true", help="live progress line")
     p.add_argument("--no-report", action="store_true", help="train only")
     args = p.parse_args(argv)
     try:
         methods = [m.strip() for m in args.methods.split(",")] if args.methods else None
-        run(args.protocol, results=args.results, seeds=args.seeds, steps=args.steps,
-            overrides=protocols.parse_sets(args.set), methods=methods,
-            progress=args.progress)
+        overrides = protocols.parse_sets(args.set)
+        if args.paper_eval:
+            if overrides.get("eval_interval", protocols.PAPER_EVAL_INTERVAL) != \
+                    protocols.PAPER_EVAL_INTERVAL:
+                raise ValueError("--paper-eval and --set eval_interval=... disagree; give one")
+            overrides["eval_interval"] = protocols.PAPER_EVAL_INTERVAL
+        done = run(args.protocol, results=args.results, seeds=args.seeds, steps=args.steps,
+                   overrides=overrides, methods=methods, progress=args.progress,
+                   max_wall_s=None if args.max_minutes is None else 60.0 * args.max_minutes)
+        if "stopped" in done.values():
+            print(f"stopped early (--max-minutes): run the same command again to go on")
+            return 0
         if not args.no_report:
             from experiments import report
             path = report.write_report(pathlib.Path(args.results) / args.protocol, f=args.f)

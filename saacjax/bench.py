@@ -13,14 +13,21 @@ Measured on whatever device JAX finds, side by side in one process:
             step and timed env steps (setting (b) on a GPU); see ``bench_brax``;
   scaling:  saac-msd under the paper protocol with 9 x n seeds sharded over n = 1, 2, 4, ...
             of the devices JAX sees (Config.devices), and each count's efficiency: its env
-            steps/s over n times the 1-device figure (target 0.85); see ``bench_scaling``.
-Timings exclude compilation (each function runs once before the clock starts).
+            steps/s over n times the 1-device figure (target 0.85); see ``bench_scaling``;
+  protocol: a whole protocol (``--protocol table1``, its methods in one program through
+            experiments.run), wall time with compile and evaluation included, its breakdown,
+            and the physics alone for the same env steps and batch (the floor no trainer
+            can beat) with the ratio to it; see ``bench_protocol``.
+Timings exclude compilation (each function runs once before the clock starts), except the
+protocol section's wall time, which is what a user waits.
 """
 from __future__ import annotations
 
 import argparse
 import contextlib
 import json
+import math
+import pathlib
 import platform
 import time
 
@@ -94,7 +101,7 @@ def bench_train(variant: str, task: str, seeds: int, num_envs: int, batch_size: 
                  log_interval=log_interval, eval_interval=log_interval,
                  checkpoint_interval=log_interval, total_steps=log_interval * 10,
                  replay_capacity=replay_capacity, hidden=tuple(hidden), progress=False,
-                 devices=devices)
+                 devices=devices, eval_mode="host")  # the chunk alone: no evaluation slots
     tr = Trainer(cfg, env)
     ts = tr.init()
     t0 = time.perf_counter()
@@ -302,10 +309,95 @@ def bench_brax(task: str = "walker_walk", num_envs: int = 128, batch_size: int =
             "ratio_ours_over_brax": ours_sps / brax_sps}
 
 
-SECTIONS = ("updates", "train", "envs", "brax", "scaling")
+def physics_floor(trainers, iterations: int = 20) -> dict:
+    """Seconds per iteration of the batched physics alone of a program of ``trainers``: one
+    ``vmap``ped env step over every run's training envs and (when they step in the chunk)
+    evaluation slots, uniform random actions, ``iterations`` steps in one ``lax.scan``."""
+    from saacjax import rollout
+    from saacjax.loop import Program
+
+    prog = Program(trainers)
+    key = jax.random.PRNGKey(0)
+    states, shapes = [], []
+    for t in trainers:
+        c = t.cfg
+        states.append(rollout.batched_reset(t.env, jax.random.split(key, (c.seeds, c.num_envs))))
+        shapes.append((c.seeds, c.num_envs))
+        if t.steps_evals:
+            n, p = t.n_slots, c.eval_episodes
+            keys = jax.random.split(key, (n * c.seeds, p))
+            flat = rollout.batched_reset(t.env, keys)
+            states.append(jax.tree.map(lambda x: x.reshape((n, c.seeds) + x.shape[1:]), flat))
+            shapes.append((n, c.seeds, p))
+    a = trainers[0].env.action_size
+
+    @jax.jit
+    def run(states, key):
+        def body(carry, k):
+            ks = jax.random.split(k, len(carry))
+            parts = [(s, jax.random.uniform(kk, shape + (a,), minval=-1.0, maxval=1.0),
+                      len(shape)) for s, shape, kk in zip(carry, shapes, ks)]
+            return tuple(prog._physics(parts)), None
+        out, _ = jax.lax.scan(body, tuple(states), jax.random.split(key, iterations))
+        return out
+
+    sec, _ = _time(run, tuple(states), key, repeats=2)
+    envs = sum(math.prod(sh) for sh in shapes)
+    return {"envs_in_batch": envs, "iterations": iterations,
+            "seconds_per_iteration": sec / iterations,
+            "env_steps_per_s": envs * iterations / sec}
 
 
-def run(cpu_smoke: bool = False, sections=SECTIONS) -> dict:
+def bench_protocol(name: str = "table1", seeds: int | None = None, steps: int | None = None,
+                   overrides: dict | None = None, methods=None, results: str | None = None,
+                   floor_iterations: int = 20) -> dict:
+    """One whole protocol as ``make reproduce`` runs it (all methods in one program), timed
+    from the call to the last summary, into a fresh results directory; then the breakdown
+    (first chunk = compile + one chunk, training chunks, final evaluation flush and
+    checkpoints) from the runs' own logs, and the physics floor of the same batch."""
+    import statistics
+    import tempfile
+
+    from experiments import protocols
+    from experiments import run as runner
+    from saacjax.logger import read_jsonl
+    from saacjax.loop import Trainer, make_env
+
+    results = results or tempfile.mkdtemp(prefix="saacjax-bench-protocol-")
+    t0 = time.perf_counter()
+    runner.run(name, results=results, seeds=seeds, steps=steps, overrides=overrides,
+               methods=methods, log=lambda msg: None)
+    wall = time.perf_counter() - t0
+    cfgs = protocols.configs(name, results=results, seeds=seeds, steps=steps,
+                             overrides=overrides, methods=methods)
+    first = next(iter(cfgs.values()))
+    run_dir = pathlib.Path(first.run_dir)
+    times = [r["time_s"] for r in read_jsonl(run_dir / "train.jsonl")]
+    summary = json.loads((run_dir / "summary.json").read_text())
+    chunks = [b - a for a, b in zip(times, times[1:])]
+    steady = statistics.median(chunks) if chunks else times[0]
+    env = make_env(first)
+    trainers = [Trainer(c, env) for c in cfgs.values()]
+    floor = physics_floor(trainers, floor_iterations)
+    iters = first.total_steps // first.num_envs
+    floor_s = floor["seconds_per_iteration"] * iters
+    env_steps = sum(c.total_steps * c.seeds for c in cfgs.values())
+    return {"protocol": name, "methods": list(cfgs), "seeds": first.seeds,
+            "total_steps": first.total_steps, "num_envs": first.num_envs,
+            "eval_interval": first.eval_interval, "eval_episodes": first.eval_episodes,
+            "eval_in_chunk": trainers[0].eval_in_chunk, "env_steps_all_runs": env_steps,
+            "wall_s": wall, "first_chunk_s": times[0], "chunk_s_median": steady,
+            "chunks": len(times), "training_s": times[-1],
+            "after_training_s": summary["wall_time_s"] - times[-1],
+            "env_steps_per_s": env_steps / wall, "physics": floor,
+            "physics_floor_s": floor_s, "ratio_to_floor": wall / floor_s,
+            "results": results}
+
+
+SECTIONS = ("updates", "train", "envs", "brax", "scaling", "protocol")
+
+
+def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None) -> dict:
     out = {"device": _device(), "jax": jax.__version__, "python": platform.python_version(),
            "cpu_smoke": cpu_smoke}
     if cpu_smoke:
@@ -381,6 +473,25 @@ def run(cpu_smoke: bool = False, sections=SECTIONS) -> dict:
                   f"{r['env_steps_per_s']:10.1f} env steps/s  efficiency "
                   f"{r['efficiency']:.2f} (target 0.85)", flush=True)
         out["scaling"] = rows
+    if "protocol" in sections:
+        kw = dict(protocol or {})
+        if cpu_smoke:
+            kw.setdefault("name", "table1")
+            kw.setdefault("methods", ("sac",))
+            kw.setdefault("seeds", 1)
+            kw.setdefault("steps", 40)
+            kw.setdefault("overrides", dict(
+                hidden=(16, 16), batch_size=16, num_envs=2, warmup_steps=20,
+                replay_capacity=200, log_interval=20, eval_interval=40,
+                checkpoint_interval=40, eval_episodes=1, log_backends=("jsonl",)))
+            kw.setdefault("floor_iterations", 2)
+        r = bench_protocol(**kw)
+        out["protocol"] = r
+        print(f"protocol {r['protocol']} {len(r['methods'])} methods x {r['seeds']} seeds x "
+              f"{r['total_steps']:,} steps, {r['num_envs']} envs/seed: wall {r['wall_s']:.1f} s "
+              f"(first chunk {r['first_chunk_s']:.1f} s, chunk {r['chunk_s_median']:.2f} s x "
+              f"{r['chunks']}, after training {r['after_training_s']:.1f} s); physics floor "
+              f"{r['physics_floor_s']:.1f} s, ratio {r['ratio_to_floor']:.2f}", flush=True)
     return out
 
 
@@ -389,9 +500,26 @@ def main(argv=None) -> int:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--cpu-smoke", action="store_true", help="tiny sizes: tests the harness")
     p.add_argument("--only", nargs="+", choices=SECTIONS, default=SECTIONS)
-    p.add_argument("--json", help="write the results here")
+    p.add_argument("--json", help="write the results here (default: print the JSON)")
+    p.add_argument("--protocol", default="table1",
+                   help="protocol section: which protocol (default table1)")
+    p.add_argument("--seeds", type=int, help="protocol section: seeds per method")
+    p.add_argument("--steps", type=int, help="protocol section: env steps per seed")
+    p.add_argument("--methods", help="protocol section: comma-separated subset of methods")
+    p.add_argument("--set", action="append", metavar="FIELD=VALUE", default=[],
+                   help="protocol section: any other Config field")
+    p.add_argument("--results", help="protocol section: results directory (default: a "
+                                     "fresh temporary one)")
     a = p.parse_args(argv)
-    res = run(a.cpu_smoke, tuple(a.only))
+    proto = None
+    if "protocol" in a.only:
+        from experiments import protocols
+        proto = dict(name=a.protocol, seeds=a.seeds, steps=a.steps,
+                     overrides=protocols.parse_sets(a.set) or None, results=a.results,
+                     methods=a.methods.split(",") if a.methods else None)
+        if a.cpu_smoke:
+            proto = {k: v for k, v in proto.items() if v is not None}
+    res = run(a.cpu_smoke, tuple(a.only), proto)
     text = json.dumps(res, indent=2, default=float)
     if a.json:
         with open(a.json, "w") as f:

@@ -34,7 +34,7 @@ def test_protocols_match_the_paper():
         "table3": ("quadruped_joint_walk", ("sac", "tqc", "tqc-cvar", "saac-msd")),
         "figure5": ("walker_walk", ("sac", "saac-cons", "saac-msd")),
     }
-    assert set(protocols.PROTOCOLS) == set(expect)
+    assert set(protocols.PROTOCOLS) == set(expect) | {"repulsion"}
     for name, (task, methods) in expect.items():
         p = protocols.get(name)
         assert (p.task, p.methods) == (task, methods)
@@ -42,14 +42,30 @@ def test_protocols_match_the_paper():
         cfgs = protocols.configs(name, results="res")
         assert tuple(cfgs) == methods
         for m, c in cfgs.items():
-            assert (c.task, c.variant, c.seeds, c.total_steps, c.eval_interval) == (
-                task, m, 9, 1_000_000, 1000)
+            assert (c.task, c.variant, c.seeds, c.total_steps) == (task, m, 9, 1_000_000)
+            # the layout and evaluation schedule (module doc of protocols): 100 envs per
+            # seed, one update per env step, 10 episodes every 10k steps
+            assert (c.num_envs, c.updates_per_step, c.eval_interval, c.eval_episodes,
+                    c.log_interval) == (100, 1.0, 10_000, 10, 10_000)
             assert c.run_dir == f"res/{name}/{m}"
             # the rest is the SAC protocol (Config's defaults)
             assert (c.hidden, c.batch_size, c.replay_capacity, c.gamma) == (
                 (256, 256), 256, 1_000_000, 0.99)
+    paper_eval = protocols.configs("table1", overrides={"eval_interval": 1000})["sac"]
+    assert paper_eval.eval_interval == protocols.PAPER_EVAL_INTERVAL == 1000
     assert protocols.get("table1").paper_rows()["saac-msd"] == (2.21, 19.31, 3.02)
     assert protocols.get("table3").paper_rows()["sac"] == (1.0, 12583.43, 997.29)
+
+
+def test_repulsion_sweep_settings():
+    cfgs = protocols.configs("repulsion", results="res")
+    assert list(cfgs)[0] == "sac" and {c.variant for c in cfgs.values()} == {"sac", "saac-msd"}
+    assert {(c.seeds, c.total_steps) for c in cfgs.values()} == {(3, 300_000)}
+    assert cfgs["msd-paper"].beta_rule == "paper" and cfgs["msd-paper"].adv_init == "independent"
+    b = cfgs["msd-bmax0.1"]
+    assert (b.beta_rule, b.beta_max, b.target_kl, b.adv_init) == ("paper", 0.1, 1000.0, "agent")
+    assert (cfgs["msd-fixed"].beta_rule, cfgs["msd-author"].beta_rule) == ("fixed", "author")
+    assert cfgs["msd-author"].run_dir == "res/repulsion/msd-author"
 
 
 def test_figure5_stages_scale_with_the_run():
@@ -75,14 +91,14 @@ def test_overrides_reach_every_method():
 
 @pytest.mark.parametrize("kwargs,match", [
     (dict(name="table9"), "unknown protocol 'table9'; valid protocols: table1, table2, "
-                          "table3, figure5"),
+                          "table3, figure5, repulsion"),
     (dict(overrides={"eval_episode": 3}), r"unknown Config field\(s\) \['eval_episode'\]"),
     (dict(overrides={"task": "walker_walk"}), r"the protocol sets \['task'\]"),
     (dict(overrides={"variant": "tqc"}), r"the protocol sets \['variant'\]"),
     (dict(overrides={"eval_episodes": 0}),
      "protocol table1, method sac: Config.eval_episodes=0 is invalid"),
     (dict(steps=1500), "protocol table1, method sac: Config.total_steps=1500 is invalid: "
-                       "it must be a multiple of log_interval=1000"),
+                       "it must be a multiple of log_interval=10000"),
     (dict(seeds=3, overrides={"seeds": 4}), "seeds is given twice"),
     (dict(methods=["tqc"]), r"protocol table1 has no method\(s\) \['tqc'\]"),
 ])
@@ -185,10 +201,15 @@ def test_runner_refuses_foreign_dirs_and_other_settings(tmp_path):
     shutil.rmtree(foreign)
     runner.run("table1", results=tmp_path, seeds=2, steps=200, overrides=TINY,
                methods=["sac"], train=FakeTrain())
-    with pytest.raises(ValueError, match=r"started with other settings \(steps: saved 200, "
-                                         r"requested 400\)"):
-        runner.run("table1", results=tmp_path, seeds=2, steps=400, overrides=TINY,
+    with pytest.raises(ValueError, match=r"started with other settings \(seeds: saved 2, "
+                                         r"requested 3\)"):
+        runner.run("table1", results=tmp_path, seeds=3, steps=200, overrides=TINY,
                    methods=["saac-msd"], train=FakeTrain())
+    # more steps is no other setting (rundir.RESUMABLE_CHANGES): a finished method goes on
+    train = FakeTrain()
+    out = runner.run("table1", results=tmp_path, seeds=2, steps=400, overrides=TINY,
+                     methods=["sac"], train=train)
+    assert out == {"sac": "resumed"} and train.calls == [("sac", True)]
 
 
 # ---------------------------------------------------------------------- real smoke run

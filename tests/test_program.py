@@ -1,0 +1,228 @@
+"""Many runs in one program (saacjax.train_many, loop.Program) and evaluation inside the
+training chunk, against the same configs trained alone and evaluated on host.
+
+To see in-chunk evaluations finish while training goes on within a few CPU iterations, the
+walker here evaluates 30-step episodes (``Short``: the env with episode_length 30; the
+training episodes keep their 1000-step time limit, which lives in the env's step)."""
+import dataclasses
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+import saacjax
+from saacjax import checkpoint as ckpt_lib
+from saacjax.logger import read_jsonl
+from saacjax.loop import Program, Trainer
+
+BASE = dict(task="walker_walk", hidden=(16, 16), batch_size=16, num_envs=2, warmup_steps=20,
+            replay_capacity=400, log_interval=20, eval_interval=40, checkpoint_interval=20,
+            total_steps=120, eval_episodes=2, seeds=2, log_backends=("jsonl",),
+            progress=False, eval_mode="chunk")
+VARIANTS = ("sac", "saac-msd", "tqc")
+
+
+class Short:
+    """walker_walk with 30-step evaluation episodes."""
+
+    def __init__(self, env):
+        self._env = env
+
+    episode_length = 30
+
+    def __getattr__(self, name):
+        return getattr(self._env, name)
+
+
+@pytest.fixture(scope="module")
+def short():
+    import envs
+    return Short(envs.make("walker_walk"))
+
+
+def cfg(variant, run_dir, **kw):
+    return saacjax.Config(**{**BASE, "variant": variant, "run_dir": str(run_dir), **kw})
+
+
+def _diff(a, b):
+    """Largest difference over the leaves, relative to each leaf's scale when above 1 (Adam's
+    second moments of critic gradients reach 1e4)."""
+    out = 0.0
+    for x, y in zip(jax.tree.leaves(a), jax.tree.leaves(b)):
+        x, y = np.asarray(x, np.float64), np.asarray(y, np.float64)
+        out = max(out, float(np.max(np.abs(x - y), initial=0.0)) /
+                  max(1.0, float(np.max(np.abs(x), initial=0.0))))
+    return out
+
+
+# A different physics batch (more envs in one vmap) rounds differently on XLA's CPU backend
+# (float32), and the walker's contacts amplify that; the seed-vmapping test of
+# test_trainer.py bounds the same effect at 1e-4.
+TOL = 1e-4
+
+
+@pytest.fixture(scope="module")
+def alone(tmp_path_factory, short):
+    root = tmp_path_factory.mktemp("alone")
+    return {v: saacjax.train(cfg(v, root / v), env=short) for v in VARIANTS}
+
+
+@pytest.fixture(scope="module")
+def joint(tmp_path_factory, short):
+    root = tmp_path_factory.mktemp("joint")
+    return saacjax.train_many([cfg(v, root / v) for v in VARIANTS], env=short)
+
+
+def test_slot_schedule_by_hand(short):
+    tr = Trainer(cfg("sac", "x"), short)
+    # 10 iterations a chunk, an evaluation every 20, 30-step episodes: an evaluation is read
+    # 3 chunks after it starts, so slot j mod 2 is free again 2 evaluations later.
+    assert tr.eval_in_chunk and tr.iters_per_chunk == 10 and tr.n_slots == 2
+    assert tr.eval_steps() == [40, 80, 120] and tr.regular_evals == [40, 80]
+    assert [tr.finish_iteration(s) for s in (40, 80)] == [50, 70]
+    assert [tr.slot_of(s) for s in (40, 80, 120)] == [1, 0, 1]  # eval j = s / 40, mod 2
+    off = Trainer(cfg("sac", "x", total_steps=100), short)  # final eval off the schedule
+    assert off.n_slots == 3 and off.slot_of(100) == 0
+    # The paper protocol's layout: 100 envs a seed, eval every 10k with 1000-step episodes.
+    import envs
+    big = Trainer(saacjax.Config(task="walker_walk", num_envs=100, log_interval=10_000,
+                                 eval_interval=10_000, total_steps=1_000_000,
+                                 eval_mode="chunk"), envs.make("walker_walk"))
+    assert big.n_slots == 10
+
+
+def test_in_chunk_evaluation_equals_host_evaluation(alone, tmp_path, short):
+    solo = alone["sac"]
+    rows = read_jsonl(solo.run_dir / "eval.jsonl")
+    # 40 finishes at iteration 50 (read at env step 100); 80 and 120 run in the final flush.
+    assert [(r["env_steps"], r["finished_at"]) for r in rows] == [(40, 100), (80, 120),
+                                                                 (120, 120)]
+    assert all(0 < r["return_mean"] <= 30 for r in rows)  # 30 steps, reward in [0, 1]
+    assert len({r["return_mean"] for r in rows}) == 3  # three different policy snapshots
+    # The same run by hand: the host's evaluation of the state at step 40 equals what the
+    # slot reads at step 100, and what train() logged for step 40.
+    tr = Trainer(solo.config, short)
+    ts = tr.init()
+    for _ in range(2):
+        ts, _, _ = tr.chunk(ts)
+    host40 = tr.evaluate(ts, 40)
+    for _ in range(3):
+        ts, _, _ = tr.chunk(ts)
+    assert int(ts.step) * 2 == 100
+    slot40 = tr.read_slot(ts, 40)
+    np.testing.assert_allclose(slot40["return_"], host40["return_"], rtol=1e-5, atol=1e-4)
+    np.testing.assert_array_equal(slot40["failures"], host40["failures"])
+    np.testing.assert_allclose(slot40["return_"].mean(axis=1), rows[0]["return"], rtol=1e-6)
+    # step 80's evaluation (slot 0) started at iteration 40: 10 of its 30 steps are done
+    with pytest.raises(RuntimeError, match="slot 0 holds step 80 after 10 steps, not the "
+                                           "finished evaluation of step 80"):
+        tr.read_slot(ts, 80)
+    # and the final evaluation (flush) equals the host's of the final state
+    host120 = tr.evaluate(solo.state, 120)
+    np.testing.assert_allclose(host120["return_"].mean(axis=1), rows[-1]["return"],
+                               rtol=1e-5, atol=1e-4)
+    # eval_mode="host": the same schedule, each row finished at its own step
+    host = saacjax.train(cfg("sac", tmp_path / "host", eval_mode="host"), env=short)
+    assert [(r["env_steps"], r["finished_at"]) for r in host.eval_rows] == [
+        (40, 40), (80, 80), (120, 120)]
+    assert host.state.evals is None
+
+
+@pytest.fixture(scope="module")
+def two_chunks(short):
+    """Every variant alone and all three in one Program, 2 chunks (40 env steps: one of
+    warm-up, one with 20 updates a seed), trained by hand."""
+    solo = {}
+    for v in VARIANTS:
+        t = Trainer(cfg(v, "x"), short)
+        ts = t.init()
+        for _ in range(2):
+            ts, _, _ = t.chunk(ts)
+        solo[v] = ts
+    trainers = [Trainer(cfg(v, "x"), short) for v in VARIANTS]
+    prog = Program(trainers)
+    states = tuple(t.init() for t in trainers)
+    for _ in range(2):
+        states, metrics, learned = prog.chunk(states)
+    assert [int(n) for n in learned] == [20] * 3  # updates per seed in the second chunk
+    return solo, dict(zip(VARIANTS, states))
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_run_in_a_program_equals_the_run_alone(alone, joint, two_chunks, variant):
+    # Exact physics (a bigger batch steps each env identically), and the learner to float
+    # rounding: the two programs' kernels are fused differently. Past the first updates the
+    # walker's contacts amplify that rounding, so states are compared after 40 steps, and
+    # the whole 120-step runs by their logs' shape and first rows.
+    solo, joint_states = two_chunks
+    a, j = solo[variant], joint_states[variant]
+    assert _diff(a.learner, j.learner) < TOL
+    np.testing.assert_allclose(a.buffer.data.obs, j.buffer.data.obs, atol=1e-5)
+    ra_, rj_ = alone[variant], joint[VARIANTS.index(variant)]
+    assert rj_.finished and rj_.config == ra_.config.replace(run_dir=rj_.config.run_dir)
+    ra, rj = read_jsonl(ra_.run_dir / "train.jsonl"), read_jsonl(rj_.run_dir / "train.jsonl")
+    assert [r["env_steps"] for r in rj] == [20, 40, 60, 80, 100, 120]
+    for x, y in zip(ra[:2], rj[:2]):
+        assert x["failures_per_seed"] == y["failures_per_seed"]
+        for k in ("critic_loss", "actor_loss", "entropy"):
+            assert y[k] == pytest.approx(x[k], rel=1e-4, abs=1e-6), k
+    assert [(r["env_steps"], r["finished_at"]) for r in read_jsonl(rj_.run_dir / "eval.jsonl")] \
+        == [(40, 100), (80, 120), (120, 120)]
+    assert ckpt_lib.steps(rj_.run_dir / "checkpoints") == [100, 120]
+    assert (rj_.run_dir / "summary.json").exists()
+
+
+def test_killed_program_resumes_exactly(joint, tmp_path, short):
+    cfgs = [cfg(v, tmp_path / v) for v in VARIANTS]
+
+    class Kill(Exception):
+        pass
+
+    def kill(run_dir, stream, row):  # dies after logging step 80: checkpoint 60 is newest
+        if stream == "train" and row["env_steps"] == 80 and run_dir.endswith("tqc"):
+            raise Kill
+
+    with pytest.raises(Kill):
+        saacjax.train_many(cfgs, env=short, callback=kill)
+    assert ckpt_lib.steps(tmp_path / "sac" / "checkpoints") == [40, 60]
+    # at step 60 the evaluation of step 40 is still running in its slot (until 100)
+    again = saacjax.train_many(cfgs, resume=True, env=short)
+    for j, r in zip(joint, again):
+        assert _diff(j.state.learner, r.state.learner) == 0.0
+        assert [x["env_steps"] for x in read_jsonl(r.run_dir / "train.jsonl")] == \
+            [20, 40, 60, 80, 100, 120]
+        ej, er = read_jsonl(j.run_dir / "eval.jsonl"), read_jsonl(r.run_dir / "eval.jsonl")
+        assert [x["env_steps"] for x in er] == [40, 80, 120]
+        for x, y in zip(ej, er):
+            assert x["return"] == y["return"]
+    assert (tmp_path / "sac" / "train.after-60.jsonl").exists()
+
+
+def test_train_many_checks_everything_before_writing(tmp_path, short):
+    good = cfg("sac", tmp_path / "a")
+    (tmp_path / "busy").mkdir()
+    (tmp_path / "busy" / "x").write_text("")
+    with pytest.raises(ValueError, match="already holds files"):
+        saacjax.train_many([good, cfg("tqc", tmp_path / "busy")], env=short)
+    assert not (tmp_path / "a").exists()  # nothing written for the good one either
+    with pytest.raises(ValueError, match="more than one config"):
+        saacjax.train_many([good, dataclasses.replace(good)], env=short)
+    with pytest.raises(ValueError, match="its own run_dir"):
+        saacjax.train_many([good.replace(run_dir=None)], env=short)
+    with pytest.raises(ValueError, match="resume has 1 flags for 2"):
+        saacjax.train_many([good, cfg("tqc", tmp_path / "b")], resume=[True], env=short)
+    with pytest.raises(ValueError, match="eval_mode"):
+        cfg("sac", tmp_path / "c", devices=2)
+
+
+def test_runs_of_other_schedules_get_programs_of_their_own(tmp_path, short):
+    # different log_interval: two programs, trained one after the other, each as alone
+    a = cfg("sac", tmp_path / "a", total_steps=40, eval_interval=40)
+    b = cfg("sac", tmp_path / "b", total_steps=40, eval_interval=40, log_interval=40,
+            checkpoint_interval=40)
+    seen = []
+    ra, rb = saacjax.train_many([a, b], env=short, log=seen.append)
+    assert len(seen) == 2 and all("program of 1 run" in s for s in seen)
+    assert ra.finished and rb.finished
+    assert [r["env_steps"] for r in rb.train_rows] == [40]
