@@ -103,7 +103,7 @@ PROTOCOLS: dict[str, Protocol] = {p.name: p for p in (
     # Issue 12: does SAAC-MSD's repulsion act, and is there a stable setting of beta in which
     # it has fewer training failures than SAC at equal or better return? 3 seeds, 300k steps.
     Protocol(
-        name="repulsion", artefact="no table (beta-rule sweep, docs/benchmarks.md)",
+        name="repulsion", artefact="issue 12's beta-rule sweep (docs/benchmarks.md)",
         title="SAAC-MSD's beta rules against SAC on walker_walk",
         task="walker_walk", seeds=3, total_steps=300_000,
         methods=("sac", "msd-paper", "msd-paper-agent", "msd-bmax0.01", "msd-bmax0.1",

@@ -166,7 +166,9 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
     eff0 = next((r.efficiency for r in rows if r.efficiency), None)
     lines = [f"# {name}: {proto.title if proto else 'report'}", ""]
     if proto:
-        lines += [f"Reproduces {proto.artefact} of the SAAC paper. Protocol: "
+        what = (f"Reproduces {proto.artefact} of the SAAC paper." if proto.paper or
+                proto.state_stages else f"Not an artefact of the paper: {proto.artefact}.")
+        lines += [f"{what} Protocol: "
                   f"{proto.seeds} seeds, {proto.total_steps:,} env steps per seed, one "
                   f"gradient update per env step.", ""]
     seeds = sorted({r.config["seeds"] for r in runs.values()})
@@ -274,7 +276,7 @@ def plot_curves(runs: Mapping[str, Run], path, *, stream: str, key: str, ylabel:
     ax.grid(alpha=0.3)
     # outside the axes, right of them: it never covers a curve
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize="small")
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
 
 
 RETURN_LABEL = "evaluation return (sum of rewards over a 1000-step episode)"

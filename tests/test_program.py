@@ -158,7 +158,11 @@ def test_run_in_a_program_equals_the_run_alone(alone, joint, two_chunks, variant
     solo, joint_states = two_chunks
     a, j = solo[variant], joint_states[variant]
     assert _diff(a.learner, j.learner) < TOL
-    np.testing.assert_allclose(a.buffer.data.obs, j.buffer.data.obs, atol=1e-5)
+    # the second chunk's actions come from the (rounding-level) different policies, and
+    # 10 contact-rich steps grow that to ~1e-3 in a few observations (a wrong key or a
+    # mixed-up run would differ by O(1) everywhere)
+    np.testing.assert_allclose(a.buffer.data.obs, j.buffer.data.obs, atol=5e-3)
+    np.testing.assert_array_equal(a.buffer.data.obs[:, :20], j.buffer.data.obs[:, :20])
     ra_, rj_ = alone[variant], joint[VARIANTS.index(variant)]
     assert rj_.finished and rj_.config == ra_.config.replace(run_dir=rj_.config.run_dir)
     ra, rj = read_jsonl(ra_.run_dir / "train.jsonl"), read_jsonl(rj_.run_dir / "train.jsonl")
