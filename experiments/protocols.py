@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import math
 import pathlib
 from typing import Any, Iterable, Mapping
 
@@ -189,6 +190,10 @@ def configs(name: str, *, results="results", seeds: int | None = None,
                   eval_interval=proto.eval_interval, num_envs=proto.num_envs,
                   log_interval=proto.log_interval, progress=False)
     fields.update(overrides)
+    every = fields.get("eval_interval")
+    if "log_interval" not in overrides and isinstance(every, int) and every > 0:
+        # a finer evaluation schedule (e.g. the paper's 1000) logs as often as it evaluates
+        fields["log_interval"] = math.gcd(proto.log_interval, every)
     if proto.state_stages and "eval_obs_steps" not in overrides:
         total, every = fields["total_steps"], fields["eval_interval"]
         if isinstance(total, int) and isinstance(every, int) and total > 0 and every > 0:

@@ -329,6 +329,12 @@ def train_many(cfgs: Sequence[Config], *, resume: bool | Sequence[bool] = False,
     for e, group in by_env.values():
         check_replay_memory(group, e)
 
+    for cfg, res in zip(cfgs, resumes):  # a corrupt checkpoint anywhere: before any change
+        if res:
+            rd = pathlib.Path(cfg.run_dir)
+            distributed.on_main("resume-check", lambda: pick_resume_step(rd / "checkpoints", None),
+                                errors=(ckpt_lib.CheckpointError,))
+
     runs = []
     for cfg, tr, res in zip(cfgs, trainers, resumes):
         run_dir = pathlib.Path(distributed.on_main("run-dir",

@@ -53,6 +53,7 @@ def test_protocols_match_the_paper():
                 (256, 256), 256, 1_000_000, 0.99)
     paper_eval = protocols.configs("table1", overrides={"eval_interval": 1000})["sac"]
     assert paper_eval.eval_interval == protocols.PAPER_EVAL_INTERVAL == 1000
+    assert paper_eval.log_interval == 1000  # logged as often as it evaluates
     assert protocols.get("table1").paper_rows()["saac-msd"] == (2.21, 19.31, 3.02)
     assert protocols.get("table3").paper_rows()["sac"] == (1.0, 12583.43, 997.29)
 

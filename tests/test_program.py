@@ -190,6 +190,16 @@ def test_killed_program_resumes_exactly(joint, tmp_path, short):
     with pytest.raises(Kill):
         saacjax.train_many(cfgs, env=short, callback=kill)
     assert ckpt_lib.steps(tmp_path / "sac" / "checkpoints") == [40, 60]
+    # A corrupt newest checkpoint in one run: an error naming the good step, before any run
+    # directory is touched.
+    ck = tmp_path / "saac-msd" / "checkpoints" / "60"
+    big = max((p for p in ck.rglob("*") if p.is_file()), key=lambda p: p.stat().st_size)
+    data = big.read_bytes()
+    big.write_bytes(data[::-1])
+    with pytest.raises(ckpt_lib.CheckpointError, match="checksum.*step 40"):
+        saacjax.train_many(cfgs, resume=True, env=short)
+    assert not (tmp_path / "sac" / "train.after-60.jsonl").exists()
+    big.write_bytes(data)
     # at step 60 the evaluation of step 40 is still running in its slot (until 100)
     again = saacjax.train_many(cfgs, resume=True, env=short)
     for j, r in zip(joint, again):
