@@ -167,7 +167,7 @@ def main(argv=None) -> int:
                    overrides=overrides, methods=methods, progress=args.progress,
                    max_wall_s=None if args.max_minutes is None else 60.0 * args.max_minutes)
         if "stopped" in done.values():
-            print(f"stopped early (--max-minutes): run the same command again to go on")
+            print("stopped early (--max-minutes): run the same command again to go on")
             return 0
         if not args.no_report:
             from experiments import report

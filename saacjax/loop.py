@@ -13,9 +13,10 @@ iteration share one ``lax.scan`` (one loop, each run's update in its body). Each
 its own train state, PRNG keys and seed axis, so it computes what it computes alone; only
 the physics batch is shared. A single run is a Program of one (``Trainer.chunk``).
 
-Evaluation inside the chunk (``Config.eval_mode``; ``Trainer.eval_in_chunk``): at each evaluation step the run's
-policy is copied into a free evaluation slot, whose ``eval_episodes`` envs per seed are reset
-with the evaluation keys of that step and then step along with the training envs, one
+Evaluation inside the chunk (``Config.eval_mode``; ``Trainer.eval_in_chunk``): at each
+evaluation step the run's policy is copied into a free evaluation slot, whose
+``eval_episodes`` envs per seed are reset with the evaluation keys of that step and then
+step along with the training envs, one
 control step per iteration, until ``episode_length`` steps are done. Slots are used in turn
 (``Trainer.n_slots`` of them, enough that a slot's episodes end, and the host reads them,
 before the slot is needed again). Which slot finishes in which chunk follows from the

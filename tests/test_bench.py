@@ -64,3 +64,20 @@ def test_scaling_section_schema_and_bad_counts():
                             updates_per_step=1.0, log_interval=10, hidden=(32, 32))
     with pytest.raises(ValueError, match="start at 1"):
         bench.bench_scaling(counts=[2])
+
+
+def test_protocol_section_times_a_whole_protocol_against_its_physics_floor(tmp_path):
+    out = bench.run(cpu_smoke=True, sections=("protocol",),
+                    protocol=dict(results=str(tmp_path)))
+    r = out["protocol"]
+    assert (r["protocol"], r["methods"], r["seeds"], r["total_steps"], r["num_envs"]) == (
+        "table1", ["sac"], 1, 40, 2)
+    assert r["chunks"] == 2 and r["env_steps_all_runs"] == 40
+    assert 0 < r["first_chunk_s"] <= r["training_s"] <= r["wall_s"]
+    assert r["after_training_s"] >= 0
+    assert r["physics"]["envs_in_batch"] == 2  # 1 seed x 2 envs (no slots on a CPU)
+    assert r["physics_floor_s"] == pytest.approx(
+        r["physics"]["seconds_per_iteration"] * 20)  # 40 steps / 2 envs = 20 iterations
+    assert r["ratio_to_floor"] == pytest.approx(r["wall_s"] / r["physics_floor_s"])
+    assert (tmp_path / "table1" / "sac" / "summary.json").exists()
+    json.dumps(out, default=float)

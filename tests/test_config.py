@@ -62,7 +62,8 @@ def test_impossible_combinations():
 def test_variant_specs_follow_the_paper():
     assert variants.spec("tqc").n_critics == 5 and variants.spec("tqc").drop_per_critic == 2
     assert variants.spec("tqc-cvar").drop_per_critic == 4  # 16 % of the 25 atoms per critic
-    assert variants.spec("saac-cvar").risk == "cvar" and variants.spec("saac-cvar").critic == "quantile"
+    cvar = variants.spec("saac-cvar")
+    assert cvar.risk == "cvar" and cvar.critic == "quantile"
     assert variants.spec("sac").risk is None
 
 

@@ -7,7 +7,6 @@ training episodes keep their 1000-step time limit, which lives in the env's step
 import dataclasses
 
 import jax
-import jax.numpy as jnp
 import numpy as np
 import pytest
 
@@ -162,7 +161,10 @@ def test_run_in_a_program_equals_the_run_alone(alone, joint, two_chunks, variant
     # 10 contact-rich steps grow that to ~1e-3 in a few observations (a wrong key or a
     # mixed-up run would differ by O(1) everywhere)
     np.testing.assert_allclose(a.buffer.data.obs, j.buffer.data.obs, atol=5e-3)
-    np.testing.assert_array_equal(a.buffer.data.obs[:, :20], j.buffer.data.obs[:, :20])
+    # the warm-up transitions (uniform actions, no policy): equal up to float32 rounding of
+    # the physics inside differently fused programs
+    np.testing.assert_allclose(a.buffer.data.obs[:, :20], j.buffer.data.obs[:, :20],
+                               atol=1e-5, rtol=1e-5)
     ra_, rj_ = alone[variant], joint[VARIANTS.index(variant)]
     assert rj_.finished and rj_.config == ra_.config.replace(run_dir=rj_.config.run_dir)
     ra, rj = read_jsonl(ra_.run_dir / "train.jsonl"), read_jsonl(rj_.run_dir / "train.jsonl")
