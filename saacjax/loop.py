@@ -111,6 +111,7 @@ class Trainer:
         self.n_constraints = len(self.env.constraint_names)
         self.iters_per_chunk = cfg.log_interval // cfg.num_envs
         self.horizon = int(self.env.episode_length)
+        self._eval_steps = self._schedule()
         self.mesh, self.shard_axis = sharding_lib.device_mesh(cfg)
         # "auto" evaluates in the chunk on an accelerator. On a CPU a physics step costs in
         # proportion to its batch, so stepping evaluation envs with the training batch saves
@@ -148,20 +149,37 @@ class Trainer:
 
     def eval_steps(self) -> list[int]:
         """Every env step at which this run evaluates (train's schedule), ascending."""
+        return list(self._eval_steps)
+
+    def _schedule(self) -> tuple[int, ...]:
         cfg = self.cfg
         out = list(range(cfg.eval_interval, cfg.total_steps + 1, cfg.eval_interval))
         if cfg.total_steps not in out:
             out.append(cfg.total_steps)
         if 0 in cfg.eval_obs_steps:
             out.insert(0, 0)
-        return out
+        return tuple(out)
 
     def on_host(self, env_steps: int) -> bool:
         """Whether the evaluation at ``env_steps`` runs on host (between chunks)."""
         return not self.eval_in_chunk or env_steps in self.cfg.eval_obs_steps
 
-    def slot_of(self, env_steps: int) -> int:
+    def slot_of(self, env_steps):
+        """The slot of the evaluation at ``env_steps`` (an int, or traced in the chunk)."""
         return (-(-env_steps // self.cfg.eval_interval)) % self.n_slots
+
+    def finishing(self, done_before: int, done_now: int) -> list[int]:
+        """The in-chunk evaluations before total_steps whose episodes end after iteration
+        ``done_before`` and by ``done_now`` (iteration counts)."""
+        return [s for s in self.regular_evals
+                if done_before < self.finish_iteration(s) <= done_now]
+
+    def pending_at_end(self) -> list[int]:
+        """The in-chunk evaluations that ``flush`` finishes: the final one and those still
+        running at total_steps."""
+        iters = self.cfg.total_steps // self.cfg.num_envs
+        return [s for s in self.eval_steps() if not self.on_host(s) and
+                (s == self.cfg.total_steps or self.finish_iteration(s) > iters)]
 
     def finish_iteration(self, env_steps: int) -> int:
         """The iteration count after which the in-chunk evaluation of ``env_steps`` has run
@@ -287,7 +305,7 @@ class Trainer:
             due = due & (env_steps != host_step)
 
         def start(ev: EvalSlots) -> EvalSlots:
-            k = ((env_steps + cfg.eval_interval - 1) // cfg.eval_interval) % self.n_slots
+            k = self.slot_of(env_steps)
             keys = jax.vmap(lambda key: jax.random.split(key, cfg.eval_episodes))(
                 eval_keys(cfg, env_steps))
             fresh = rollout.batched_reset(self.env, keys)

@@ -85,12 +85,12 @@ def prepare_run_dir(cfg: Config, resume: bool) -> pathlib.Path:
 def pick_resume_step(ckpt_dir: pathlib.Path, resume_step: int | None) -> int | None:
     """The checkpoint to resume from: ``resume_step``, else the newest, which must be good
     (a corrupt newest one is an error that names the good one to resume from instead)."""
-    step, bad = ckpt_lib.latest_good(ckpt_dir)
-    if resume_step is not None:
+    if resume_step is not None:  # restore() verifies it; the newest need not be read
         if resume_step not in ckpt_lib.steps(ckpt_dir):
             raise ValueError(f"no checkpoint at step {resume_step} in {ckpt_dir}; "
                              f"available: {ckpt_lib.steps(ckpt_dir)}")
         return resume_step
+    step, bad = ckpt_lib.latest_good(ckpt_dir)
     if bad:
         newest, why = bad[0]
         hint = (f"the previous good checkpoint (step {step}) is kept: resume from it "

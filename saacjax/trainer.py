@@ -186,10 +186,7 @@ def _loop(runs: list[_Run], states: tuple, program: Program, max_wall_s: float |
             row = train_row(tr.env, now, time.perf_counter() - r.t_start,
                             per_chunk * cfg.seeds / dt, metrics[i], ts.stats, learned[i])
             r.emit("train", row)
-            done_iter = now // cfg.num_envs
-            r.read_finished(ts, [s for s in tr.eval_steps()
-                                 if not tr.on_host(s) and s < total
-                                 and prev_iter < tr.finish_iteration(s) <= done_iter], now)
+            r.read_finished(ts, tr.finishing(prev_iter, now // cfg.num_envs), now)
             if now < total and now in tr.eval_steps() and tr.on_host(now):
                 r.evaluate_on_host(ts, now, main)
         now = runs[0].env_steps
@@ -211,9 +208,7 @@ def _loop(runs: list[_Run], states: tuple, program: Program, max_wall_s: float |
         states = list(program.flush(tuple(states)))
         for r, ts in zip(runs, states):
             tr = r.trainer
-            r.read_finished(ts, [s for s in tr.eval_steps() if not tr.on_host(s)
-                                 and (s == total or tr.finish_iteration(s) > total //
-                                      r.cfg.num_envs)], total)
+            r.read_finished(ts, tr.pending_at_end(), total)
             if tr.on_host(total):
                 r.evaluate_on_host(ts, total, main)
             r.checkpoint(ts, multi)
@@ -329,11 +324,12 @@ def train_many(cfgs: Sequence[Config], *, resume: bool | Sequence[bool] = False,
     for e, group in by_env.values():
         check_replay_memory(group, e)
 
-    for cfg, res in zip(cfgs, resumes):  # a corrupt checkpoint anywhere: before any change
-        if res:
-            rd = pathlib.Path(cfg.run_dir)
-            distributed.on_main("resume-check", lambda: pick_resume_step(rd / "checkpoints", None),
-                                errors=(ckpt_lib.CheckpointError,))
+    steps = []  # a corrupt checkpoint anywhere is an error before any directory changes
+    for cfg, res in zip(cfgs, resumes):
+        rd = pathlib.Path(cfg.run_dir) / "checkpoints"
+        steps.append(distributed.on_main(
+            "resume-check", lambda: pick_resume_step(rd, None),
+            errors=(ckpt_lib.CheckpointError,)) if res else None)
 
     runs = []
     for cfg, tr, res in zip(cfgs, trainers, resumes):
@@ -343,8 +339,8 @@ def train_many(cfgs: Sequence[Config], *, resume: bool | Sequence[bool] = False,
                          callback=None if callback is None else
                          (lambda rd: lambda s, r: callback(rd, s, r))(str(run_dir))))
     states = []
-    for run in runs:
-        states.append(_restore(run, None))
+    for run, step in zip(runs, steps):
+        states.append(_restore(run, step))
         _past_total(run)
 
     # Programs: runs that can share one, in the order of their first run.
