@@ -300,7 +300,18 @@ def bench_brax(task: str = "walker_walk", num_envs: int = 128, batch_size: int =
     ours_wall = time.perf_counter() - t0
 
     brax_sps, ours_sps = block / brax_best, ours["env_steps_per_s"]
+    # The physics alone at the same batch: neither trainer can step its envs faster, so
+    # floor / brax bounds what any trainer can gain over Brax in this setting.
+    from saacjax.loop import Trainer
+    floor_cfg = Config(variant="sac", task=task, seeds=1, num_envs=num_envs,
+                       batch_size=batch_size, warmup_steps=0, log_interval=block,
+                       eval_interval=block, checkpoint_interval=block,
+                       total_steps=block * 10, replay_capacity=batch_size,
+                       hidden=tuple(hidden), progress=False, eval_mode="host")
+    floor = physics_floor([Trainer(floor_cfg, env)], iterations=min(iterations, 50))
     return {**common, "variant": "sac",
+            "physics_env_steps_per_s": floor["env_steps_per_s"],
+            "max_ratio_over_brax": floor["env_steps_per_s"] / brax_sps,
             "brax_seconds": brax_best, "brax_env_steps_per_s": brax_sps,
             "brax_first_s": brax_secs[0], "brax_wall_s": brax_wall,
             "brax_env_steps_total": epochs[-1][0],
@@ -457,7 +468,9 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
             print(f"brax     ({name}) sac envs={r['num_envs']} batch={r['batch_size']} "
                   f"updates/iter={r['grad_updates_per_iteration']}  brax "
                   f"{r['brax_env_steps_per_s']:10.1f}  ours {r['ours_env_steps_per_s']:10.1f} "
-                  f"env steps/s  ours/brax {r['ratio_ours_over_brax']:.2f}x", flush=True)
+                  f"env steps/s  ours/brax {r['ratio_ours_over_brax']:.2f}x; physics alone "
+                  f"{r['physics_env_steps_per_s']:10.1f} (at most "
+                  f"{r['max_ratio_over_brax']:.2f}x brax)", flush=True)
         out["brax"] = rows
     if "scaling" in sections:
         if cpu_smoke:

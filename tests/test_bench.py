@@ -38,6 +38,10 @@ def test_brax_section_schema(brax_smoke):
         assert row[f"{side}_first_s"] <= row[f"{side}_wall_s"]
     assert row["ratio_ours_over_brax"] == pytest.approx(
         row["ours_env_steps_per_s"] / row["brax_env_steps_per_s"])
+    # the physics alone at the same batch bounds both trainers
+    assert row["max_ratio_over_brax"] == pytest.approx(
+        row["physics_env_steps_per_s"] / row["brax_env_steps_per_s"])
+    assert row["physics_env_steps_per_s"] > 0
 
 
 
