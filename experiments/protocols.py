@@ -163,18 +163,42 @@ def _check_overrides(overrides: Mapping[str, Any]) -> None:
                          f"results directory)")
 
 
+def block_dir(first_seed: int, seeds: int) -> str:
+    """The directory name of a seed block inside its method's directory."""
+    return f"seeds-{first_seed}-{first_seed + seeds - 1}"
+
+
+def parse_block_dir(name: str) -> tuple[int, int] | None:
+    """(first seed, seeds) of a ``block_dir`` name, or None if it is not one."""
+    parts = name.split("-")
+    if len(parts) != 3 or parts[0] != "seeds" or not (parts[1].isdigit() and parts[2].isdigit()):
+        return None
+    a, b = int(parts[1]), int(parts[2])
+    return (a, b - a + 1) if b >= a else None
+
+
 def configs(name: str, *, results="results", seeds: int | None = None,
             steps: int | None = None, overrides: Mapping[str, Any] | None = None,
-            methods: Iterable[str] | None = None) -> dict[str, Config]:
+            methods: Iterable[str] | None = None,
+            first_seed: int | None = None) -> dict[str, Config]:
     """The validated Config of every method of protocol ``name``, in the protocol's order.
 
     seeds / steps: the number of seeds and env steps per seed (default: the paper's 9 and
     1M); overrides: any other Config fields; methods: a subset of the protocol's methods.
+    first_seed: train a seed block, seeds ``first_seed .. first_seed + seeds - 1``, in
+    ``<method>/seeds-<first>-<last>/`` (``block_dir``); the report joins a method's blocks
+    into one run. Blocks let a protocol too long for one GPU session be trained in several.
     Raises ValueError naming the protocol, the method and the field at fault.
     """
     proto = get(name)
     overrides = dict(overrides or {})
     _check_overrides(overrides)
+    if first_seed is not None:
+        if not isinstance(first_seed, int) or isinstance(first_seed, bool) or first_seed < 0:
+            raise ValueError(f"first_seed={first_seed!r}: give a non-negative integer")
+        if "seed" in overrides:
+            raise ValueError("give a seed block's first seed once: first_seed or seed, not both")
+        overrides["seed"] = first_seed
     for key, value in (("seeds", seeds), ("total_steps", steps)):
         if value is not None:
             if key in overrides and overrides[key] != value:
@@ -201,6 +225,12 @@ def configs(name: str, *, results="results", seeds: int | None = None,
     out = {}
     for method in chosen:
         run_dir = pathlib.Path(results) / name / method
+        if first_seed is not None:
+            n = fields["seeds"]
+            if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+                raise ValueError(f"protocol {name}: seeds={n!r}: a seed block needs a "
+                                 f"positive number of seeds")
+            run_dir = run_dir / block_dir(first_seed, n)
         variant, own = proto.method(method)
         try:
             out[method] = Config(task=proto.task, variant=variant, run_dir=str(run_dir),

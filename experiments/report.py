@@ -20,7 +20,7 @@ import dataclasses
 import json
 import pathlib
 import sys
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
 
@@ -38,7 +38,8 @@ class Run:
     train_rows: list
     eval_rows: list
     summary: dict | None  # None while the run is not finished
-    state_files: dict  # env_steps -> path of eval_obs/<env_steps>.npy
+    state_files: dict  # env_steps -> path of eval_obs/<env_steps>.npy (a list: seed blocks)
+    blocks: list = dataclasses.field(default_factory=list)  # seed-block dirs joined, if any
 
     @property
     def finished(self) -> bool:
@@ -66,14 +67,99 @@ def load_run(run_dir, method: str | None = None) -> Run:
                read("train.jsonl"), read("eval.jsonl"), summary, states)
 
 
+# Per-seed columns of the log rows, and the seed-mean scalars computed from them.
+_SEED_MEANS = {"return_mean": "return", "cost_mean": "cost", "failures_mean": "failures"}
+
+
+def _join_rows(rows: Sequence[Mapping], seeds: Sequence[int]) -> dict:
+    """One log row of several seed blocks at the same env step: per-seed lists joined in
+    block order, seed means and stds recomputed from them, other numbers seed-weighted."""
+    out: dict = {}
+    for key in rows[0]:
+        vals = [r.get(key) for r in rows]
+        if any(v is None for v in vals):
+            continue
+        if all(isinstance(v, list) for v in vals):
+            out[key] = [x for v in vals for x in v]
+        elif key in ("env_steps", "finished_at", "time_s"):
+            out[key] = max(vals)
+        elif all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals):
+            out[key] = float(np.average(np.asarray(vals, dtype=np.float64), weights=seeds))
+        else:
+            out[key] = vals[0]
+    for mean_key, per_key in _SEED_MEANS.items():
+        if mean_key in out and isinstance(out.get(per_key), list):
+            out[mean_key] = float(np.mean(out[per_key]))
+    if isinstance(out.get("return"), list) and "return_std" in out:
+        out["return_std"] = float(np.std(out["return"]))
+    if isinstance(out.get("failures_per_seed"), list) and "failures" in out:
+        out["failures"] = float(np.mean(out["failures_per_seed"]))
+    return out
+
+
+def join_blocks(method: str, method_dir: pathlib.Path) -> Run:
+    """The seed blocks ``method_dir/seeds-<a>-<b>/`` of one method as one Run.
+
+    The blocks must be one protocol's runs (configs equal but for seed, seeds and run_dir)
+    with disjoint seeds; the joined rows are the env steps that every block has logged, so a
+    block still training makes the joined run unfinished at its own progress."""
+    blocks = []
+    for p in sorted(method_dir.iterdir()):
+        if protocols.parse_block_dir(p.name) is not None and (p / "config.json").exists():
+            blocks.append(load_run(p, method))
+    if not blocks:
+        raise ValueError(f"{method_dir} holds no run (config.json) and no seed blocks")
+    blocks.sort(key=lambda r: r.config["seed"])
+    free = ("seed", "seeds", "run_dir")
+    ref = {k: v for k, v in blocks[0].config.items() if k not in free}
+    seen: set[int] = set()
+    for b in blocks:
+        other = {k: v for k, v in b.config.items() if k not in free}
+        diff = sorted(k for k in set(ref) | set(other) if ref.get(k) != other.get(k))
+        if diff:
+            raise ValueError(f"seed blocks of {method} differ in {diff} ({blocks[0].dir.name} "
+                             f"and {b.dir.name}): they are not one protocol's runs")
+        mine = set(range(b.config["seed"], b.config["seed"] + b.config["seeds"]))
+        if mine & seen:
+            raise ValueError(f"seed blocks of {method} overlap at seeds {sorted(mine & seen)} "
+                             f"({b.dir}): move one away")
+        seen |= mine
+    seeds = [b.config["seeds"] for b in blocks]
+
+    def joined(stream: str) -> list:
+        by_step = [{r["env_steps"]: r for r in getattr(b, stream)} for b in blocks]
+        common = sorted(set.intersection(*(set(d) for d in by_step)))
+        return [_join_rows([d[s] for d in by_step], seeds) for s in common]
+
+    config = dict(blocks[0].config, seeds=sum(seeds), run_dir=str(method_dir))
+    summaries = [b.summary for b in blocks]
+    summary = None
+    if all(s is not None for s in summaries):
+        summary = {"env_steps": min(s.get("env_steps", 0) for s in summaries),
+                   "wall_time_s": sum(s.get("wall_time_s", 0.0) for s in summaries),
+                   "device": ", ".join(sorted({str(s.get("device", "-")) for s in summaries})),
+                   "blocks": [b.dir.name for b in blocks]}
+    states = {}
+    for step in set.intersection(*(set(b.state_files) for b in blocks)):
+        states[step] = [b.state_files[step] for b in blocks]
+    return Run(method, method_dir, config, joined("train_rows"), joined("eval_rows"),
+               summary, states, [b.dir.name for b in blocks])
+
+
 def load_experiment(exp_dir) -> tuple[dict, dict[str, Run]]:
-    """(protocol.json contents or {}, method -> Run) in the protocol's method order."""
+    """(protocol.json contents or {}, method -> Run) in the protocol's method order; a
+    method trained in seed blocks (``<method>/seeds-<a>-<b>/``) is one joined Run."""
     exp_dir = pathlib.Path(exp_dir)
     if not exp_dir.is_dir():
         raise ValueError(f"{exp_dir} is not a directory")
     meta_path = exp_dir / "protocol.json"
     meta = json.loads(meta_path.read_text()) if meta_path.exists() else {}
     found = {p.name: p for p in sorted(exp_dir.iterdir()) if (p / "config.json").exists()}
+    blocked = {p.name: p for p in sorted(exp_dir.iterdir())
+               if p.is_dir() and p.name not in found
+               and any(protocols.parse_block_dir(q.name) and (q / "config.json").exists()
+                       for q in p.iterdir())}
+    found.update(blocked)
     if not found:
         raise ValueError(f"{exp_dir} holds no run directories (<method>/config.json); run "
                          f"`python -m experiments.run <protocol>` first")
@@ -82,7 +168,8 @@ def load_experiment(exp_dir) -> tuple[dict, dict[str, Run]]:
     order = list(meta.get("methods") or (protocols.PROTOCOLS[name].methods
                                          if name in protocols.PROTOCOLS else ()))
     order += sorted(m for m in found if m not in order)
-    return meta, {m: load_run(found[m], m) for m in order if m in found}
+    return meta, {m: join_blocks(m, found[m]) if m in blocked else load_run(found[m], m)
+                  for m in order if m in found}
 
 
 # ---------------------------------------------------------------------- the table
@@ -126,6 +213,15 @@ def _pm(x: metrics.SeedSummary | None) -> str:
     if len(x.per_seed) == 1:
         return f"{_num(x.mean)} (1 seed)"
     return f"{_num(x.mean)} ± {_num(x.std)}"
+
+
+def _vs_paper(ours: metrics.SeedSummary | None, paper) -> str:
+    """(ours - paper) / sigma_paper of the failures, flagged beyond 2 sigma; '-' without a
+    paper row or numbers of ours."""
+    if ours is None or paper is None or not paper[2] > 0:
+        return "-"
+    z = (ours.mean - paper[1]) / paper[2]
+    return f"{z:+.1f}σ" + (" **> 2σ**" if abs(z) > 2 else "")
 
 
 # The paper's protocol (Sec. 5, experiments/protocols.py): what a run must use to be compared
@@ -197,12 +293,20 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         lines += ["**Incomplete:** " + ", ".join(
             f"{_name(r.method)} ({r.env_steps:,} of {r.config['total_steps']:,} steps)"
             for r in unfinished) + " — numbers below are from the steps logged so far.", ""]
-    lines += ["| Method | Efficiency (xSAC) | # Failures ± σ | Final return ± σ |",
-              "|---|---|---|---|"]
+    paper = proto.paper_rows() if proto and proto.paper else {}
+    head = "| Method | Efficiency (xSAC) | # Failures ± σ | Final return ± σ |"
+    lines += [head + (" Failures vs paper |" if paper else ""),
+              "|---|---|---|---|" + ("---|" if paper else "")]
     for row in rows:
         fail, ret = _pm(row.failures), _pm(row.final_return)
-        lines.append(f"| {_name(row.method)} | {_eff_cell(row.efficiency)} | {fail} | {ret} |")
+        line = f"| {_name(row.method)} | {_eff_cell(row.efficiency)} | {fail} | {ret} |"
+        if paper:
+            line += f" {_vs_paper(row.failures, paper.get(row.method))} |"
+        lines.append(line)
     lines.append("")
+    if paper:
+        lines += ["Failures vs paper: (ours − paper) / the paper's σ across seeds; "
+                  "**> 2σ** flags a row that differs from the paper by more than 2σ.", ""]
     if note:
         lines += [f"Efficiency not computed: {note}.", ""]
     lines += ["T is the first env step at which the seed-mean evaluation return reaches "
@@ -226,7 +330,9 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
     for r in runs.values():
         s = r.summary or {}
         wall = f"{s['wall_time_s']:.0f}" if "wall_time_s" in s else "-"
-        lines.append(f"| {_name(r.method)} | `{r.dir.name}/` | {r.env_steps:,} | "
+        where = f"`{r.dir.name}/`" + (f" (seed blocks {', '.join(r.blocks)})" if r.blocks
+                                      else "")
+        lines.append(f"| {_name(r.method)} | {where} | {r.env_steps:,} | "
                      f"{'yes' if r.finished else 'no'} | {wall} | {s.get('device', '-')} |")
     lines.append("")
     return "\n".join(lines)
@@ -306,11 +412,18 @@ def state_stages(runs: Mapping[str, Run]) -> list[int]:
     return sorted({s for r in runs.values() for s in r.state_files})
 
 
+def _load_states(files) -> np.ndarray:
+    """One run's visited states at one stage: a file, or a list of them (seed blocks)."""
+    if isinstance(files, (list, tuple)):
+        return np.concatenate([np.load(f) for f in files])
+    return np.load(files)
+
+
 def plot_states(runs: Mapping[str, Run], path, stages: list[int]) -> None:
     """One panel per stage; per stage one PCA fit on all methods' states pooled."""
     fig, axes = _figure(ncols=len(stages), size=(4.2, 4.0))
     for ax, step in zip(axes[0], stages):
-        have = {m: np.load(r.state_files[step]) for m, r in runs.items()
+        have = {m: _load_states(r.state_files[step]) for m, r in runs.items()
                 if step in r.state_files}
         pca, proj = metrics.pooled_pca(have, k=2)
         for m, c in zip(runs, _colors(runs)):

@@ -68,6 +68,13 @@ def _check_meta(exp_dir: pathlib.Path, meta: dict) -> None:
         return
     old = json.loads(path.read_text())
     keys = ("protocol", "seeds", "overrides")  # more steps continue the same protocol
+    if "seed_blocks" in old and "seed_blocks" in meta:
+        keys = ("protocol", "overrides")  # seed blocks may differ in size
+    elif ("seed_blocks" in old) != ("seed_blocks" in meta):
+        raise ValueError(f"{exp_dir} holds a protocol trained "
+                         f"{'in seed blocks' if 'seed_blocks' in old else 'whole'}; train it "
+                         f"the same way ({'with' if 'seed_blocks' in old else 'without'} "
+                         f"--first-seed) or use another --results directory")
     diff = [k for k in keys if old.get(k) != meta.get(k)]
     if diff:
         detail = "; ".join(f"{k}: saved {old.get(k)!r}, requested {meta.get(k)!r}" for k in diff)
@@ -75,18 +82,44 @@ def _check_meta(exp_dir: pathlib.Path, meta: dict) -> None:
                          f"the saved ones or use another --results directory")
 
 
+def _check_blocks(cfgs: Mapping[str, Config], first_seed: int | None) -> None:
+    """A seed block must not overlap another block of its method, nor sit beside a whole
+    run; a whole run must not sit beside blocks."""
+    for m, cfg in cfgs.items():
+        run_dir = pathlib.Path(cfg.run_dir)
+        method_dir = run_dir.parent if first_seed is not None else run_dir
+        if first_seed is None:
+            continue  # a whole run's directory holding blocks fails method_status
+        if (method_dir / "config.json").exists():
+            raise ValueError(f"{method_dir} holds a whole run of {m}; a seed block cannot go "
+                             f"beside it: use another --results directory")
+        want = set(range(cfg.seed, cfg.seed + cfg.seeds))
+        for p in sorted(method_dir.iterdir()) if method_dir.is_dir() else ():
+            block = protocols.parse_block_dir(p.name)
+            if block is None or p == run_dir:
+                continue
+            have = set(range(block[0], block[0] + block[1]))
+            if want & have:
+                raise ValueError(f"seeds {cfg.seed}..{cfg.seed + cfg.seeds - 1} of {m} overlap "
+                                 f"the block {p}: choose --first-seed {max(have) + 1} or "
+                                 f"another --results directory")
+
+
 def run(name: str, *, results="results", seeds: int | None = None, steps: int | None = None,
         overrides: Mapping[str, Any] | None = None, methods=None, progress: bool = False,
         train: Callable | None = None, train_many: Callable | None = None,
-        max_wall_s: float | None = None, log: Callable[[str], None] = print) -> dict[str, str]:
+        max_wall_s: float | None = None, log: Callable[[str], None] = print,
+        first_seed: int | None = None) -> dict[str, str]:
     """Train every (chosen) method of protocol ``name``; returns method -> what was done
     ('trained', 'resumed', 'skipped', or 'stopped' when max_wall_s ran out).
 
     By default all of them go to one ``saacjax.train_many`` call (``train_many`` replaces
-    it); with ``train`` (a ``saacjax.train``-like callable) they train one after another."""
+    it); with ``train`` (a ``saacjax.train``-like callable) they train one after another.
+    ``first_seed``: train the seed block ``first_seed .. first_seed + seeds - 1`` of each
+    method (``protocols.configs``); the report joins a method's blocks."""
     overrides = dict(overrides or {})
     cfgs = protocols.configs(name, results=results, seeds=seeds, steps=steps,
-                             overrides=overrides, methods=methods)
+                             overrides=overrides, methods=methods, first_seed=first_seed)
     exp_dir = pathlib.Path(results) / name
     first = next(iter(cfgs.values()))
     meta = {"protocol": name, "methods": list(protocols.get(name).methods),
@@ -97,14 +130,25 @@ def run(name: str, *, results="results", seeds: int | None = None, steps: int | 
                        "eval_episodes": first.eval_episodes},
             "overrides": {k: v for k, v in sorted(overrides.items())
                           if k not in ("seeds", "total_steps", "progress")}}
+    old_meta = {}
+    if first_seed is not None:
+        meta["seeds"] = None  # the sum of the blocks: see seed_blocks
+        path = exp_dir / "protocol.json"
+        old_meta = json.loads(path.read_text()) if path.exists() else {}
+        blocks = {tuple(b) for b in old_meta.get("seed_blocks", [])}
+        blocks.add((first_seed, first.seeds))
+        meta["seed_blocks"] = sorted(blocks)
     meta = json.loads(json.dumps(meta, default=list))  # tuples -> lists, as read back
     _check_meta(exp_dir, meta)
+    _check_blocks(cfgs, first_seed)
     status = {m: method_status(c) for m, c in cfgs.items()}  # all checked before training
     exp_dir.mkdir(parents=True, exist_ok=True)
     (exp_dir / "protocol.json").write_text(json.dumps(meta, indent=2))
     done, todo = {}, []
     for m, cfg in cfgs.items():
-        what = f"[{name}] {m}: {cfg.seeds} seeds x {cfg.total_steps:,} env steps on {cfg.task}"
+        seeds_txt = (f"{cfg.seeds} seeds" if first_seed is None else
+                     f"seeds {cfg.seed}..{cfg.seed + cfg.seeds - 1}")
+        what = f"[{name}] {m}: {seeds_txt} x {cfg.total_steps:,} env steps on {cfg.task}"
         if status[m] == "finished":
             log(f"{what}: finished earlier, skipped ({cfg.run_dir})")
             done[m] = "skipped"
@@ -144,6 +188,10 @@ def main(argv=None) -> int:
     p.add_argument("--set", action="append", metavar="FIELD=VALUE", default=[],
                    help="any other saacjax.Config field, e.g. --set eval_episodes=5")
     p.add_argument("--methods", help="comma-separated subset of the protocol's methods")
+    p.add_argument("--first-seed", type=int,
+                   help="train a seed block: seeds FIRST..FIRST+SEEDS-1 of each method in "
+                        "<method>/seeds-FIRST-LAST/ (with --seeds); the report joins the "
+                        "blocks. For protocols longer than one GPU session")
     p.add_argument("--results", default="results", help="results root (default: results)")
     p.add_argument("--f", type=float, default=0.95, help="report's efficiency threshold")
     p.add_argument("--paper-eval", action="store_true",
@@ -165,7 +213,8 @@ def main(argv=None) -> int:
             overrides["eval_interval"] = protocols.PAPER_EVAL_INTERVAL
         done = run(args.protocol, results=args.results, seeds=args.seeds, steps=args.steps,
                    overrides=overrides, methods=methods, progress=args.progress,
-                   max_wall_s=None if args.max_minutes is None else 60.0 * args.max_minutes)
+                   max_wall_s=None if args.max_minutes is None else 60.0 * args.max_minutes,
+                   first_seed=args.first_seed)
         if "stopped" in done.values():
             print("stopped early (--max-minutes): run the same command again to go on")
             return 0

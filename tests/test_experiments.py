@@ -213,6 +213,45 @@ def test_runner_refuses_foreign_dirs_and_other_settings(tmp_path):
     assert out == {"sac": "resumed"} and train.calls == [("sac", True)]
 
 
+def test_runner_seed_blocks(tmp_path):
+    """A protocol in seed blocks: each block in <method>/seeds-<a>-<b>/ with its own PRNG
+    seeds; overlapping blocks, and blocks beside a whole run, are refused before training."""
+    train, logs = FakeTrain(), []
+    kw = dict(results=tmp_path, steps=200, overrides=TINY, methods=["sac", "saac-msd"],
+              train=train, log=logs.append)
+    runner.run("table1", seeds=2, first_seed=0, **kw)
+    runner.run("table1", seeds=1, first_seed=2, **kw)
+    exp = tmp_path / "table1"
+    for m in ("sac", "saac-msd"):
+        for name, seed, n in (("seeds-0-1", 0, 2), ("seeds-2-2", 2, 1)):
+            cfg = Config.from_json((exp / m / name / "config.json").read_text())
+            assert (cfg.seed, cfg.seeds, cfg.run_dir) == (seed, n, str(exp / m / name))
+    assert any("sac: seeds 2..2 x 200 env steps" in l for l in logs)
+    meta = json.loads((exp / "protocol.json").read_text())
+    assert meta["seed_blocks"] == [[0, 2], [2, 1]] and meta["seeds"] is None
+    # the same block again is finished: skipped
+    assert set(runner.run("table1", seeds=1, first_seed=2, **kw).values()) == {"skipped"}
+    n_calls = len(train.calls)
+    with pytest.raises(ValueError, match=r"seeds 1\.\.2 of sac overlap the block .*seeds-0-1: "
+                                         r"choose --first-seed 2"):
+        runner.run("table1", seeds=2, first_seed=1, **kw)
+    with pytest.raises(ValueError, match="trained in seed blocks; train it the same way"):
+        runner.run("table1", seeds=3, **kw)
+    assert len(train.calls) == n_calls  # nothing trained by the refused requests
+    with pytest.raises(ValueError, match="first_seed=-1"):
+        protocols.configs("table1", results=tmp_path, first_seed=-1)
+    with pytest.raises(ValueError, match="first_seed or seed, not both"):
+        protocols.configs("table1", results=tmp_path, first_seed=0, overrides={"seed": 3})
+    # a whole run, then a block beside it
+    whole = tmp_path / "w"
+    runner.run("table1", results=whole, seeds=2, steps=200, overrides=TINY, methods=["sac"],
+               train=FakeTrain())
+    (whole / "table1" / "protocol.json").unlink()  # (only the directory check is left)
+    with pytest.raises(ValueError, match="holds a whole run of sac; a seed block cannot go"):
+        runner.run("table1", results=whole, seeds=2, steps=200, overrides=TINY,
+                   methods=["sac"], train=FakeTrain(), first_seed=2)
+
+
 # ---------------------------------------------------------------------- real smoke run
 def _env():
     env = dict(os.environ, JAX_PLATFORMS="cpu", PYTHONPATH=str(ROOT))

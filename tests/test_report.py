@@ -181,10 +181,12 @@ def test_report_table_rows_and_figures(tmp_path):
     text = path.read_text()
     table = [l for l in text.splitlines() if l.startswith("| SAAC") or l.startswith("| SAC")]
     assert table[:4] == [
-        "| SAC | ×1.00 (T=4,000) | 20.00 ± 8.16 | 90.00 ± 0.82 |",
-        "| SAAC-Cons | ×1.00 (T=4,000) | 2.00 ± 0.82 | 96.00 ± 0.00 |",
-        "| SAAC-CVaR | not reached | 5.00 ± 0.00 | 10.00 ± 0.00 |",
-        "| SAAC-MSD | ×2.00 (T=2,000) | 6.00 ± 1.63 | 100.00 ± 0.82 |",
+        # failures vs the paper: (20 - 65.88) / 17.25 = -2.66; (2 - 48.66) / 15.99 = -2.92;
+        # (5 - 54.39) / 15.37 = -3.21; (6 - 19.31) / 3.02 = -4.41
+        "| SAC | ×1.00 (T=4,000) | 20.00 ± 8.16 | 90.00 ± 0.82 | -2.7σ **> 2σ** |",
+        "| SAAC-Cons | ×1.00 (T=4,000) | 2.00 ± 0.82 | 96.00 ± 0.00 | -2.9σ **> 2σ** |",
+        "| SAAC-CVaR | not reached | 5.00 ± 0.00 | 10.00 ± 0.00 | -3.2σ **> 2σ** |",
+        "| SAAC-MSD | ×2.00 (T=2,000) | 6.00 ± 1.63 | 100.00 ± 0.82 | -4.4σ **> 2σ** |",
     ]
     assert "| SAAC-MSD | ×2.21 | 19.31 ± 3.02 |" in text  # the paper's row beside ours
     assert "**Incomplete:** SAAC-Cons (4,000 of 5,000 steps)" in text
@@ -194,6 +196,64 @@ def test_report_table_rows_and_figures(tmp_path):
         assert f"![{fig}]({fig})" in text
         _png(exp / fig)
     assert not (exp / "states.png").exists() and "states.png" not in text
+
+
+def _block(exp: pathlib.Path, method: str, first: int, returns, failures, **kw):
+    """A seed block <method>/seeds-<first>-<last>/ of a fake run with PRNG seeds first..."""
+    from experiments import protocols
+    n = len(failures)
+    run = _fake_run(exp / "_tmp", method, "walker_walk", returns, failures, seeds=n, **kw)
+    dest = exp / method / protocols.block_dir(first, n)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    run.rename(dest)
+    (exp / "_tmp").rmdir()
+    cfg = Config.from_json((dest / "config.json").read_text())
+    (dest / "config.json").write_text(cfg.replace(seed=first, run_dir=str(dest)).to_json())
+    return dest
+
+
+def test_report_joins_seed_blocks_as_one_run(tmp_path):
+    """SAC in two seed blocks (seeds 0-1 and 2) gives the table rows of the same three seeds
+    trained whole; an unfinished block leaves the joined run unfinished at its progress."""
+    per_seed = [[x - 1, x, x + 1] for x in SAC]
+    msd = [[9] * 3, [95, 96, 97], [99] * 3, [99] * 3, [101, 99, 100]]
+    whole, blocks = tmp_path / "whole" / "table1", tmp_path / "blocks" / "table1"
+    _fake_run(whole, "sac", "walker_walk", per_seed, [10, 20, 30])
+    _fake_run(whole, "saac-msd", "walker_walk", msd, [4, 6, 8])
+    _block(blocks, "sac", 0, [r[:2] for r in per_seed], [10, 20])
+    _block(blocks, "sac", 2, [r[2:] for r in per_seed], [30])
+    _fake_run(blocks, "saac-msd", "walker_walk", msd, [4, 6, 8])
+
+    def rows(exp):
+        text = report.write_report(exp).read_text()
+        return [l for l in text.splitlines() if l.startswith("| SA")][:2], text
+    (want, _), (got, text) = rows(whole), rows(blocks)
+    assert got == want == [
+        "| SAC | ×1.00 (T=4,000) | 20.00 ± 8.16 | 90.00 ± 0.82 | -2.7σ **> 2σ** |",
+        "| SAAC-MSD | ×2.00 (T=2,000) | 6.00 ± 1.63 | 100.00 ± 0.82 | -4.4σ **> 2σ** |"]
+    assert "(seed blocks seeds-0-1, seeds-2-2)" in text
+    _, runs = report.load_experiment(blocks)
+    sac = runs["sac"]
+    assert sac.config["seeds"] == 3 and sac.finished and sac.summary["wall_time_s"] == 24.0
+    assert sac.eval_rows[-1]["return"] == [89.0, 90.0, 91.0]
+    assert sac.eval_rows[-1]["return_mean"] == pytest.approx(90.0)
+    # a block still training: the joined run stops at the steps every block has logged
+    _block(blocks, "tqc", 0, per_seed, [1, 2, 3])
+    _block(blocks, "tqc", 3, per_seed[:2], [4], finished=False, total=5000)
+    tqc = report.load_experiment(blocks)[1]["tqc"]
+    assert not tqc.finished and tqc.env_steps == 2000 and len(tqc.eval_rows) == 2
+    # blocks of different settings, or overlapping seeds, are refused
+    bad = _block(blocks, "saac-cvar", 0, per_seed, [1, 2, 3])
+    other = _block(blocks, "saac-cvar", 3, per_seed, [1])
+    cfg = Config.from_json((other / "config.json").read_text())
+    (other / "config.json").write_text(cfg.replace(gamma=0.9).to_json())
+    with pytest.raises(ValueError, match=r"seed blocks of saac-cvar differ in \['gamma'\]"):
+        report.load_experiment(blocks)
+    cfg = Config.from_json((bad / "config.json").read_text())
+    (other / "config.json").write_text(cfg.replace(seed=1, seeds=1, run_dir=str(other))
+                                       .to_json())
+    with pytest.raises(ValueError, match=r"seed blocks of saac-cvar overlap at seeds \[1\]"):
+        report.load_experiment(blocks)
 
 
 def test_report_states_figure_and_missing_sac(tmp_path):
@@ -222,3 +282,12 @@ def test_report_cli_errors(tmp_path, capsys):
     _fake_run(tmp_path / "x", "sac", "walker_walk", [[1.0, 2.0]], [1, 1], seeds=2)
     assert report.main([str(tmp_path / "x"), "--f", "0"]) == 2
     assert "f=0.0" in capsys.readouterr().err
+
+
+def test_vs_paper_flags_beyond_two_sigma_only():
+    s = lambda mean: metrics.SeedSummary(mean, 1.0, (mean,), 1000)
+    assert report._vs_paper(s(20.0), (2.21, 19.31, 3.02)) == "+0.2σ"  # 0.69 / 3.02
+    assert report._vs_paper(s(25.3), (2.21, 19.31, 3.02)) == "+2.0σ"  # 5.99 / 3.02 = 1.98
+    assert report._vs_paper(s(25.4), (2.21, 19.31, 3.02)) == "+2.0σ **> 2σ**"  # 2.017
+    assert report._vs_paper(None, (1.0, 65.88, 17.25)) == "-"
+    assert report._vs_paper(s(3.0), None) == "-"
