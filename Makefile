@@ -18,7 +18,7 @@ EXP    ?= table1
 help:
 	@echo "make install            create $(VENV) and install saacjax with its pinned dependencies"
 	@echo "make train [VARIANT=saac-msd TASK=walker_walk SEEDS=1 STEPS=N RUN_DIR=dir ARGS=...]"
-	@echo "make test               the CPU test suite"
+	@echo "make test [TEST_WORKERS=2]  the CPU test suite (2 workers; 0: one process)"
 	@echo "make lint               ruff (config in pyproject.toml): pyflakes, pycodestyle, imports"
 	@echo "make reproduce EXP=table1|table2|table3|figure5 [SEEDS= STEPS= ARGS=\"--set f=v\"]"
 	@echo "make report EXP=table1  tables and figures from results/EXP"
@@ -37,8 +37,11 @@ train: $(STAMP)
 	$(PY) -m saacjax train --variant $(VARIANT) --task $(TASK) --seeds $(SEEDS) \
 	  $(if $(STEPS),--steps $(STEPS)) $(if $(RUN_DIR),--run-dir $(RUN_DIR)) $(ARGS)
 
+# 2 workers, a test file per worker at a time (tests/conftest.py orders the files longest
+# first); TEST_WORKERS=0 runs the suite in this process.
+TEST_WORKERS ?= 2
 test: $(STAMP)
-	$(PY) -m pytest -q $(ARGS)
+	$(PY) -m pytest -q $(if $(filter 0,$(TEST_WORKERS)),,-n $(TEST_WORKERS) --dist loadfile) $(ARGS)
 
 lint: $(STAMP)
 	$(PY) -m ruff --version >/dev/null 2>&1 || $(PY) -m pip install -q 'ruff>=0.6'

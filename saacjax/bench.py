@@ -205,7 +205,7 @@ def _stub_eval_env(observation_size: int, action_size: int):
 def bench_brax(task: str = "walker_walk", num_envs: int = 128, batch_size: int = 512,
                grad_updates_per_iteration: int = 8, iterations: int = 200,
                hidden=(256, 256), timed: int = 2, eval_steps: int = 10, seed: int = 0,
-               stub_eval: bool = True) -> dict:
+               stub_eval: bool = True, env=None) -> dict:
     """Brax's SAC and our trainer (variant sac), one seed each, on our ``envs.make(task)``.
 
     Shared settings: ``num_envs`` envs, ``grad_updates_per_iteration`` gradient updates of
@@ -248,7 +248,7 @@ def bench_brax(task: str = "walker_walk", num_envs: int = 128, batch_size: int =
     from brax.training.agents.sac import networks as sac_networks
     from brax.training.agents.sac import train as sac_train
 
-    env = envs.make(task)
+    env = env if env is not None else envs.make(task)
     block = num_envs * iterations
     prefill_iters = -(-batch_size // num_envs)
     num_timesteps = prefill_iters * num_envs + (1 + timed) * block
@@ -361,7 +361,7 @@ def physics_floor(trainers, iterations: int = 20) -> dict:
 
 def bench_protocol(name: str = "table1", seeds: int | None = None, steps: int | None = None,
                    overrides: dict | None = None, methods=None, results: str | None = None,
-                   floor_iterations: int = 20) -> dict:
+                   floor_iterations: int = 20, env=None) -> dict:
     """One whole protocol as ``make reproduce`` runs it (all methods in one program), timed
     from the call to the last summary, into a fresh results directory; then the breakdown
     (first chunk = compile + one chunk, training chunks, final evaluation flush and
@@ -374,10 +374,13 @@ def bench_protocol(name: str = "table1", seeds: int | None = None, steps: int | 
     from saacjax.logger import read_jsonl
     from saacjax.loop import Trainer, make_env
 
+    from saacjax.trainer import train_many
+
     results = results or tempfile.mkdtemp(prefix="saacjax-bench-protocol-")
     t0 = time.perf_counter()
     runner.run(name, results=results, seeds=seeds, steps=steps, overrides=overrides,
-               methods=methods, log=lambda msg: None)
+               methods=methods, log=lambda msg: None,
+               train_many=lambda cfgs, **kw: train_many(cfgs, env=env, **kw))
     wall = time.perf_counter() - t0
     cfgs = protocols.configs(name, results=results, seeds=seeds, steps=steps,
                              overrides=overrides, methods=methods)
@@ -387,7 +390,7 @@ def bench_protocol(name: str = "table1", seeds: int | None = None, steps: int | 
     summary = json.loads((run_dir / "summary.json").read_text())
     chunks = [b - a for a, b in zip(times, times[1:])]
     steady = statistics.median(chunks) if chunks else times[0]
-    env = make_env(first)
+    env = env if env is not None else make_env(first)
     trainers = [Trainer(c, env) for c in cfgs.values()]
     floor = physics_floor(trainers, floor_iterations)
     iters = first.total_steps // first.num_envs
@@ -408,7 +411,10 @@ def bench_protocol(name: str = "table1", seeds: int | None = None, steps: int | 
 SECTIONS = ("updates", "train", "envs", "brax", "scaling", "protocol")
 
 
-def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None) -> dict:
+def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None,
+        env=None) -> dict:
+    """The chosen sections. ``env``: an env in place of ``envs.make(task)`` for the train,
+    brax, scaling and protocol sections (the tests time the harness on a toy env)."""
     out = {"device": _device(), "jax": jax.__version__, "python": platform.python_version(),
            "cpu_smoke": cpu_smoke}
     if cpu_smoke:
@@ -435,7 +441,7 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
         rows = []
         for name, kw in settings.items():
             for v in ("sac", "saac-msd"):
-                r = bench_train(v, "walker_walk", **kw)
+                r = bench_train(v, "walker_walk", env=env, **kw)
                 r["setting"] = name
                 rows.append(r)
                 print(f"train    ({name}) {v:10s} seeds={r['seeds']} envs/seed={r['num_envs']}  "
@@ -462,7 +468,7 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
                                   iterations=200, hidden=(256, 256), timed=2, eval_steps=10)}
         rows = []
         for name, kw in settings.items():
-            r = bench_brax("walker_walk", **kw)
+            r = bench_brax("walker_walk", env=env, **kw)
             r["setting"] = name
             rows.append(r)
             print(f"brax     ({name}) sac envs={r['num_envs']} batch={r['batch_size']} "
@@ -480,7 +486,7 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
         else:
             kw = dict(seeds_per_device=9, task="walker_walk", num_envs=1, batch_size=256,
                       updates_per_step=1.0, log_interval=2000)
-        rows = bench_scaling("saac-msd", **kw)
+        rows = bench_scaling("saac-msd", env=env, **kw)
         for r in rows:
             print(f"scaling  saac-msd devices={r['devices']} seeds={r['seeds']}  "
                   f"{r['env_steps_per_s']:10.1f} env steps/s  efficiency "
@@ -498,7 +504,7 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
                 replay_capacity=200, log_interval=20, eval_interval=40,
                 checkpoint_interval=40, eval_episodes=1, log_backends=("jsonl",)))
             kw.setdefault("floor_iterations", 2)
-        r = bench_protocol(**kw)
+        r = bench_protocol(env=env, **kw)
         out["protocol"] = r
         print(f"protocol {r['protocol']} {len(r['methods'])} methods x {r['seeds']} seeds x "
               f"{r['total_steps']:,} steps, {r['num_envs']} envs/seed: wall {r['wall_s']:.1f} s "
@@ -513,7 +519,7 @@ def main(argv=None) -> int:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--cpu-smoke", action="store_true", help="tiny sizes: tests the harness")
     p.add_argument("--only", nargs="+", choices=SECTIONS, default=SECTIONS)
-    p.add_argument("--json", help="write the results here (default: print the JSON)")
+    p.add_argument("--json", help="also write all results as JSON to this file")
     p.add_argument("--protocol", default="table1",
                    help="protocol section: which protocol (default table1)")
     p.add_argument("--seeds", type=int, help="protocol section: seeds per method")
@@ -533,12 +539,10 @@ def main(argv=None) -> int:
         if a.cpu_smoke:
             proto = {k: v for k, v in proto.items() if v is not None}
     res = run(a.cpu_smoke, tuple(a.only), proto)
-    text = json.dumps(res, indent=2, default=float)
-    if a.json:
+    if a.json:  # the lines above are the human-readable output; the JSON only on request
         with open(a.json, "w") as f:
-            f.write(text)
-    else:
-        print(text)
+            f.write(json.dumps(res, indent=2, default=float))
+        print(f"written: {a.json}")
     return 0
 
 

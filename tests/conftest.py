@@ -19,3 +19,16 @@ import jax  # noqa: E402
 jax.config.update("jax_compilation_cache_dir", os.environ["JAX_COMPILATION_CACHE_DIR"])
 jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
 jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
+
+# `make test` runs the files on 2 xdist workers, a file per worker at a time (--dist
+# loadfile: a file's module fixtures are built once). The workers take files in collection
+# order, so the longest go first (seconds on the 2-core CI machine, from `pytest
+# --durations=0`); the rest keep pytest's order.
+LONGEST_FIRST = ("test_experiments.py", "test_program.py", "test_envs.py", "test_variants.py",
+                 "test_losses.py", "test_multihost.py", "test_bench.py", "test_sharding.py",
+                 "test_trainer.py")
+
+
+def pytest_collection_modifyitems(session, config, items):
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable within a file

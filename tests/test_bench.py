@@ -1,17 +1,20 @@
 """saacjax.bench: the CPU-smoke "brax" section (Brax's own SAC next to our trainer's sac
-chunk on our walker_walk env), its schema and the JAX shim it installs only for the call."""
+chunk on one env), its schema and the JAX shim it installs only for the call; the scaling
+and protocol sections. What is checked is the harness (schema, what is timed, the sums),
+so the sections run on the toy env of tests/toyenv.py, which compiles in seconds."""
 import json
 
 import jax
 import pytest
 
 from saacjax import bench
+from toyenv import ToyEnv
 
 
 @pytest.fixture(scope="module")
 def brax_smoke():
     had_shim = hasattr(jax, "device_put_replicated")
-    out = bench.run(cpu_smoke=True, sections=("brax",))
+    out = bench.run(cpu_smoke=True, sections=("brax",), env=ToyEnv())
     assert hasattr(jax, "device_put_replicated") == had_shim  # shim removed again
     return out
 
@@ -53,7 +56,7 @@ def test_device_counts_double_up_to_all_devices():
 
 
 def test_scaling_section_schema_and_bad_counts():
-    out = bench.run(cpu_smoke=True, sections=("scaling",))
+    out = bench.run(cpu_smoke=True, sections=("scaling",), env=ToyEnv())
     rows = out["scaling"]
     n = jax.device_count()
     assert [r["devices"] for r in rows] == bench.device_counts(min(2, n))
@@ -72,7 +75,7 @@ def test_scaling_section_schema_and_bad_counts():
 
 def test_protocol_section_times_a_whole_protocol_against_its_physics_floor(tmp_path):
     out = bench.run(cpu_smoke=True, sections=("protocol",),
-                    protocol=dict(results=str(tmp_path)))
+                    protocol=dict(results=str(tmp_path)), env=ToyEnv())
     r = out["protocol"]
     assert (r["protocol"], r["methods"], r["seeds"], r["total_steps"], r["num_envs"]) == (
         "table1", ["sac"], 1, 40, 2)

@@ -3,14 +3,17 @@ devices each, cross-process collectives through gloo, train a tiny run into one 
 directory, resume it, and match a single-process run over the same 4 devices (forced
 locally); process 0 alone writes.
 
-Cost on a 2-core CPU: JAX's persistent compilation cache serves process 0 only (on CPU the
-other processes' cache keys differ and only process 0 writes), so process 1 compiles init,
-chunk and evaluation in each of its two ``train`` calls (about 2 minutes in all).
+The runs train on the toy env of tests/toyenv.py: what is checked is the trainer's work over
+processes, whatever the physics. Cost on a 2-core CPU: JAX's persistent compilation cache
+serves process 0 only (on CPU the other processes' cache keys differ and only process 0
+writes), so process 1 compiles init, chunk and evaluation in each of its two ``train``
+calls; with the walker that took about 2 minutes.
 
 Also the environment detection that decides whether ``initialize()`` joins a cluster.
 """
 import json
 import os
+import pathlib
 import socket
 import subprocess
 import sys
@@ -42,16 +45,19 @@ WORKER = textwrap.dedent("""
     jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
     jax.config.update("jax_cpu_collectives_implementation", "gloo")
     import saacjax
+    sys.path.insert(0, os.environ["SAACJAX_TESTS"])
+    from toyenv import ToyEnv
+    env = ToyEnv()
     base, run_dir, occupied = json.loads(sys.argv[1]), sys.argv[2], sys.argv[3]
     try:  # process 0 finds the directory taken; every process raises its error
-        saacjax.train(saacjax.Config(**base, total_steps=24, run_dir=occupied))
+        saacjax.train(saacjax.Config(**base, total_steps=24, run_dir=occupied), env=env)
         refused = None
     except ValueError as e:
         refused = str(e)
-    first = saacjax.train(saacjax.Config(**base, total_steps=24, run_dir=run_dir))
+    first = saacjax.train(saacjax.Config(**base, total_steps=24, run_dir=run_dir), env=env)
     # the same processes resume it: every one restores the checkpoint and places its shards
     second = saacjax.train(saacjax.Config(**base, total_steps=48, run_dir=run_dir),
-                           resume=True)
+                           resume=True, env=env)
     kernel = second.state.learner.actor["params"]["MLP_0"]["Dense_0"]["kernel"]
     print("RESULT" + json.dumps({
         "process": jax.process_index(), "processes": jax.process_count(),
@@ -73,8 +79,10 @@ SINGLE = textwrap.dedent("""
     jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
     jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
     import saacjax
+    sys.path.insert(0, os.environ["SAACJAX_TESTS"])
+    from toyenv import ToyEnv
     base, run_dir = json.loads(sys.argv[1]), sys.argv[2]
-    saacjax.train(saacjax.Config(**base, total_steps=48, run_dir=run_dir))
+    saacjax.train(saacjax.Config(**base, total_steps=48, run_dir=run_dir), env=ToyEnv())
 """)
 
 
@@ -99,6 +107,7 @@ def test_two_processes_train_resume_and_match_one(tmp_path):
            if not k.startswith(("SLURM_", "OMPI_", "JAX_COORDINATOR", "JAX_NUM_PROC",
                                 "JAX_PROCESS", "SAACJAX_DISTRIBUTED", "XLA_FLAGS"))}
     env["JAX_PLATFORMS"] = "cpu"
+    env["SAACJAX_TESTS"] = str(pathlib.Path(__file__).resolve().parent)
     cluster = dict(JAX_COORDINATOR_ADDRESS=f"localhost:{_free_port()}", JAX_NUM_PROCESSES="2")
     cfg = json.dumps({**BASE, "devices": 4})
     occupied = tmp_path / "occupied"
@@ -156,9 +165,9 @@ def test_two_processes_train_resume_and_match_one(tmp_path):
     assert "resume:" not in outs["worker0"] + outs["worker1"]  # nothing set aside or trimmed
 
     # The checkpoint process 0 wrote from the gathered state, and the logged rows, match the
-    # one-process run. (That one equals a one-device run only over a short horizon:
-    # tests/test_sharding.py; the walker's chaos amplifies float-rounding differences.)
-    like = Trainer(saacjax.Config(**BASE, total_steps=48)).abstract_state()  # shapes only
+    # one-process run (which equals a one-device run: tests/test_sharding.py).
+    from toyenv import ToyEnv
+    like = Trainer(saacjax.Config(**BASE, total_steps=48), ToyEnv()).abstract_state()
     got = ckpt_lib.restore(run / "checkpoints", 48, like)
     want = ckpt_lib.restore(ref / "checkpoints", 48, like)
     assert int(got.step) == int(want.step) == 12

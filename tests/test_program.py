@@ -1,9 +1,13 @@
 """Many runs in one program (saacjax.train_many, loop.Program) and evaluation inside the
 training chunk, against the same configs trained alone and evaluated on host.
 
-To see in-chunk evaluations finish while training goes on within a few CPU iterations, the
-walker here evaluates 30-step episodes (``Short``: the env with episode_length 30; the
-training episodes keep their 1000-step time limit, which lives in the env's step)."""
+The runs train on the toy env of tests/toyenv.py (the properties checked here hold whatever
+the physics, and it compiles in seconds where the walker takes minutes);
+``test_joint_physics_batch_steps_each_walker_env_as_alone`` checks the joint physics batch
+on the walker's own states. To see in-chunk evaluations finish while training goes on
+within a few CPU iterations, the env here evaluates 30-step episodes (``Short``: the env
+with episode_length 30; the training episodes keep their 1000-step time limit, which lives
+in the env's step)."""
 import dataclasses
 
 import jax
@@ -23,7 +27,7 @@ VARIANTS = ("sac", "saac-msd", "tqc")
 
 
 class Short:
-    """walker_walk with 30-step evaluation episodes."""
+    """An env with 30-step evaluation episodes."""
 
     def __init__(self, env):
         self._env = env
@@ -36,8 +40,8 @@ class Short:
 
 @pytest.fixture(scope="module")
 def short():
-    import envs
-    return Short(envs.make("walker_walk"))
+    from toyenv import ToyEnv
+    return Short(ToyEnv())
 
 
 def cfg(variant, run_dir, **kw):
@@ -55,9 +59,9 @@ def _diff(a, b):
     return out
 
 
-# A different physics batch (more envs in one vmap) rounds differently on XLA's CPU backend
-# (float32), and the walker's contacts amplify that; the seed-vmapping test of
-# test_trainer.py bounds the same effect at 1e-4.
+# The learner's kernels fuse differently in a program of several runs, which rounds
+# differently on XLA's CPU backend (float32); the seed-vmapping test of test_trainer.py
+# bounds the same effect at 1e-4.
 TOL = 1e-4
 
 
@@ -128,6 +132,51 @@ def test_in_chunk_evaluation_equals_host_evaluation(alone, tmp_path, short):
     assert host.state.evals is None
 
 
+def test_joint_physics_batch_splits_walker_states_back_to_their_runs():
+    """Program._physics on the walker's own states: two runs' training envs and one run's
+    evaluation slots (concatenated mjx.Data, whose leaves include zero-sized axes) go through
+    one vmapped step and come back to their runs, each env's leaves exactly what the same
+    step gives it alone. The step is a stand-in that changes every float leaf as a function
+    of the env's own state and action (MJX's step costs a minute to compile here; that a
+    vmapped step treats each env alone is JAX's vmap, and the walker's step itself is checked
+    against dm_control in tests/test_envs.py)."""
+    import envs
+    from saacjax import rollout
+    walker = envs.make("walker_walk")
+
+    def stand_in(state, action):
+        shift = state.obs.sum() + action.sum()
+        return jax.tree.map(lambda x: x + shift if jax.numpy.issubdtype(x.dtype, jax.numpy.floating)
+                            else x, state)
+
+    class Env:
+        step = staticmethod(stand_in)
+
+    trainers = [Trainer(cfg(v, "x", seeds=1), walker) for v in ("sac", "saac-msd")]
+    prog = Program(trainers)
+    prog.env = Env()
+    every = jax.jit(lambda k: rollout.batched_reset(walker, k))(
+        jax.random.split(jax.random.PRNGKey(3), (1, 10)))
+    cut = lambda a, b: jax.tree.map(lambda x: x[:, a:b], every)
+    train = [cut(0, 2), cut(2, 4)]
+    slots = jax.tree.map(lambda x: x.reshape((2, 1, 3) + x.shape[2:]), cut(4, 10))  # [n, S, E]
+    acts = [jax.random.uniform(k, shape + (walker.action_size,), minval=-1.0, maxval=1.0)
+            for k, shape in zip(jax.random.split(jax.random.PRNGKey(4), 3),
+                                ((1, 2), (1, 2), (2, 1, 3)))]
+    leads = (2, 2, 3)
+    joint = jax.jit(lambda states, acts: prog._physics(list(zip(states, acts, leads))))(
+        (train[0], train[1], slots), tuple(acts))
+    for state, act, lead, out in zip((train[0], train[1], slots), acts, leads, joint):
+        assert jax.tree.structure(out) == jax.tree.structure(state)
+        for idx in np.ndindex(*act.shape[:lead]):  # every env stepped alone
+            want = stand_in(jax.tree.map(lambda x: x[idx], state), act[idx])
+            for x, y in zip(jax.tree.leaves(out), jax.tree.leaves(want)):
+                np.testing.assert_array_equal(np.asarray(x[idx]), np.asarray(y))
+    # zero-sized leaves are there to be split, and the runs did not swap
+    assert any(0 in x.shape for x in jax.tree.leaves(train[0]))
+    assert np.abs(np.asarray(joint[0].obs) - np.asarray(joint[1].obs)).max() > 1e-2
+
+
 @pytest.fixture(scope="module")
 def two_chunks(short):
     """Every variant alone and all three in one Program, 2 chunks (40 env steps: one of
@@ -150,16 +199,14 @@ def two_chunks(short):
 
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_run_in_a_program_equals_the_run_alone(alone, joint, two_chunks, variant):
-    # Exact physics (a bigger batch steps each env identically), and the learner to float
-    # rounding: the two programs' kernels are fused differently. Past the first updates the
-    # walker's contacts amplify that rounding, so states are compared after 40 steps, and
-    # the whole 120-step runs by their logs' shape and first rows.
+    # The learner to float rounding: the two programs' kernels are fused differently.
+    # States are compared after 40 steps, and the whole 120-step runs by their logs' shape
+    # and first rows.
     solo, joint_states = two_chunks
     a, j = solo[variant], joint_states[variant]
     assert _diff(a.learner, j.learner) < TOL
-    # the second chunk's actions come from the (rounding-level) different policies, and
-    # 10 contact-rich steps grow that to ~1e-3 in a few observations (a wrong key or a
-    # mixed-up run would differ by O(1) everywhere)
+    # the second chunk's actions come from the (rounding-level) different policies (a
+    # wrong key or a mixed-up run would differ by O(1) everywhere)
     np.testing.assert_allclose(a.buffer.data.obs, j.buffer.data.obs, atol=5e-3)
     # the warm-up transitions (uniform actions, no policy): equal up to float32 rounding of
     # the physics inside differently fused programs

@@ -1,11 +1,13 @@
 """Config.devices: the seed axis (or, with fewer seeds than devices, the env axis) sharded
 over a Mesh of 4 forced host CPU devices gives the single-device results.
 
-Runs in a subprocess: the device count is fixed when XLA starts. The horizon is short on
-purpose: the walker's physics is chaotic, float-rounding differences of ~1e-6 between
-partitionings grow by about 10x every few control steps once it falls.
+Runs in a subprocess: the device count is fixed when XLA starts. The runs train on the toy
+env of tests/toyenv.py (its state has a zero-sized leaf, as mjx.Data has): sharding is the
+trainer's, whatever the physics, and the walker's programs would take minutes to compile.
 """
 import json
+import os
+import pathlib
 import subprocess
 import sys
 import textwrap
@@ -13,11 +15,14 @@ import textwrap
 SCRIPT = textwrap.dedent("""
     import json, os
     os.environ["XLA_FLAGS"] = "--xla_force_host_platform_device_count=4"
+    import sys
     import jax, jax.numpy as jnp
-    import envs, saacjax
+    import saacjax
     from saacjax.trainer import Trainer
     jax.config.update("jax_compilation_cache_dir", os.environ["JAX_COMPILATION_CACHE_DIR"])
-    env = envs.make("walker_walk")
+    sys.path.insert(0, os.environ["SAACJAX_TESTS"])
+    from toyenv import ToyEnv
+    env = ToyEnv()
     base = dict(task="walker_walk", variant="saac-msd", hidden=(16, 16), batch_size=16,
                 num_envs=4, warmup_steps=8, replay_capacity=400, log_interval=24,
                 eval_interval=24, checkpoint_interval=24, total_steps=24, progress=False)
@@ -53,8 +58,9 @@ SCRIPT = textwrap.dedent("""
 
 
 def test_sharded_runs_match_single_device():
+    env = dict(os.environ, SAACJAX_TESTS=str(pathlib.Path(__file__).resolve().parent))
     proc = subprocess.run([sys.executable, "-c", SCRIPT], capture_output=True, text=True,
-                          timeout=1200)
+                          timeout=1200, env=env)
     assert proc.returncode == 0, proc.stderr[-4000:]
     line = [l for l in proc.stdout.splitlines() if l.startswith("RESULT")][-1]
     r = json.loads(line[len("RESULT"):])

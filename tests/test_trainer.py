@@ -1,5 +1,7 @@
-"""The trainer on the real walker_walk env, with tiny networks: seed vmapping, exact resume,
-checkpoint corruption, run-directory safety, truncation storage, logs."""
+"""The trainer with tiny networks: seed vmapping, exact resume, checkpoint corruption,
+run-directory safety, truncation storage, logs. On the toy env of tests/toyenv.py, which
+compiles in seconds (the walker's own time limit is checked in tests/test_envs.py, and the
+trainer runs on the real walker in tests/test_experiments.py and tests/test_cli.py)."""
 import csv
 import json
 import pathlib
@@ -31,8 +33,8 @@ def _max_diff(a, b):
 
 @pytest.fixture(scope="module")
 def env():
-    import envs
-    return envs.make("walker_walk")
+    from toyenv import ToyEnv
+    return ToyEnv()
 
 
 def test_vmapped_seeds_match_single_seed_runs(env):
@@ -64,15 +66,14 @@ def test_smoke_train_logs_and_moves_parameters(tmp_path, env):
         for k in ("critic_loss", "actor_loss", "alpha", "entropy", "q_data", "q_pi"):
             assert np.isfinite(r[k]), k
     for k in ("env_steps", "time_s", "steps_per_s", "failures", "failures_per_seed",
-              "train/episode_return", "violations/joint_angle_constraint",
-              "violations/joint_velocity_constraint"):
-        assert k in rows[-1]
+              "train/episode_return") + tuple(f"violations/{c}" for c in env.constraint_names):
+        assert k in rows[-1], k
     with open(run / "train.csv") as f:
         head = next(csv.reader(f))
     assert {"env_steps", "critic_loss", "failures_per_seed/0", "failures_per_seed/1"} <= set(head)
     ev = read_jsonl(run / "eval.jsonl")
     assert len(ev) == 1 and ev[0]["env_steps"] == 160 and len(ev[0]["return"]) == 2
-    # a 1000-step deterministic episode of walker_walk: reward in [0, 1] per step
+    # a 1000-step deterministic episode: reward in [0, 1] per step
     assert all(0.0 <= r <= 1000.0 for r in ev[0]["return"])
     assert list((run / "tensorboard").glob("events.out.tfevents.*"))
     summary = json.loads((run / "summary.json").read_text())

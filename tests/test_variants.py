@@ -1,5 +1,6 @@
-"""Every variant trains through saacjax.train and the CLI on walker_walk with finite losses,
-and the variant-specific metrics are logged."""
+"""Every variant trains through saacjax.train with finite losses and logs its metrics (on the
+toy env of tests/toyenv.py: the learners are what is checked, and it compiles in seconds),
+and through the CLI on the real walker_walk."""
 import json
 import os
 import subprocess
@@ -13,16 +14,17 @@ from saacjax.logger import read_jsonl
 
 from tiny import SEEDS, STEPS, TINY, TINY_ARGS
 
-# The experiments tests train the same variants with these settings: one compile each.
-SMALL = dict(task="walker_walk", seeds=SEEDS, total_steps=STEPS, progress=False, **TINY)
+# critic_hidden: TQC's own 3 x 512 critics (tests/test_losses.py) cost 10x more here.
+SMALL = dict(task="walker_walk", seeds=SEEDS, total_steps=STEPS, progress=False,
+             critic_hidden=(16, 16), **TINY)
 
 ADVERSARY_METRICS = ("beta", "kl", "risk_adv", "risk_agent", "repulsion", "adv_actor_loss")
 
 
 @pytest.fixture(scope="module")
 def env():
-    import envs
-    return envs.make("walker_walk")
+    from toyenv import ToyEnv
+    return ToyEnv()
 
 
 @pytest.mark.parametrize("variant", ["saac-cons", "saac-msd", "saac-cvar", "tqc", "tqc-cvar"])
