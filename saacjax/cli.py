@@ -8,8 +8,9 @@
     python -m saacjax plot RUN_DIR [RUN_DIR ...] [--out DIR]
     python -m saacjax list                  (tasks, their constraints, and the variants)
 
-On a machine without an accelerator, ``train`` without ``--steps`` runs a short real
-training sized for a CPU (minutes) and prints how to run the full protocol on a GPU.
+On a machine without an accelerator, ``train`` runs a short real training sized for a CPU
+(minutes; ``--steps``, ``--seeds`` and ``--set`` keep that sizing, ``--full`` drops it) and
+prints how to run the full protocol on a GPU.
 """
 from __future__ import annotations
 
@@ -22,11 +23,29 @@ import sys
 
 from saacjax.config import Config
 
-# A short, real run for CPU-only machines (MJX walker: ~185 control steps/s on 2 cores).
-CPU_QUICK = dict(total_steps=24_000, num_envs=8, updates_per_step=0.25, batch_size=128,
+# A short, real run for CPU-only machines (MJX walker: ~185 control steps/s on 2 cores),
+# chosen so that `make train` visibly learns within 5 minutes (docs/benchmarks.md, "make
+# train on a CPU"). A user's --steps, --seeds or --set keeps it; --full drops it.
+CPU_QUICK = dict(total_steps=40_000, num_envs=8, updates_per_step=1.0, batch_size=128,
                  warmup_steps=2_000, hidden=(128, 128), replay_capacity=100_000,
-                 eval_interval=8_000, eval_episodes=4, log_interval=1_000,
-                 checkpoint_interval=8_000)
+                 eval_episodes=4, log_interval=1_000)
+CPU_EVALS = 2  # evaluations in a CPU run (at half and at the end), besides none at step 0
+
+# A uniform random policy's mean return over 4 episodes, actions uniform in the actuator
+# range, PRNG seed 0 (`python tools/random_return.py TASK 4`), on this commit's envs.
+RANDOM_RETURN = {"walker_walk": 32.0}
+
+
+def cpu_sizing(total_steps: int, num_envs: int, log_interval: int) -> dict:
+    """CPU_QUICK's schedule for a run of ``total_steps``: the warm-up a fifth of the run at
+    most, CPU_EVALS evaluations (one at the end), a checkpoint at each."""
+    unit = log_interval
+    if total_steps >= unit * CPU_EVALS and total_steps % unit == 0:
+        every = max(unit, total_steps // CPU_EVALS // unit * unit)
+    else:
+        every = total_steps
+    warmup = min(CPU_QUICK["warmup_steps"], total_steps // 5 // num_envs * num_envs)
+    return dict(eval_interval=every, checkpoint_interval=every, warmup_steps=warmup)
 
 
 def _value(text: str):
@@ -119,11 +138,14 @@ def cmd_train(args) -> int:
     fields = dict(task=args.task, variant=args.variant, seeds=args.seeds, seed=args.seed,
                   total_steps=args.steps, num_envs=args.num_envs, batch_size=args.batch_size,
                   devices=args.devices, run_dir=args.run_dir)
-    quick = False
-    if not args.resume and args.steps is None and _accelerator() is None and not args.full:
-        quick = True
+    quick = not args.resume and _accelerator() is None and not args.full
+    if quick:
         base.update(CPU_QUICK)
     base.update({k: v for k, v in fields.items() if v is not None})
+    if quick:  # the schedule follows the run's length, unless the user set it
+        sized = cpu_sizing(base["total_steps"], base["num_envs"],
+                           overrides.get("log_interval", base["log_interval"]))
+        base.update({k: v for k, v in sized.items() if k not in overrides})
     base.update(overrides)
     if args.no_progress:
         base["progress"] = False
@@ -132,8 +154,11 @@ def cmd_train(args) -> int:
     except ValueError as e:
         _fail(str(e))
     if quick:
-        say(f"No GPU found (JAX backend: cpu): running a short real training of "
-            f"{cfg.total_steps} env steps x {cfg.seeds} seed(s), sized for a CPU.\n"
+        say(f"No GPU found (JAX backend: cpu): a short real training of {cfg.total_steps} "
+            f"env steps x {cfg.seeds} seed(s) with the CPU sizing ({cfg.num_envs} envs, "
+            f"{cfg.updates_per_step:g} update(s) per env step, batch {cfg.batch_size}, "
+            f"networks {'x'.join(map(str, cfg.hidden))}, warm-up {cfg.warmup_steps}; "
+            f"--full for the protocol's defaults).\n"
             f"Full protocol (1M steps per seed) on a GPU machine:\n"
             f"  make train VARIANT={cfg.variant} TASK={cfg.task} SEEDS=9 STEPS=1000000\n"
             f"  (or: python -m saacjax train --variant {cfg.variant} --task {cfg.task} "
@@ -166,6 +191,9 @@ def cmd_train(args) -> int:
                 f"{final['return_mean']:.1f} {spread}, episode cost "
                 f"{final['cost_mean']:.1f}, cumulative training failures "
                 f"{result.train_rows[-1]['failures']:.0f}")
+        if cfg.task in RANDOM_RETURN and not cfg.env_overrides:
+            msg += (f"\na uniform random policy scores {RANDOM_RETURN[cfg.task]:.1f} on "
+                    f"{cfg.task} (4 episodes; tools/random_return.py)")
     say(msg)
     return 0
 
@@ -264,8 +292,8 @@ def build_parser() -> argparse.ArgumentParser:
                                   "(the default)")
     t.add_argument("--seeds", type=int, help="seeds trained side by side (vmapped); default 1")
     t.add_argument("--seed", type=int, help="first PRNG seed; default 0")
-    t.add_argument("--steps", type=int, help="env steps per seed (default: 1M on a GPU; a "
-                                             "short run on a CPU)")
+    t.add_argument("--steps", type=int, help="env steps per seed (default: 1M on a GPU; "
+                                             "40,000 with the CPU sizing)")
     t.add_argument("--num-envs", type=int, help="envs per seed; default 1")
     t.add_argument("--batch-size", type=int, help="gradient batch size; default 256")
     t.add_argument("--devices", type=int, help="shard seeds (or envs) over this many devices")
@@ -276,7 +304,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--max-minutes", type=float,
                    help="stop cleanly (checkpoint, no summary) after this long; --resume goes on")
     t.add_argument("--full", action="store_true",
-                   help="use the full protocol defaults even on a CPU")
+                   help="the protocol's defaults even on a CPU (no CPU sizing)")
     t.add_argument("--set", action="append", metavar="FIELD=VALUE",
                    help="any other Config field, repeatable, e.g. --set target_kl=3.0 or "
                         "--set hidden=64,64 (a tuple; through make: ARGS=\"--set "

@@ -219,3 +219,54 @@ def test_tensorboard_tags_have_one_prefix():
     assert tb_tag("train", "critic_loss") == "train/critic_loss"
     assert tb_tag("eval", "violations/joint_angle_constraint") == \
         "eval/violations/joint_angle_constraint"
+
+
+def test_cpu_sizing_follows_the_run_length():
+    # the default 40k: evaluations (and checkpoints) at 20k and 40k, the full 2k warm-up
+    assert cli.CPU_QUICK["total_steps"] == 40_000
+    assert cli.cpu_sizing(40_000, 8, 1000) == dict(eval_interval=20_000,
+                                                  checkpoint_interval=20_000, warmup_steps=2000)
+    # STEPS=4000: every 2000, a warm-up of a fifth (800, a multiple of the 8 envs)
+    assert cli.cpu_sizing(4000, 8, 1000) == dict(eval_interval=2000, checkpoint_interval=2000,
+                                                 warmup_steps=800)
+    # shorter than two log intervals: one evaluation, at the end
+    assert cli.cpu_sizing(1000, 8, 1000) == dict(eval_interval=1000, checkpoint_interval=1000,
+                                                 warmup_steps=200)
+
+
+@pytest.fixture
+def captured(monkeypatch):
+    """cmd_train up to the trainer: the Config it would train and what it printed."""
+    from saacjax import trainer
+    seen = {}
+
+    class Stop(Exception):
+        pass
+
+    def fake_train(cfg, **kw):
+        seen["cfg"] = cfg
+        raise Stop
+
+    monkeypatch.setattr(trainer, "train", fake_train)
+    monkeypatch.setattr(cli, "_accelerator", lambda: None)  # a CPU machine
+
+    def run(argv):
+        with pytest.raises(Stop):
+            cli.main(argv)
+        return seen["cfg"]
+    return run
+
+
+def test_user_steps_and_sets_keep_the_cpu_sizing(captured, capsys):
+    cfg = captured(["train", "--steps", "4000", "--seeds", "2", "--set", "batch_size=64"])
+    assert (cfg.total_steps, cfg.seeds, cfg.batch_size) == (4000, 2, 64)
+    for k in ("num_envs", "updates_per_step", "hidden", "replay_capacity", "eval_episodes"):
+        assert getattr(cfg, k) == cli.CPU_QUICK[k], k
+    assert (cfg.eval_interval, cfg.warmup_steps) == (2000, 800)
+    out = capsys.readouterr().out
+    assert "with the CPU sizing (8 envs, 1 update(s) per env step, batch 64" in out
+    assert "--full for the protocol's defaults" in out
+    # a user's own schedule is kept; --full drops the sizing
+    assert captured(["train", "--set", "eval_interval=4000"]).eval_interval == 4000
+    full = captured(["train", "--full", "--steps", "2000", "--set", "warmup_steps=100"])
+    assert (full.num_envs, full.hidden, full.batch_size) == (1, (256, 256), 256)
