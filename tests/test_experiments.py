@@ -261,13 +261,15 @@ def _env():
 @pytest.fixture(scope="module")
 def figure5(tmp_path_factory):
     """figure5 trained for real: its methods split over two processes (the machine's two
-    cores), as one would split a protocol over GPUs with --methods."""
+    cores), as one would split a protocol over GPUs with --methods. SAC trains alone, so
+    that the resume of test_killed_run_resumes_where_it_stopped (SAC alone, in this
+    process) finds its programs in the persistent compilation cache."""
     results = tmp_path_factory.mktemp("results")
     base = [sys.executable, "-m", "experiments.run", "figure5", "--results", str(results),
             "--no-report"] + TINY_ARGS
     procs = [subprocess.Popen(base + ["--methods", m], cwd=ROOT, env=_env(),
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-             for m in ("sac,saac-cons", "saac-msd")]
+             for m in ("sac", "saac-cons,saac-msd")]
     outs = [p.communicate(timeout=900)[0] for p in procs]
     for p, out in zip(procs, outs):
         assert p.returncode == 0, out[-3000:]

@@ -22,8 +22,8 @@ from saacjax.loop import Program, Trainer
 BASE = dict(task="walker_walk", hidden=(16, 16), batch_size=16, num_envs=2, warmup_steps=20,
             replay_capacity=400, log_interval=20, eval_interval=40, checkpoint_interval=20,
             total_steps=120, eval_episodes=2, seeds=2, log_backends=("jsonl",),
-            progress=False, eval_mode="chunk")
-VARIANTS = ("sac", "saac-msd", "tqc")
+            progress=False, eval_mode="chunk", critic_hidden=(16, 16))
+VARIANTS = ("sac", "saac-msd", "tqc")  # (TQC with tiny critics: its own 3 x 512 cost 10x)
 
 
 class Short:

@@ -291,3 +291,21 @@ def test_vs_paper_flags_beyond_two_sigma_only():
     assert report._vs_paper(s(25.4), (2.21, 19.31, 3.02)) == "+2.0σ **> 2σ**"  # 2.017
     assert report._vs_paper(None, (1.0, 65.88, 17.25)) == "-"
     assert report._vs_paper(s(3.0), None) == "-"
+
+
+def test_report_reads_results_copied_from_another_machine(tmp_path):
+    """The run directories of results/ copied off a GPU machine (their configs name that
+    machine's paths, their checkpoints left behind) give the same table."""
+    here, moved = tmp_path / "here" / "table1", tmp_path / "copy" / "table1"
+    for exp in (here, moved):
+        _fake_run(exp, "sac", "walker_walk", [[x - 1, x, x + 1] for x in SAC], [10, 20, 30])
+        _fake_run(exp, "saac-msd", "walker_walk", [[9] * 3, [95] * 3, [99] * 3, [99] * 3,
+                                                   [100] * 3], [4, 6, 8])
+    for m in ("sac", "saac-msd"):
+        cfg = Config.from_json((moved / m / "config.json").read_text())
+        (moved / m / "config.json").write_text(
+            cfg.replace(run_dir=f"/gpu-box/results/table1/{m}").to_json())
+        assert not (moved / m / "checkpoints").exists()
+    table = lambda exp: [l for l in report.write_report(exp).read_text().splitlines()
+                         if l.startswith("| SA")]
+    assert table(moved) == table(here) and len(table(here)) >= 2
