@@ -229,8 +229,9 @@ class RWRLEnv(Env):
         """A state at the given physics coordinates (qpos [nq], qvel [nv], act [na]); derived
         quantities by one mj_forward with actuation disabled, as dm_control's reset_context."""
         m = self._mj_model
-        qpos, qvel = jnp.asarray(qpos, jnp.float32), jnp.asarray(qvel, jnp.float32)
-        act = jnp.zeros(m.na, jnp.float32) if act is None else jnp.asarray(act, jnp.float32)
+        f = jnp.result_type(float)  # float32; float64 under jax_enable_x64 (a probe only)
+        qpos, qvel = jnp.asarray(qpos, f), jnp.asarray(qvel, f)
+        act = jnp.zeros(m.na, f) if act is None else jnp.asarray(act, f)
         for nm, x, n in (("qpos", qpos, m.nq), ("qvel", qvel, m.nv), ("act", act, m.na)):
             if x.shape != (n,):
                 raise ValueError(f"reset_to: {nm} must have shape ({n},) for {self._name}, got "
@@ -251,14 +252,15 @@ class RWRLEnv(Env):
         if action.shape != (self.action_size,):
             raise ValueError(f"{self._name}: action must have shape ({self.action_size},), got "
                              f"{action.shape}; for a batch, jax.vmap(env.step).")
-        action = action.astype(jnp.float32)
+        # float32, or the physics' own dtype when it runs in float64 (jax_enable_x64)
+        action = action.astype(state.pipeline_state.qpos.dtype)
         data = self.sync(self.physics_step(state.pipeline_state, action))
         info = dict(state.info)
         flags = self._flags(data, action, info["prev_action"], jnp.array(True))
         steps = info["steps"] + 1
         done = (steps >= EPISODE_LENGTH).astype(jnp.float32)
         info.update(constraints=flags, cost=C.cost(flags, self._cost_mode), truncation=done,
-                    steps=steps, prev_action=action)
+                    steps=steps, prev_action=action.astype(jnp.float32))
         return state.replace(pipeline_state=data, obs=self._obs(data, flags),
                              reward=self._task.reward(data).astype(jnp.float32), done=done,
                              info=info)

@@ -205,6 +205,46 @@ def test_quadruped_matches_dm_control(quadruped):
     assert out["sv_foot_forces"].max() > 10.0
 
 
+def test_quadruped_hard_states_within_float64_chaos(quadruped):
+    """Issue 14, item 7: violent states (torso tilted up to 100 degrees and lifted 0.3 m, or
+    dropped from 0.6 m at 4-12 m/s; joints displaced; velocities x1-2.5; tests/hard_states.py),
+    one control step in MJX (float32) and in MuJoCo (float64), against the yardstick of MuJoCo
+    itself from a qpos nudged by 1e-6. Where a leg starts inside the floor (a contact deeper
+    than 1 cm at the state: the tilt pushed it through), MJX resolves the penetration
+    differently from MuJoCo, in float64 too (tools/quadruped_hard_states.py --x64,
+    docs/benchmarks.md); everywhere else its observations stay within float64's own chaos."""
+    from hard_states import compare, hard_states, off_fraction, penetration
+    rng = np.random.RandomState(7)
+    dm_env = dm_suite.load("quadruped", "walk")
+    ours, ref, nudged, depth = [], [], [], []
+    for r in range(8):  # 8 x 6 states through the fixture's compiled reset_to and rollout
+        qpos, qvel, act = jax.device_get(quadruped["sample"](
+            jax.random.split(jax.random.PRNGKey(100 + r), 6)))
+        qpos, qvel = hard_states(qpos, qvel, rng)
+        act = np.asarray(act, np.float64)
+        states = quadruped["reset_to"](jnp.asarray(qpos, jnp.float32),
+                                       jnp.asarray(qvel, jnp.float32),
+                                       jnp.asarray(act, jnp.float32))
+        actions = rng.uniform(-1, 1, (6, QUADRUPED_STEPS, 12)).astype(np.float32)
+        for half in (slice(0, 3), slice(3, 6)):
+            out = jax.device_get(quadruped["rollout"](_slice(states, half),
+                                                      jnp.asarray(actions[half])))
+            o, f, g = compare(dm_env, out["obs"][:, 0], qpos[half], qvel[half], act[half],
+                              actions[half, 0], rng)
+            ours.append(o), ref.append(f), nudged.append(g)
+        depth += [penetration(dm_env, qpos[i], qvel[i], act[i]) for i in range(6)]
+    ours, ref, nudged, depth = map(np.concatenate, (ours, ref, nudged, [depth]))
+    assert np.isfinite(ours).all()
+    inside = depth < -0.01
+    assert 0 < inside.sum() < len(inside) / 2  # both kinds are drawn
+    chaos = off_fraction(nudged, ref)
+    # away from initial penetration: off by > 5e-2 no more often than float64 is from itself
+    # (plus one state of 48, the resolution of this sample)
+    assert off_fraction(ours[~inside], ref[~inside]) <= chaos + 1.0 / len(ref)
+    # and the typical step agrees to float32 rounding grown over 4 substeps
+    assert np.median(np.abs(ours - ref).max(axis=1)) < 5e-3
+
+
 def test_sync_recomputes_observed_quantities(walker):
     """env.sync (kinematics, com, pos/vel sensors; no collision, no solver) gives the same
     walker observation as a full mj_forward at new qpos/qvel, and skipping it leaves stale
