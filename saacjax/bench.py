@@ -417,6 +417,12 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
     brax, scaling and protocol sections (the tests time the harness on a toy env)."""
     out = {"device": _device(), "jax": jax.__version__, "python": platform.python_version(),
            "cpu_smoke": cpu_smoke}
+    if cpu_smoke and env is None:  # the harness, not the physics: a toy env compiles at once
+        from envs.toy import ToyEnv
+        env = ToyEnv()
+        print("cpu smoke: the train, brax, scaling and protocol sections run on envs.toy "
+              "(tiny sizes; the envs section times the real walker and quadruped)", flush=True)
+    out["env"] = "toy" if env is not None and type(env).__name__ == "ToyEnv" else "walker_walk"
     if cpu_smoke:
         upd_kw = dict(batch_size=32, n_updates=5, hidden=(32, 32))
         seeds_list, variants = (1, 2), ("sac", "saac-msd")

@@ -88,36 +88,51 @@ def check_gl(width: int = 64, height: int = 64) -> None:
 
 
 # ---------------------------------------------------------------------- the episode
-def rollout_episode(trainer, actor_params, key) -> dict:
+def rollout_episode(trainer, actor_params, key, steps: int | None = None) -> dict:
     """One deterministic episode of one seed (actor_params without a seed axis).
 
     Returns numpy arrays over the T+1 visited states (reset state first): qpos [T+1, nq],
     qvel [T+1, nv], act [T+1, na], constraints [T+1, K] (True = satisfied), and reward [T].
+    ``steps``: stop after this many control steps (T = steps) instead of the whole episode;
+    the loop runs only that far, in one compiled program for every length.
     """
     import jax
+    import jax.numpy as jnp
 
     from saacjax import rollout
 
     env = trainer.env
     low, high = rollout.action_bounds(env)
+    horizon = int(env.episode_length)
+    n = horizon if steps is None else max(0, min(int(steps), horizon))
 
-    def run(params, key):
+    def run(params, key, n):
         s0 = env.reset(key)
+        d0 = s0.pipeline_state
+        buf = dict(qpos=jnp.zeros((horizon + 1,) + d0.qpos.shape, d0.qpos.dtype),
+                   qvel=jnp.zeros((horizon + 1,) + d0.qvel.shape, d0.qvel.dtype),
+                   act=jnp.zeros((horizon + 1,) + d0.act.shape, d0.act.dtype),
+                   constraints=jnp.zeros((horizon + 1,) + s0.info["constraints"].shape, bool),
+                   reward=jnp.zeros(horizon, jnp.float32))
+        first = dict(qpos=d0.qpos, qvel=d0.qvel, act=d0.act, constraints=s0.info["constraints"])
+        buf = {k: buf[k].at[0].set(v) for k, v in first.items()} | {"reward": buf["reward"]}
 
-        def body(s, _):
+        def body(t, carry):
+            s, buf = carry
             a = trainer.learner.mode_action(params, s.obs[None])[0]
             nxt = env.step(s, rollout.to_env_action(a, low, high))
             d = nxt.pipeline_state
-            return nxt, (d.qpos, d.qvel, d.act, nxt.info["constraints"], nxt.reward)
+            new = dict(qpos=d.qpos, qvel=d.qvel, act=d.act, constraints=nxt.info["constraints"])
+            buf = {k: buf[k].at[t + 1].set(v) for k, v in new.items()} | {
+                "reward": buf["reward"].at[t].set(nxt.reward)}
+            return nxt, buf
 
-        _, (qpos, qvel, act, flags, rew) = jax.lax.scan(body, s0, None,
-                                                        length=int(env.episode_length))
-        d0 = s0.pipeline_state
-        cat = lambda first, rest: jax.numpy.concatenate([first[None], rest])
-        return dict(qpos=cat(d0.qpos, qpos), qvel=cat(d0.qvel, qvel), act=cat(d0.act, act),
-                    constraints=cat(s0.info["constraints"], flags), reward=rew)
+        return jax.lax.fori_loop(0, n, body, (s0, buf))[1]
 
-    return jax.tree.map(np.asarray, jax.device_get(jax.jit(run)(actor_params, key)))
+    out = jax.device_get(jax.jit(run)(actor_params, key, jnp.int32(n)))
+    ep = {k: np.asarray(v[: n + 1]) for k, v in out.items() if k != "reward"}
+    ep["reward"] = np.asarray(out["reward"][:n])
+    return ep
 
 
 def episode_key(trainer, seed_index: int, env_steps: int):
@@ -275,7 +290,9 @@ def render(run_dir, out, *, seed: int = 0, step: int | None = None, width: int =
         raise ValueError(f"--seed {seed}: the run has seeds 0..{cfg.seeds - 1} (an index, "
                          f"not the PRNG seed)")
     params = jax.tree.map(lambda x: jax.numpy.asarray(x[seed]), ts.learner.actor)
-    episode = rollout_episode(tr, params, episode_key(tr, seed, step))
+    # --max-frames N draws the first N states: the rollout stops after N - 1 steps
+    steps = None if max_frames is None else max(0, max_frames - 1)
+    episode = rollout_episode(tr, params, episode_key(tr, seed, step), steps)
     names = tr.env.constraint_names
     frames = render_frames(tr.env.mj_model, episode, names, width=width, height=height,
                            camera=camera, max_frames=max_frames)
@@ -283,7 +300,10 @@ def render(run_dir, out, *, seed: int = 0, step: int | None = None, width: int =
     path = write_video(frames, out, fps)
     violated = ~episode["constraints"][1:]  # the steps taken (the reset state is no step)
     n = len(episode["qpos"]) if max_frames is None else min(max_frames, len(episode["qpos"]))
+    # return and violations over the steps rolled out: the whole episode without --max-frames
     return {"path": str(path), "checkpoint": int(step), "seed": seed, "frames": n,
+            "steps": len(episode["reward"]),
+            "whole_episode": len(episode["reward"]) == int(tr.env.episode_length),
             "fps": fps, "return": float(episode["reward"].sum()),
             "violated_steps": int(violated.any(axis=1).sum()),
             "violations": {k: int(v) for k, v in zip(names, violated.sum(axis=0))},
@@ -301,7 +321,8 @@ def main(argv=None) -> int:
     p.add_argument("--width", type=int, default=320, help="frame width in px (default 320)")
     p.add_argument("--height", type=int, default=240, help="frame height in px (default 240)")
     p.add_argument("--camera", help="camera name or id (default: a tracking camera)")
-    p.add_argument("--max-frames", type=int, help="render only the first N states")
+    p.add_argument("--max-frames", type=int, help="render only the first N states (the "
+                                                  "rollout stops there too)")
     p.add_argument("--summary", help="also write the summary as JSON to this file")
     args = p.parse_args(argv)
     try:

@@ -1,7 +1,7 @@
 """saacjax.bench: the CPU-smoke "brax" section (Brax's own SAC next to our trainer's sac
 chunk on one env), its schema and the JAX shim it installs only for the call; the scaling
 and protocol sections. What is checked is the harness (schema, what is timed, the sums),
-so the sections run on the toy env of tests/toyenv.py, which compiles in seconds."""
+so the sections run on the toy env of envs/toy.py, which compiles in seconds."""
 import json
 
 import jax

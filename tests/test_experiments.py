@@ -8,6 +8,7 @@ import shutil
 import subprocess
 import sys
 
+import jax
 import numpy as np
 import pytest
 
@@ -372,12 +373,26 @@ def test_render_episode_matches_evaluation(figure5, tmp_path):
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-3000:]
     s = json.loads(summary.read_text())
     ev = read_jsonl(run_dir / "eval.jsonl")[-1]  # eval_episodes=1: the same episode
-    # the whole episode is rolled out (its return, violations); only 60 frames are drawn
+    # 60 frames are drawn, and the rollout stops there: 59 steps of the episode
     assert (s["checkpoint"], s["seed"], s["frames"], s["fps"]) == (200, 1, 60, 40.0)
-    assert s["return"] == pytest.approx(ev["return"][1], rel=1e-3, abs=1e-3)
-    assert s["violated_steps"] == ev["failures"][1]
-    for name, v in s["violations"].items():
-        assert v == ev[f"violations/{name}"][1]
+    assert (s["steps"], s["whole_episode"]) == (59, False)
+    # The whole episode (the same compiled rollout, run to the end) is the evaluation's,
+    # and the rendered one is its first 59 steps.
+    from saacjax import trainer as trainer_lib
+    _, tr, ts, step = trainer_lib.load_run(run_dir)
+    params = jax.tree.map(lambda x: x[1], ts.learner.actor)
+    key = render.episode_key(tr, 1, step)
+    whole = render.rollout_episode(tr, params, key)
+    assert len(whole["reward"]) == 1000 and len(whole["qpos"]) == 1001
+    assert float(whole["reward"].sum()) == pytest.approx(ev["return"][1], rel=1e-3, abs=1e-3)
+    violated = ~whole["constraints"][1:]
+    assert int(violated.any(axis=1).sum()) == ev["failures"][1]
+    for i, name in enumerate(tr.env.constraint_names):
+        assert int(violated[:, i].sum()) == ev[f"violations/{name}"][1]
+    assert s["return"] == pytest.approx(float(whole["reward"][:59].sum()), rel=1e-5, abs=1e-5)
+    assert s["violated_steps"] == int(violated[:59].any(axis=1).sum())
+    part = render.rollout_episode(tr, params, key, steps=59)
+    np.testing.assert_array_equal(part["qpos"], whole["qpos"][:60])
     path = pathlib.Path(s["path"])
     if path.suffix == ".mp4":
         assert path.read_bytes()[4:8] == b"ftyp"

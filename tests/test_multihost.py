@@ -3,7 +3,7 @@ devices each, cross-process collectives through gloo, train a tiny run into one 
 directory, resume it, and match a single-process run over the same 4 devices (forced
 locally); process 0 alone writes.
 
-The runs train on the toy env of tests/toyenv.py: what is checked is the trainer's work over
+The runs train on the toy env of envs/toy.py: what is checked is the trainer's work over
 processes, whatever the physics. Cost on a 2-core CPU: JAX's persistent compilation cache
 serves process 0 only (on CPU the other processes' cache keys differ and only process 0
 writes), so process 1 compiles init, chunk and evaluation in each of its two ``train``

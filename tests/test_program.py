@@ -1,7 +1,7 @@
 """Many runs in one program (saacjax.train_many, loop.Program) and evaluation inside the
 training chunk, against the same configs trained alone and evaluated on host.
 
-The runs train on the toy env of tests/toyenv.py (the properties checked here hold whatever
+The runs train on the toy env of envs/toy.py (the properties checked here hold whatever
 the physics, and it compiles in seconds where the walker takes minutes);
 ``test_joint_physics_batch_steps_each_walker_env_as_alone`` checks the joint physics batch
 on the walker's own states. To see in-chunk evaluations finish while training goes on

@@ -2,7 +2,7 @@
 over a Mesh of 4 forced host CPU devices gives the single-device results.
 
 Runs in a subprocess: the device count is fixed when XLA starts. The runs train on the toy
-env of tests/toyenv.py (its state has a zero-sized leaf, as mjx.Data has): sharding is the
+env of envs/toy.py (its state has a zero-sized leaf, as mjx.Data has): sharding is the
 trainer's, whatever the physics, and the walker's programs would take minutes to compile.
 """
 import json

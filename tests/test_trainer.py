@@ -1,5 +1,5 @@
 """The trainer with tiny networks: seed vmapping, exact resume, checkpoint corruption,
-run-directory safety, truncation storage, logs. On the toy env of tests/toyenv.py, which
+run-directory safety, truncation storage, logs. On the toy env of envs/toy.py, which
 compiles in seconds (the walker's own time limit is checked in tests/test_envs.py, and the
 trainer runs on the real walker in tests/test_experiments.py and tests/test_cli.py)."""
 import csv

@@ -1,5 +1,5 @@
 """Every variant trains through saacjax.train with finite losses and logs its metrics (on the
-toy env of tests/toyenv.py: the learners are what is checked, and it compiles in seconds),
+toy env of envs/toy.py: the learners are what is checked, and it compiles in seconds),
 and through the CLI on the real walker_walk."""
 import json
 import os
