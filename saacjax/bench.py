@@ -421,7 +421,7 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
         from envs.toy import ToyEnv
         env = ToyEnv()
         print("cpu smoke: the train, brax, scaling and protocol sections run on envs.toy "
-              "(tiny sizes; the envs section times the real walker and quadruped)", flush=True)
+              "(tiny sizes; the envs section times the real walker)", flush=True)
     out["env"] = "toy" if env is not None and type(env).__name__ == "ToyEnv" else "walker_walk"
     if cpu_smoke:
         upd_kw = dict(batch_size=32, n_updates=5, hidden=(32, 32))
@@ -462,8 +462,11 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
         else:
             batches = (2,) if cpu_smoke else (1024, 4096)
             steps = 3 if cpu_smoke else 100
-            out["envs"] = env_bench.bench_envs(("walker_walk", "quadruped_joint_walk"),
-                                               batches, steps)
+            # the smoke times the walker's default physics only (the harness; the speed
+            # options and the quadruped compile for minutes more on a CPU)
+            tasks = ("walker_walk",) if cpu_smoke else ("walker_walk", "quadruped_joint_walk")
+            out["envs"] = env_bench.bench_envs(tasks, batches, steps,
+                                               speed_options=not cpu_smoke)
     if "brax" in sections:
         if cpu_smoke:
             kw = dict(num_envs=2, batch_size=32, grad_updates_per_iteration=1, iterations=20,
