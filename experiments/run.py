@@ -85,11 +85,11 @@ def _check_meta(exp_dir: pathlib.Path, meta: dict) -> None:
 def _check_blocks(cfgs: Mapping[str, Config], first_seed: int | None) -> None:
     """A seed block must not overlap another block of its method, nor sit beside a whole
     run; a whole run must not sit beside blocks."""
+    if first_seed is None:
+        return  # a whole run's directory holding blocks fails method_status
     for m, cfg in cfgs.items():
         run_dir = pathlib.Path(cfg.run_dir)
-        method_dir = run_dir.parent if first_seed is not None else run_dir
-        if first_seed is None:
-            continue  # a whole run's directory holding blocks fails method_status
+        method_dir = run_dir.parent
         if (method_dir / "config.json").exists():
             raise ValueError(f"{method_dir} holds a whole run of {m}; a seed block cannot go "
                              f"beside it: use another --results directory")
@@ -130,12 +130,11 @@ def run(name: str, *, results="results", seeds: int | None = None, steps: int | 
                        "eval_episodes": first.eval_episodes},
             "overrides": {k: v for k, v in sorted(overrides.items())
                           if k not in ("seeds", "total_steps", "progress")}}
-    old_meta = {}
     if first_seed is not None:
         meta["seeds"] = None  # the sum of the blocks: see seed_blocks
         path = exp_dir / "protocol.json"
-        old_meta = json.loads(path.read_text()) if path.exists() else {}
-        blocks = {tuple(b) for b in old_meta.get("seed_blocks", [])}
+        saved = json.loads(path.read_text()) if path.exists() else {}
+        blocks = {tuple(b) for b in saved.get("seed_blocks", [])}
         blocks.add((first_seed, first.seeds))
         meta["seed_blocks"] = sorted(blocks)
     meta = json.loads(json.dumps(meta, default=list))  # tuples -> lists, as read back

@@ -24,6 +24,7 @@ protocol section's wall time, which is what a user waits.
 from __future__ import annotations
 
 import argparse
+import functools
 import contextlib
 import json
 import math
@@ -373,14 +374,13 @@ def bench_protocol(name: str = "table1", seeds: int | None = None, steps: int | 
     from experiments import run as runner
     from saacjax.logger import read_jsonl
     from saacjax.loop import Trainer, make_env
-
     from saacjax.trainer import train_many
 
     results = results or tempfile.mkdtemp(prefix="saacjax-bench-protocol-")
     t0 = time.perf_counter()
     runner.run(name, results=results, seeds=seeds, steps=steps, overrides=overrides,
                methods=methods, log=lambda msg: None,
-               train_many=lambda cfgs, **kw: train_many(cfgs, env=env, **kw))
+               train_many=functools.partial(train_many, env=env))
     wall = time.perf_counter() - t0
     cfgs = protocols.configs(name, results=results, seeds=seeds, steps=steps,
                              overrides=overrides, methods=methods)
@@ -422,7 +422,7 @@ def run(cpu_smoke: bool = False, sections=SECTIONS, protocol: dict | None = None
         env = ToyEnv()
         print("cpu smoke: the train, brax, scaling and protocol sections run on envs.toy "
               "(tiny sizes; the envs section times the real walker)", flush=True)
-    out["env"] = "toy" if env is not None and type(env).__name__ == "ToyEnv" else "walker_walk"
+    out["env"] = "walker_walk" if env is None else f"{type(env).__module__}.{type(env).__name__}"
     if cpu_smoke:
         upd_kw = dict(batch_size=32, n_updates=5, hidden=(32, 32))
         seeds_list, variants = (1, 2), ("sac", "saac-msd")

@@ -106,24 +106,21 @@ def rollout_episode(trainer, actor_params, key, steps: int | None = None) -> dic
     horizon = int(env.episode_length)
     n = horizon if steps is None else max(0, min(int(steps), horizon))
 
+    def visited(s):
+        d = s.pipeline_state
+        return dict(qpos=d.qpos, qvel=d.qvel, act=d.act, constraints=s.info["constraints"])
+
     def run(params, key, n):
         s0 = env.reset(key)
-        d0 = s0.pipeline_state
-        buf = dict(qpos=jnp.zeros((horizon + 1,) + d0.qpos.shape, d0.qpos.dtype),
-                   qvel=jnp.zeros((horizon + 1,) + d0.qvel.shape, d0.qvel.dtype),
-                   act=jnp.zeros((horizon + 1,) + d0.act.shape, d0.act.dtype),
-                   constraints=jnp.zeros((horizon + 1,) + s0.info["constraints"].shape, bool),
-                   reward=jnp.zeros(horizon, jnp.float32))
-        first = dict(qpos=d0.qpos, qvel=d0.qvel, act=d0.act, constraints=s0.info["constraints"])
-        buf = {k: buf[k].at[0].set(v) for k, v in first.items()} | {"reward": buf["reward"]}
+        buf = jax.tree.map(lambda x: jnp.zeros((horizon + 1,) + x.shape, x.dtype).at[0].set(x),
+                           visited(s0))
+        buf["reward"] = jnp.zeros(horizon, jnp.float32)
 
         def body(t, carry):
             s, buf = carry
             a = trainer.learner.mode_action(params, s.obs[None])[0]
             nxt = env.step(s, rollout.to_env_action(a, low, high))
-            d = nxt.pipeline_state
-            new = dict(qpos=d.qpos, qvel=d.qvel, act=d.act, constraints=nxt.info["constraints"])
-            buf = {k: buf[k].at[t + 1].set(v) for k, v in new.items()} | {
+            buf = {k: buf[k].at[t + 1].set(v) for k, v in visited(nxt).items()} | {
                 "reward": buf["reward"].at[t].set(nxt.reward)}
             return nxt, buf
 

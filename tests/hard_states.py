@@ -44,14 +44,20 @@ def off_fraction(a, b, threshold: float = 5e-2) -> float:
     return float(np.mean(np.max(np.abs(np.asarray(a) - np.asarray(b)), axis=-1) > threshold))
 
 
-def dm_obs_after_step(dm_env, qpos, qvel, act, action) -> np.ndarray:
-    """dm_control (MuJoCo C, float64): the observation after one control step from a state."""
+def _set_state(dm_env, qpos, qvel, act):
+    """dm_control's physics, reset and put at a state (derived quantities recomputed)."""
     ph = dm_env.physics
     dm_env.reset()
     with ph.reset_context():
         ph.data.qpos[:] = qpos
         ph.data.qvel[:] = qvel
         ph.data.act[:] = act
+    return ph
+
+
+def dm_obs_after_step(dm_env, qpos, qvel, act, action) -> np.ndarray:
+    """dm_control (MuJoCo C, float64): the observation after one control step from a state."""
+    _set_state(dm_env, qpos, qvel, act)
     ts = dm_env.step(np.asarray(action, np.float64))
     return np.concatenate([np.asarray(v, np.float64).ravel() for v in ts.observation.values()])
 
@@ -70,11 +76,6 @@ def compare(dm_env, ours_obs, qpos, qvel, act, actions, rng, nudge: float = 1e-6
 
 def penetration(dm_env, qpos, qvel, act) -> float:
     """The deepest contact (most negative distance, m; 0 when none) at a state, in MuJoCo."""
-    ph = dm_env.physics
-    dm_env.reset()
-    with ph.reset_context():
-        ph.data.qpos[:] = qpos
-        ph.data.qvel[:] = qvel
-        ph.data.act[:] = act
+    ph = _set_state(dm_env, qpos, qvel, act)
     n = ph.data.ncon
     return float(min(0.0, ph.data.contact.dist[:n].min())) if n else 0.0

@@ -8,7 +8,7 @@ import jax
 import pytest
 
 from saacjax import bench
-from toyenv import ToyEnv
+from envs.toy import ToyEnv
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,6 @@ Also the environment detection that decides whether ``initialize()`` joins a clu
 """
 import json
 import os
-import pathlib
 import socket
 import subprocess
 import sys
@@ -45,8 +44,7 @@ WORKER = textwrap.dedent("""
     jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
     jax.config.update("jax_cpu_collectives_implementation", "gloo")
     import saacjax
-    sys.path.insert(0, os.environ["SAACJAX_TESTS"])
-    from toyenv import ToyEnv
+    from envs.toy import ToyEnv
     env = ToyEnv()
     base, run_dir, occupied = json.loads(sys.argv[1]), sys.argv[2], sys.argv[3]
     try:  # process 0 finds the directory taken; every process raises its error
@@ -79,8 +77,7 @@ SINGLE = textwrap.dedent("""
     jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
     jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
     import saacjax
-    sys.path.insert(0, os.environ["SAACJAX_TESTS"])
-    from toyenv import ToyEnv
+    from envs.toy import ToyEnv
     base, run_dir = json.loads(sys.argv[1]), sys.argv[2]
     saacjax.train(saacjax.Config(**base, total_steps=48, run_dir=run_dir), env=ToyEnv())
 """)
@@ -107,7 +104,6 @@ def test_two_processes_train_resume_and_match_one(tmp_path):
            if not k.startswith(("SLURM_", "OMPI_", "JAX_COORDINATOR", "JAX_NUM_PROC",
                                 "JAX_PROCESS", "SAACJAX_DISTRIBUTED", "XLA_FLAGS"))}
     env["JAX_PLATFORMS"] = "cpu"
-    env["SAACJAX_TESTS"] = str(pathlib.Path(__file__).resolve().parent)
     cluster = dict(JAX_COORDINATOR_ADDRESS=f"localhost:{_free_port()}", JAX_NUM_PROCESSES="2")
     cfg = json.dumps({**BASE, "devices": 4})
     occupied = tmp_path / "occupied"
@@ -166,7 +162,7 @@ def test_two_processes_train_resume_and_match_one(tmp_path):
 
     # The checkpoint process 0 wrote from the gathered state, and the logged rows, match the
     # one-process run (which equals a one-device run: tests/test_sharding.py).
-    from toyenv import ToyEnv
+    from envs.toy import ToyEnv
     like = Trainer(saacjax.Config(**BASE, total_steps=48), ToyEnv()).abstract_state()
     got = ckpt_lib.restore(run / "checkpoints", 48, like)
     want = ckpt_lib.restore(ref / "checkpoints", 48, like)

@@ -40,7 +40,7 @@ class Short:
 
 @pytest.fixture(scope="module")
 def short():
-    from toyenv import ToyEnv
+    from envs.toy import ToyEnv
     return Short(ToyEnv())
 
 

@@ -6,8 +6,6 @@ env of envs/toy.py (its state has a zero-sized leaf, as mjx.Data has): sharding 
 trainer's, whatever the physics, and the walker's programs would take minutes to compile.
 """
 import json
-import os
-import pathlib
 import subprocess
 import sys
 import textwrap
@@ -15,13 +13,11 @@ import textwrap
 SCRIPT = textwrap.dedent("""
     import json, os
     os.environ["XLA_FLAGS"] = "--xla_force_host_platform_device_count=4"
-    import sys
     import jax, jax.numpy as jnp
     import saacjax
     from saacjax.trainer import Trainer
     jax.config.update("jax_compilation_cache_dir", os.environ["JAX_COMPILATION_CACHE_DIR"])
-    sys.path.insert(0, os.environ["SAACJAX_TESTS"])
-    from toyenv import ToyEnv
+    from envs.toy import ToyEnv
     env = ToyEnv()
     base = dict(task="walker_walk", variant="saac-msd", hidden=(16, 16), batch_size=16,
                 num_envs=4, warmup_steps=8, replay_capacity=400, log_interval=24,
@@ -58,9 +54,8 @@ SCRIPT = textwrap.dedent("""
 
 
 def test_sharded_runs_match_single_device():
-    env = dict(os.environ, SAACJAX_TESTS=str(pathlib.Path(__file__).resolve().parent))
     proc = subprocess.run([sys.executable, "-c", SCRIPT], capture_output=True, text=True,
-                          timeout=1200, env=env)
+                          timeout=1200)
     assert proc.returncode == 0, proc.stderr[-4000:]
     line = [l for l in proc.stdout.splitlines() if l.startswith("RESULT")][-1]
     r = json.loads(line[len("RESULT"):])

@@ -33,7 +33,7 @@ def _max_diff(a, b):
 
 @pytest.fixture(scope="module")
 def env():
-    from toyenv import ToyEnv
+    from envs.toy import ToyEnv
     return ToyEnv()
 
 

@@ -23,7 +23,7 @@ ADVERSARY_METRICS = ("beta", "kl", "risk_adv", "risk_agent", "repulsion", "adv_a
 
 @pytest.fixture(scope="module")
 def env():
-    from toyenv import ToyEnv
+    from envs.toy import ToyEnv
     return ToyEnv()
 
 
