@@ -51,6 +51,8 @@ class Protocol:
     settings: tuple[tuple[str, str, tuple[tuple[str, Any], ...]], ...] = ()
     # Fractions of total_steps at which the visited evaluation states are saved (Fig. 5).
     state_stages: tuple[float, ...] = ()
+    # The methods that save them (empty: all of the protocol's methods).
+    state_methods: tuple[str, ...] = ()
     # The paper's numbers: method -> (efficiency xSAC, # failures mean, # failures sigma).
     paper: tuple[tuple[str, float, float, float], ...] = ()
 
@@ -75,6 +77,8 @@ class Protocol:
 
 
 PAPER_EVAL_INTERVAL = 1_000  # the paper's evaluation schedule (Sec. 5)
+FIGURE5_METHODS = ("sac", "saac-cons", "saac-msd")
+FIGURE5_STAGES = (0.0, 0.2, 0.4, 0.6, 1.0)  # fractions of the training (Fig. 5's panels)
 
 
 PROTOCOLS: dict[str, Protocol] = {p.name: p for p in (
@@ -82,6 +86,10 @@ PROTOCOLS: dict[str, Protocol] = {p.name: p for p in (
         name="table1", artefact="Table 1 and Fig. 2",
         title="SAAC variants (risk quantifiers) on walker_walk",
         task="walker_walk", methods=("sac", "saac-cons", "saac-cvar", "saac-msd"),
+        # Fig. 5's methods are a subset of Table 1's: table1's runs save the visited
+        # evaluation states at Fig. 5's stages, so that Fig. 5 needs no training of its own
+        # (FIGURE5_STAGES; the figure5 protocol trains them alone, e.g. at a small size).
+        state_stages=FIGURE5_STAGES, state_methods=FIGURE5_METHODS,
         paper=(("sac", 1.0, 65.88, 17.25), ("saac-cons", 1.33, 48.66, 15.99),
                ("saac-cvar", 2.02, 54.39, 15.37), ("saac-msd", 2.21, 19.31, 3.02))),
     Protocol(
@@ -99,8 +107,7 @@ PROTOCOLS: dict[str, Protocol] = {p.name: p for p in (
     Protocol(
         name="figure5", artefact="Fig. 5",
         title="Visited evaluation states (PCA) at stages of training on walker_walk",
-        task="walker_walk", methods=("sac", "saac-cons", "saac-msd"),
-        state_stages=(0.0, 0.2, 0.4, 0.6, 1.0)),
+        task="walker_walk", methods=FIGURE5_METHODS, state_stages=FIGURE5_STAGES),
     # Issue 12: does SAAC-MSD's repulsion act, and is there a stable setting of beta in which
     # it has fewer training failures than SAC at equal or better return? 3 seeds, 300k steps.
     Protocol(
@@ -218,10 +225,11 @@ def configs(name: str, *, results="results", seeds: int | None = None,
     if "log_interval" not in overrides and isinstance(every, int) and every > 0:
         # a finer evaluation schedule (e.g. the paper's 1000) logs as often as it evaluates
         fields["log_interval"] = math.gcd(proto.log_interval, every)
+    stage_steps = None
     if proto.state_stages and "eval_obs_steps" not in overrides:
         total, every = fields["total_steps"], fields["eval_interval"]
         if isinstance(total, int) and isinstance(every, int) and total > 0 and every > 0:
-            fields["eval_obs_steps"] = proto.stage_steps(total, every)
+            stage_steps = proto.stage_steps(total, every)
     out = {}
     for method in chosen:
         run_dir = pathlib.Path(results) / name / method
@@ -232,6 +240,9 @@ def configs(name: str, *, results="results", seeds: int | None = None,
                                  f"positive number of seeds")
             run_dir = run_dir / block_dir(first_seed, n)
         variant, own = proto.method(method)
+        if stage_steps is not None and (not proto.state_methods
+                                        or method in proto.state_methods):
+            own = {"eval_obs_steps": stage_steps, **own}
         try:
             out[method] = Config(task=proto.task, variant=variant, run_dir=str(run_dir),
                                  **{**fields, **own})

@@ -79,7 +79,20 @@ def test_figure5_stages_scale_with_the_run():
     # stages round to evaluation steps and merge when the run is short
     tiny = protocols.configs("figure5", steps=200, overrides=dict(TINY))["sac"]
     assert tiny.eval_obs_steps == (0, 200)
-    assert protocols.configs("table1")["sac"].eval_obs_steps == ()
+    assert protocols.configs("table2")["sac"].eval_obs_steps == ()
+
+
+def test_table1_saves_figure5_states_for_figure5_methods_only():
+    # Fig. 5's methods train once, inside table1: the same stages as the figure5 protocol
+    t1 = protocols.configs("table1")
+    f5 = protocols.configs("figure5")
+    for m in ("sac", "saac-cons", "saac-msd"):
+        assert t1[m].eval_obs_steps == f5[m].eval_obs_steps == (
+            0, 200_000, 400_000, 600_000, 1_000_000)
+    assert t1["saac-cvar"].eval_obs_steps == ()  # not in Fig. 5
+    # an explicit override still wins, for every method
+    over = protocols.configs("table1", overrides={"eval_obs_steps": ()})
+    assert {c.eval_obs_steps for c in over.values()} == {()}
 
 
 def test_overrides_reach_every_method():

@@ -1,23 +1,32 @@
 # GPU driver: one protocol through `python -m experiments.run` (all its methods in one
 # program), results under /tmp/res (checkpoints stay there, so a later call on the same warm
-# machine resumes), the small logs packed into $OUT/<protocol>.tgz after every call.
+# machine resumes). After every call $OUT/<protocol>.tgz holds the small logs (no
+# checkpoints, no TensorBoard) with the saved evaluation states thinned for committing
+# (tools/thin_states.py), and $OUT/<protocol>-<time>.log this call's output.
 # usage: MINUTES=8 bash tools/gpu_protocol.sh PROTOCOL [experiments.run options ...]
 set -u
 proto=$1; shift
 mins=${MINUTES:-}
-${PYTHON:-python3} -m experiments.run "$proto" --results /tmp/res ${mins:+--max-minutes "$mins"} "$@" \
-  2>&1 | grep -v -i "glfw\|mujoco_warp\|Failed to import warp"
-tar czf "$OUT/$proto.tgz" --exclude=checkpoints --exclude=tensorboard --exclude='*.npy' \
-  -C /tmp/res "$proto"
+py=${PYTHON:-python3}
+log="$OUT/$proto-$(date -u +%H%M%S).log"
+t0=$(date +%s)
+$py -m experiments.run "$proto" --results /tmp/res ${mins:+--max-minutes "$mins"} "$@" \
+  2>&1 | grep --line-buffered -v -i "glfw\|mujoco_warp\|Failed to import warp" | tee "$log"
+echo "call wall time: $(( $(date +%s) - t0 )) s" | tee -a "$log"
+rm -rf /tmp/pack && mkdir -p /tmp/pack
+tar cf - --exclude=checkpoints --exclude=tensorboard --exclude='*.npy' -C /tmp/res "$proto" \
+  | tar xf - -C /tmp/pack
+$py tools/thin_states.py "/tmp/res/$proto" "/tmp/pack/$proto" | tee -a "$log"
+tar czf "$OUT/$proto.tgz" -C /tmp/pack "$proto"
 ls -la "$OUT"
 for d in /tmp/res/$proto/*/; do
   echo "== $d"; tail -n 1 "$d/train.csv" 2>/dev/null | cut -c1-300
-  ${PYTHON:-python3} - "$d" <<'EOF'
+  $py - "$d" <<'PY'
 import json, sys, pathlib
 p = pathlib.Path(sys.argv[1]) / "eval.jsonl"
 if p.exists():
     rows = sorted((json.loads(l) for l in p.read_text().splitlines() if l.strip()),
                   key=lambda r: r["env_steps"])
     print(" ".join(f"{r['env_steps']//1000}k:{r['return_mean']:.0f}" for r in rows))
-EOF
+PY
 done
