@@ -26,8 +26,10 @@ from saacjax.config import Config
 from saacjax.logger import read_jsonl
 
 # Fields that may change when a run is resumed (everything else must match the saved run):
-# a longer (or shorter, if not yet reached) total_steps continues the same run.
-RESUMABLE_CHANGES = ("total_steps", "progress", "log_backends")
+# a longer (or shorter, if not yet reached) total_steps continues the same run. The steps
+# at which evaluation states are saved only add files (a protocol places them at fractions
+# of total_steps, so more steps move the stages still ahead; states saved stay).
+RESUMABLE_CHANGES = ("total_steps", "progress", "log_backends", "eval_obs_steps")
 
 
 def config_diff(saved: Config, wanted: Config) -> dict[str, tuple[Any, Any]]:
