@@ -8,9 +8,10 @@ import pathlib
 
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
 # Tests run a few steps of programs that take 10-90 s to compile: skip LLVM's expensive
-# optimisations (compiles ~20 % faster here; the dm_control comparisons pass the same bounds).
-_FAST = "--xla_backend_optimization_level=0 --xla_llvm_disable_expensive_passes=true"
-os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "") + " " + _FAST).strip()
+# optimisations (tiny.FAST_XLA_FLAGS). Subprocesses inherit them.
+from tiny import FAST_XLA_FLAGS  # noqa: E402
+
+os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "") + " " + FAST_XLA_FLAGS).strip()
 _CACHE = pathlib.Path(__file__).resolve().parent.parent / ".jax_cache"
 os.environ.setdefault("JAX_COMPILATION_CACHE_DIR", str(_CACHE))
 

@@ -29,6 +29,7 @@ from saacjax import checkpoint as ckpt_lib
 from saacjax import distributed
 from saacjax.logger import read_jsonl
 from saacjax.trainer import Trainer
+from tiny import FAST_XLA_FLAGS
 
 BASE = dict(task="walker_walk", variant="saac-msd", hidden=(16, 16), batch_size=16,
             num_envs=4, warmup_steps=8, replay_capacity=400, log_interval=24,
@@ -37,7 +38,8 @@ BASE = dict(task="walker_walk", variant="saac-msd", hidden=(16, 16), batch_size=
 
 WORKER = textwrap.dedent("""
     import json, os, sys
-    os.environ["XLA_FLAGS"] = "--xla_force_host_platform_device_count=2"
+    os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "")
+                               + " --xla_force_host_platform_device_count=2")
     import jax
     jax.config.update("jax_compilation_cache_dir", os.environ["JAX_COMPILATION_CACHE_DIR"])
     jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
@@ -71,7 +73,8 @@ WORKER = textwrap.dedent("""
 
 SINGLE = textwrap.dedent("""
     import json, os, sys
-    os.environ["XLA_FLAGS"] = "--xla_force_host_platform_device_count=4"
+    os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "")
+                               + " --xla_force_host_platform_device_count=4")
     import jax
     jax.config.update("jax_compilation_cache_dir", os.environ["JAX_COMPILATION_CACHE_DIR"])
     jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
@@ -104,6 +107,7 @@ def test_two_processes_train_resume_and_match_one(tmp_path):
            if not k.startswith(("SLURM_", "OMPI_", "JAX_COORDINATOR", "JAX_NUM_PROC",
                                 "JAX_PROCESS", "SAACJAX_DISTRIBUTED", "XLA_FLAGS"))}
     env["JAX_PLATFORMS"] = "cpu"
+    env["XLA_FLAGS"] = FAST_XLA_FLAGS  # the suite's, without any device count of the caller's
     cluster = dict(JAX_COORDINATOR_ADDRESS=f"localhost:{_free_port()}", JAX_NUM_PROCESSES="2")
     cfg = json.dumps({**BASE, "devices": 4})
     occupied = tmp_path / "occupied"

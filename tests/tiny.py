@@ -14,3 +14,7 @@ SEEDS, STEPS = 2, 200
 # The same settings as command-line arguments (python -m saacjax train / experiments.run).
 TINY_ARGS = ["--seeds", str(SEEDS), "--steps", str(STEPS)] + [
     a for k, v in TINY.items() for a in ("--set", f"{k}={v!r}")]
+# XLA options for every test process, subprocesses too (tests/conftest.py sets them): skip
+# LLVM's expensive optimisations. Programs compile about 20 % faster here, and the dm_control
+# comparisons pass the same bounds.
+FAST_XLA_FLAGS = "--xla_backend_optimization_level=0 --xla_llvm_disable_expensive_passes=true"
