@@ -272,9 +272,13 @@ def _env():
     return env  # JAX_COMPILATION_CACHE_DIR (conftest) is inherited: compiles are shared
 
 
+FIG5 = ("sac", "saac-msd")  # the methods of figure5 that the smoke run trains
+
+
 @pytest.fixture(scope="module")
 def figure5(tmp_path_factory):
-    """figure5 trained for real: its methods split over two processes (the machine's two
+    """figure5 trained for real, SAC and SAAC-MSD (SAAC-Cons's learner is tested in
+    test_losses and test_variants): the two methods in two processes (the machine's two
     cores), as one would split a protocol over GPUs with --methods. SAC trains alone, so
     that the resume of test_killed_run_resumes_where_it_stopped (SAC alone, in this
     process) finds its programs in the persistent compilation cache."""
@@ -283,7 +287,7 @@ def figure5(tmp_path_factory):
             "--no-report"] + TINY_ARGS
     procs = [subprocess.Popen(base + ["--methods", m], cwd=ROOT, env=_env(),
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-             for m in ("sac", "saac-cons,saac-msd")]
+             for m in FIG5]
     outs = [p.communicate(timeout=900)[0] for p in procs]
     for p, out in zip(procs, outs):
         assert p.returncode == 0, out[-3000:]
@@ -293,7 +297,7 @@ def figure5(tmp_path_factory):
 def test_figure5_smoke_run_and_report(figure5):
     import envs
     obs_size = envs.make("walker_walk").observation_size
-    for m in ("sac", "saac-cons", "saac-msd"):
+    for m in FIG5:
         d = figure5 / m
         summary = json.loads((d / "summary.json").read_text())
         assert summary["env_steps"] == 200
@@ -303,13 +307,14 @@ def test_figure5_smoke_run_and_report(figure5):
             # [seeds, episodes, 1000 steps, obs]
             assert np.load(d / "eval_obs" / f"{step}.npy").shape == (2, 1, 1000, obs_size)
     # the full command again: everything is finished, so it only writes the report
-    assert runner.main(["figure5", "--results", str(figure5.parent)] + TINY_ARGS) == 0
+    assert runner.main(["figure5", "--results", str(figure5.parent), "--methods",
+                        ",".join(FIG5)] + TINY_ARGS) == 0
     text = (figure5 / "report.md").read_text()
     lines = text.splitlines()
     head = lines.index("| Method | Efficiency (xSAC) | # Failures ± σ | Final return ± σ |")
     body = lines[head + 2: lines.index("", head)]
     rows = {l.split(" | ")[0]: l for l in body}
-    assert set(rows) == {"| SAC", "| SAAC-Cons", "| SAAC-MSD"}
+    assert set(rows) == {"| SAC", "| SAAC-MSD"}
     assert rows["| SAC"].startswith("| SAC | ×1.00 (T=200) | ")
     for line in rows.values():
         assert "n/a" not in line and line.count("±") == 2
@@ -330,8 +335,8 @@ def test_killed_run_resumes_where_it_stopped(figure5):
     (d / "checkpoints" / "200.manifest.json").unlink()
     (d / "summary.json").unlink()
     out = runner.run("figure5", results=figure5.parent, seeds=2, steps=200,
-                     overrides=TINY, log=lambda s: None)
-    assert out == {"sac": "resumed", "saac-cons": "skipped", "saac-msd": "skipped"}
+                     overrides=TINY, methods=FIG5, log=lambda s: None)
+    assert out == {"sac": "resumed", "saac-msd": "skipped"}
     train_rows = read_jsonl(d / "train.jsonl")
     assert [r["env_steps"] for r in train_rows] == [100, 200]  # not restarted, no repeats
     assert train_rows[0] == train_before[0]
