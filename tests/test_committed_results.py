@@ -1,0 +1,46 @@
+"""The committed results rebuild on a CPU: every protocol run committed under
+``docs/runs/<card>-<date>/<protocol>/`` (its small logs, no checkpoints) gives, through
+``experiments.report``, the same table as the report committed beside it, which the docs
+cite. A report changed by hand, logs changed after the report, or report code that no
+longer reads old logs fails here.
+"""
+import pathlib
+import shutil
+
+import pytest
+
+from experiments import report
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+COMMITTED = sorted(p.parent for p in (ROOT / "docs" / "runs").glob("*/*/protocol.json"))
+
+
+def _tables(text: str) -> list[list[str]]:
+    """The markdown tables of a report whose first column is "Method", as lists of rows."""
+    out, cur = [], None
+    for line in text.splitlines():
+        if line.startswith("| Method |"):
+            cur = [line]
+            out.append(cur)
+        elif cur is not None and line.startswith("|"):
+            cur.append(line)
+        else:
+            cur = None
+    return out
+
+
+def test_some_results_are_committed():
+    assert COMMITTED, "no protocol run under docs/runs/*/*/protocol.json"
+
+
+@pytest.mark.parametrize("exp", COMMITTED, ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_committed_report_rebuilds_from_the_committed_logs(exp, tmp_path):
+    committed = (exp / "report.md").read_text()
+    copy = tmp_path / exp.name
+    shutil.copytree(exp, copy, ignore=shutil.ignore_patterns("*.png", "report.md"))
+    rebuilt = report.write_report(copy).read_text()
+    want, got = _tables(committed), _tables(rebuilt)
+    assert want and got == want
+    # the run-level facts above the table too (seeds, steps, layout, threshold)
+    facts = lambda text: [l for l in text.splitlines() if l.startswith("- ")]
+    assert facts(rebuilt) == facts(committed)
