@@ -245,6 +245,36 @@ def protocol_deviations(runs: Mapping[str, Run], proto=None) -> list[str]:
     return out
 
 
+def seed_ids(run: Run) -> list[int]:
+    """The PRNG seeds of a run: its config's range, or the union of its seed blocks'."""
+    if run.blocks:
+        out = []
+        for name in run.blocks:
+            first, n = protocols.parse_block_dir(name)
+            out += range(first, first + n)
+        return sorted(out)
+    return list(range(run.config["seed"], run.config["seed"] + run.config["seeds"]))
+
+
+def _ranges(ids: Sequence[int]) -> str:
+    """[0, 1, 2, 5, 7, 8] -> '0..2, 5, 7..8'."""
+    out, start = [], None
+    for i, x in enumerate(ids):
+        if start is None:
+            start = x
+        if i + 1 == len(ids) or ids[i + 1] != x + 1:
+            out.append(f"{start}..{x}" if x != start else f"{x}")
+            start = None
+    return ", ".join(out)
+
+
+def _seeds_text(runs: Mapping[str, Run]) -> str:
+    per = {m: _ranges(seed_ids(r)) for m, r in runs.items()}
+    if len(set(per.values())) == 1:
+        return next(iter(per.values()))
+    return "; ".join(f"{_name(m)} {t}" for m, t in per.items())
+
+
 def _eff_cell(e: metrics.Efficiency | None) -> str:
     if e is None:
         return "n/a"
@@ -272,7 +302,7 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
     lines += [
         f"- task: `{cfg['task']}`",
         f"- seeds used: {', '.join(map(str, seeds))} per method (PRNG seeds "
-        f"{cfg['seed']}..{cfg['seed'] + cfg['seeds'] - 1})",
+        f"{_seeds_text(runs)})",
         f"- env steps per seed: {', '.join(f'{t:,}' for t in totals)}; evaluation every "
         f"{cfg['eval_interval']:,} env steps, {cfg['eval_episodes']} episode(s) per seed "
         f"(deterministic policy)",

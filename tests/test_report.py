@@ -232,6 +232,7 @@ def test_report_joins_seed_blocks_as_one_run(tmp_path):
         "| SAC | ×1.00 (T=4,000) | 20.00 ± 8.16 | 90.00 ± 0.82 | -2.7σ **> 2σ** |",
         "| SAAC-MSD | ×2.00 (T=2,000) | 6.00 ± 1.63 | 100.00 ± 0.82 | -4.4σ **> 2σ** |"]
     assert "(seed blocks seeds-0-1, seeds-2-2)" in text
+    assert "per method (PRNG seeds 0..2)" in text  # the blocks' seeds, as the whole run's
     _, runs = report.load_experiment(blocks)
     sac = runs["sac"]
     assert sac.config["seeds"] == 3 and sac.finished and sac.summary["wall_time_s"] == 24.0
@@ -254,6 +255,16 @@ def test_report_joins_seed_blocks_as_one_run(tmp_path):
                                        .to_json())
     with pytest.raises(ValueError, match=r"seed blocks of saac-cvar overlap at seeds \[1\]"):
         report.load_experiment(blocks)
+
+
+def test_report_names_the_seeds_of_blocks_with_a_gap(tmp_path):
+    exp = tmp_path / "table1"
+    _block(exp, "sac", 0, [[x, x] for x in SAC], [10, 20])
+    _block(exp, "sac", 3, [[x] for x in SAC], [30])  # seed 2 not trained (yet)
+    _fake_run(exp, "saac-msd", "walker_walk", [[x] * 3 for x in SAC], [4, 6, 8])
+    text = report.write_report(exp).read_text()
+    assert "- seeds used: 3 per method (PRNG seeds SAC 0..1, 3; SAAC-MSD 0..2)" in text
+    assert report._ranges([0, 1, 2, 5, 7, 8]) == "0..2, 5, 7..8"
 
 
 def test_report_states_figure_and_missing_sac(tmp_path):
