@@ -1,8 +1,8 @@
 """Every variant trains through saacjax.train with finite losses and logs its metrics (on the
-toy env of envs/toy.py: the learners are what is checked, and it compiles in seconds),
-and through the CLI on the real walker_walk."""
+toy env of envs/toy.py: the learners are what is checked, and it compiles in seconds);
+the CLI trains and evaluates (on the toy env too) and refuses bad input (on the real
+walker_walk, before any work)."""
 import json
-import os
 import subprocess
 import sys
 
@@ -46,23 +46,43 @@ def test_variant_trains_with_finite_losses(variant, tmp_path, env):
     assert result.eval_rows[-1]["env_steps"] == STEPS
 
 
-def test_cli_train_cvar_alias_and_eval(tmp_path):
+def _cli(argv) -> int:
+    from saacjax import cli
+    try:
+        return cli.main(argv)
+    except SystemExit as e:  # the CLI's one-line errors exit with status 2
+        return e.code
+
+
+def test_cli_train_cvar_alias_and_eval(tmp_path, monkeypatch, capsys, env):
+    """`saacjax train` then `saacjax eval`, in this process, with the physics of envs.make
+    replaced by the toy env: everything else is the CLI's own path for walker_walk (the
+    alias, the CPU sizing, the banner, the random-policy line, the run directory, the
+    refusal to train into it again). The real walker trains in test_experiments.py."""
+    import envs
+    monkeypatch.setattr(envs, "make", lambda task, **overrides: env)
     run = tmp_path / "cli"
-    cmd = [sys.executable, "-m", "saacjax", "train", "--variant", "cvar", "--task",
-           "walker_walk", "--run-dir", str(run), "--no-progress"] + TINY_ARGS
-    out = subprocess.run(cmd, capture_output=True, text=True, env=os.environ.copy(),
-                         timeout=900)
-    assert out.returncode == 0, out.stderr[-3000:]
-    assert f"final evaluation at {STEPS} env steps" in out.stdout
+    argv = ["train", "--variant", "cvar", "--task", "walker_walk", "--run-dir", str(run),
+            "--no-progress"] + TINY_ARGS
+    assert _cli(argv) == 0
+    out = capsys.readouterr().out
+    assert f"final evaluation at {STEPS} env steps" in out
+    assert "a uniform random policy scores 32.0 on walker_walk" in out
     cfg = json.loads((run / "config.json").read_text())
     assert cfg["variant"] == "saac-cvar" and cfg["total_steps"] == STEPS
-    ev = subprocess.run([sys.executable, "-m", "saacjax", "eval", str(run)],
-                        capture_output=True, text=True, timeout=900)
-    assert ev.returncode == 0, ev.stderr[-3000:]
-    assert "mean return" in ev.stdout and (run / f"eval-{STEPS}.json").exists()
+    assert _cli(["eval", str(run)]) == 0
+    ev = json.loads((run / f"eval-{STEPS}.json").read_text())
+    out = capsys.readouterr().out
+    assert "mean return" in out and f"checkpoint {STEPS}" in out
+    final = read_jsonl(run / "eval.jsonl")[-1]  # the same policy, keys and episodes
+    assert final["env_steps"] == STEPS
+    np.testing.assert_allclose(final["return_mean"], np.mean(ev["return"]), rtol=1e-5)
     # a second train into the same directory is refused before any work
-    again = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    assert again.returncode != 0 and "already holds a run" in again.stderr + again.stdout
+    before = sorted(p.name for p in run.iterdir())
+    assert _cli(argv) != 0
+    err = capsys.readouterr()
+    assert "already holds a run" in err.err + err.out
+    assert sorted(p.name for p in run.iterdir()) == before
 
 
 def test_cli_rejects_bad_input_before_training(tmp_path):
