@@ -25,9 +25,9 @@ jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
 # loadfile: a file's module fixtures are built once). The workers take files in collection
 # order, so the longest go first (seconds on the 2-core CI machine, from `pytest
 # --durations=0`); the rest keep pytest's order.
-LONGEST_FIRST = ("test_experiments.py", "test_program.py", "test_envs.py", "test_variants.py",
-                 "test_losses.py", "test_multihost.py", "test_bench.py", "test_sharding.py",
-                 "test_trainer.py")
+LONGEST_FIRST = ("test_experiments.py", "test_envs.py", "test_program.py", "test_losses.py",
+                 "test_variants.py", "test_multihost.py", "test_sharding.py",
+                 "test_trainer.py", "test_bench.py")
 
 
 def pytest_collection_modifyitems(session, config, items):
