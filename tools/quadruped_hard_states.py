@@ -11,6 +11,7 @@ state is deeper than 1 cm (a leg pushed through the floor by the tilt). One JSON
 """
 import argparse
 import json
+import os
 import pathlib
 import sys
 import time
@@ -27,6 +28,9 @@ if a.x64:
     jax.config.update("jax_enable_x64", True)
 import jax.numpy as jnp  # noqa: E402
 import numpy as np  # noqa: E402
+
+# dm_control's physics only: no renderer, so no GLFW probe and no DISPLAY warning
+os.environ.setdefault("MUJOCO_GL", "disable")
 from dm_control import suite  # noqa: E402
 
 import envs  # noqa: E402
