@@ -278,19 +278,16 @@ FIG5 = ("sac", "saac-msd")  # the methods of figure5 that the smoke run trains
 @pytest.fixture(scope="module")
 def figure5(tmp_path_factory):
     """figure5 trained for real, SAC and SAAC-MSD (SAAC-Cons's learner is tested in
-    test_losses and test_variants): the two methods in two processes (the machine's two
-    cores), as one would split a protocol over GPUs with --methods. SAC trains alone, so
-    that the resume of test_killed_run_resumes_where_it_stopped (SAC alone, in this
-    process) finds its programs in the persistent compilation cache."""
+    test_losses and test_variants), in one program as experiments.run trains a protocol:
+    one walker physics batch for both, compiled once. The resume of
+    test_killed_run_resumes_where_it_stopped restarts the same two runs in this process,
+    so it finds the program in the persistent compilation cache."""
     results = tmp_path_factory.mktemp("results")
-    base = [sys.executable, "-m", "experiments.run", "figure5", "--results", str(results),
-            "--no-report"] + TINY_ARGS
-    procs = [subprocess.Popen(base + ["--methods", m], cwd=ROOT, env=_env(),
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-             for m in FIG5]
-    outs = [p.communicate(timeout=900)[0] for p in procs]
-    for p, out in zip(procs, outs):
-        assert p.returncode == 0, out[-3000:]
+    cmd = [sys.executable, "-m", "experiments.run", "figure5", "--results", str(results),
+           "--no-report", "--methods", ",".join(FIG5)] + TINY_ARGS
+    p = subprocess.run(cmd, cwd=ROOT, env=_env(), capture_output=True, text=True,
+                       timeout=900)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
     return results / "figure5"
 
 
@@ -327,25 +324,30 @@ def test_figure5_smoke_run_and_report(figure5):
 
 
 def test_killed_run_resumes_where_it_stopped(figure5):
-    d = figure5 / "sac"
-    before = read_jsonl(d / "eval.jsonl")[-1]
-    train_before = read_jsonl(d / "train.jsonl")
-    # a kill after the checkpoint at 100: no checkpoint 200, no summary
-    shutil.rmtree(d / "checkpoints" / "200")
-    (d / "checkpoints" / "200.manifest.json").unlink()
-    (d / "summary.json").unlink()
+    """A kill after the checkpoint at 100 (no checkpoint 200, no summaries): the same
+    command resumes both runs from 100 and ends where the uninterrupted program ended."""
+    before, train_before = {}, {}
+    for m in FIG5:
+        d = figure5 / m
+        before[m] = read_jsonl(d / "eval.jsonl")[-1]
+        train_before[m] = read_jsonl(d / "train.jsonl")
+        shutil.rmtree(d / "checkpoints" / "200")
+        (d / "checkpoints" / "200.manifest.json").unlink()
+        (d / "summary.json").unlink()
     out = runner.run("figure5", results=figure5.parent, seeds=2, steps=200,
                      overrides=TINY, methods=FIG5, log=lambda s: None)
-    assert out == {"sac": "resumed", "saac-msd": "skipped"}
-    train_rows = read_jsonl(d / "train.jsonl")
-    assert [r["env_steps"] for r in train_rows] == [100, 200]  # not restarted, no repeats
-    assert train_rows[0] == train_before[0]
-    after = read_jsonl(d / "eval.jsonl")[-1]
-    assert after["env_steps"] == 200
-    np.testing.assert_allclose(after["return"], before["return"], rtol=1e-4)
-    np.testing.assert_allclose(train_rows[1]["failures_per_seed"],
-                               train_before[1]["failures_per_seed"])
-    assert (d / "summary.json").exists()
+    assert out == {m: "resumed" for m in FIG5}
+    for m in FIG5:
+        d = figure5 / m
+        train_rows = read_jsonl(d / "train.jsonl")
+        assert [r["env_steps"] for r in train_rows] == [100, 200]  # not restarted, no repeats
+        assert train_rows[0] == train_before[m][0]
+        after = read_jsonl(d / "eval.jsonl")[-1]
+        assert after["env_steps"] == 200
+        np.testing.assert_allclose(after["return"], before[m]["return"], rtol=1e-4)
+        np.testing.assert_allclose(train_rows[1]["failures_per_seed"],
+                                   train_before[m][1]["failures_per_seed"])
+        assert (d / "summary.json").exists()
 
 
 # ---------------------------------------------------------------------- render
