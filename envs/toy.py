@@ -6,8 +6,8 @@ several processes, many runs in one program, the variants' updates, the bench ha
 MJX's walker each of their programs takes 30-90 s to compile on a 2-core CPU, and this env
 compiles in about a second. The walker itself is checked against dm_control in
 tests/test_envs.py and trained end to end, with the real physics, by
-tests/test_experiments.py and the CLI tests; tests/test_program.py checks the joint physics
-batch on the walker's own states.
+tests/test_experiments.py (figure5's smoke run, its resume and its render);
+tests/test_program.py checks the joint physics batch on the walker's own states.
 
 Dynamics: ``A`` point masses on a line, x' = x + dt v, v' = v + dt (a - 0.5 v); reward
 exp(-|x - 1|^2) averaged over the masses (in [0, 1]); two constraints, |v| < 0.5 for every

@@ -24,8 +24,8 @@ protocol section's wall time, which is what a user waits.
 from __future__ import annotations
 
 import argparse
-import functools
 import contextlib
+import functools
 import json
 import math
 import pathlib

@@ -1,6 +1,6 @@
 """experiments.protocols / experiments.run, one real protocol smoke run (figure5, tiny
-networks, 2 seeds x 200 env steps, trained for real by saacjax.train) with its report, the
-runner's skip and resume behaviour, and saacjax.render on the trained runs."""
+networks, 2 seeds x 200 env steps, SAC and SAAC-MSD trained for real in one program) with
+its report, the runner's skip and resume behaviour, and saacjax.render on the trained runs."""
 import json
 import os
 import pathlib

@@ -28,6 +28,7 @@ import saacjax
 from saacjax import checkpoint as ckpt_lib
 from saacjax import distributed
 from saacjax.logger import read_jsonl
+from envs.toy import ToyEnv
 from saacjax.trainer import Trainer
 from tiny import FAST_XLA_FLAGS
 
@@ -166,7 +167,6 @@ def test_two_processes_train_resume_and_match_one(tmp_path):
 
     # The checkpoint process 0 wrote from the gathered state, and the logged rows, match the
     # one-process run (which equals a one-device run: tests/test_sharding.py).
-    from envs.toy import ToyEnv
     like = Trainer(saacjax.Config(**BASE, total_steps=48), ToyEnv()).abstract_state()
     got = ckpt_lib.restore(run / "checkpoints", 48, like)
     want = ckpt_lib.restore(ref / "checkpoints", 48, like)

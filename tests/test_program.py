@@ -3,8 +3,8 @@ training chunk, against the same configs trained alone and evaluated on host.
 
 The runs train on the toy env of envs/toy.py (the properties checked here hold whatever
 the physics, and it compiles in seconds where the walker takes minutes);
-``test_joint_physics_batch_steps_each_walker_env_as_alone`` checks the joint physics batch
-on the walker's own states. To see in-chunk evaluations finish while training goes on
+``test_joint_physics_batch_splits_walker_states_back_to_their_runs`` checks the joint
+physics batch on the walker's own states. To see in-chunk evaluations finish while training goes on
 within a few CPU iterations, the env here evaluates 30-step episodes (``Short``: the env
 with episode_length 30; the training episodes keep their 1000-step time limit, which lives
 in the env's step)."""

@@ -1,7 +1,7 @@
 """The trainer with tiny networks: seed vmapping, exact resume, checkpoint corruption,
 run-directory safety, truncation storage, logs. On the toy env of envs/toy.py, which
 compiles in seconds (the walker's own time limit is checked in tests/test_envs.py, and the
-trainer runs on the real walker in tests/test_experiments.py and tests/test_cli.py)."""
+trainer runs on the real walker in tests/test_experiments.py)."""
 import csv
 import json
 import pathlib
