@@ -25,10 +25,10 @@ import numpy as np
 import pytest
 
 import saacjax
+from envs.toy import ToyEnv
 from saacjax import checkpoint as ckpt_lib
 from saacjax import distributed
 from saacjax.logger import read_jsonl
-from envs.toy import ToyEnv
 from saacjax.trainer import Trainer
 from tiny import FAST_XLA_FLAGS
 

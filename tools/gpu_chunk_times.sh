@@ -1,9 +1,11 @@
 # GPU driver: short runs of protocol parts, to time them before a full run is planned.
 # Each spec "PROTOCOL METHODS STEPS SEEDS" trains in its own program (cold compile, then the
 # persistent cache), under its own results root, and its train.csv rows (env_steps,
-# time_s, steps_per_s) are printed and copied to $OUT/<protocol>-<methods>.csv.
+# time_s, steps_per_s) are printed and copied to $OUT/<protocol>-<methods>-<method>.csv
+# (the commas of METHODS as '_': $OUT's names take letters, digits, '.', '_', '-').
 # usage: SPECS="table1 sac,saac-msd 60000 9;table1 sac 60000 9" bash tools/gpu_chunk_times.sh [--set ...]
 set -u
+. "$(dirname "$0")/gpu_quiet.sh"
 py=${PYTHON:-python3}
 IFS=';' read -r -a specs <<< "${SPECS:?set SPECS}"
 for spec in "${specs[@]}"; do
@@ -12,11 +14,11 @@ for spec in "${specs[@]}"; do
   t0=$(date +%s)
   timeout "${RUN_TIMEOUT:-300}" $py -m experiments.run "$proto" --methods "$methods" --steps "$steps" \
     --seeds "$seeds" --results "$root" --no-report "$@" 2>&1 \
-    | grep --line-buffered -v -i "glfw\|mujoco_warp\|Failed to import warp" | tail -n 4
+    | quiet | tail -n 4
   echo "== $spec: $(( $(date +%s) - t0 )) s for the process"
   for f in "$root/$proto"/*/train.csv; do
     m=$(basename "$(dirname "$f")")
     echo "-- $m"; cut -d, -f1-3 "$f"
-    cp "$f" "$OUT/$proto-$methods-$m.csv"
+    cp "$f" "$OUT/$proto-${methods//,/_}-$m.csv"
   done
 done

@@ -5,13 +5,14 @@
 # (tools/thin_states.py), and $OUT/<protocol>-<time>.log this call's output.
 # usage: MINUTES=8 bash tools/gpu_protocol.sh PROTOCOL [experiments.run options ...]
 set -u
+. "$(dirname "$0")/gpu_quiet.sh"
 proto=$1; shift
 mins=${MINUTES:-}
 py=${PYTHON:-python3}
 log="$OUT/$proto-$(date -u +%H%M%S).log"
 t0=$(date +%s)
 $py -m experiments.run "$proto" --results /tmp/res ${mins:+--max-minutes "$mins"} "$@" \
-  2>&1 | grep --line-buffered -v -i "glfw\|mujoco_warp\|Failed to import warp" | tee "$log"
+  2>&1 | quiet | tee "$log"
 echo "call wall time: $(( $(date +%s) - t0 )) s" | tee -a "$log"
 rm -rf /tmp/pack && mkdir -p /tmp/pack
 tar cf - --exclude=checkpoints --exclude=tensorboard --exclude='*.npy' -C /tmp/res "$proto" \

@@ -5,9 +5,9 @@ A full run saves at each Fig. 5 stage the visited evaluation states of every see
 episode, ``eval_obs/<env_steps>.npy`` of shape [seeds, episodes, T, obs] (9 x 10 x 1000 x 26
 float32 on walker_walk: 9.4 MB per method and stage), too large for the repository. This
 keeps every seed and episode and every k-th step of each episode, with k the smallest
-stride that leaves at most ``--points`` states per file (the report plots at most
-``experiments.report.MAX_POINTS`` of them per method and stage, the default), and writes the result to
-the same relative path under DST. The PCA panels of ``experiments.report`` then read the
+stride that leaves at most ``--points`` states per file (by default
+``experiments.report.MAX_POINTS``, as many as the report plots per method and stage), and
+writes the result to the same relative path under DST. The PCA panels of ``experiments.report`` then read the
 thinned files as they read the full ones (the PCA is fit on the thinned states).
 """
 from __future__ import annotations
