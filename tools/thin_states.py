@@ -7,8 +7,9 @@ float32 on walker_walk: 9.4 MB per method and stage), too large for the reposito
 keeps every seed and episode and every k-th step of each episode, with k the smallest
 stride that leaves at most ``--points`` states per file (by default
 ``experiments.report.MAX_POINTS``, as many as the report plots per method and stage), and
-writes the result to the same relative path under DST. The PCA panels of ``experiments.report`` then read the
-thinned files as they read the full ones (the PCA is fit on the thinned states).
+writes the result to the same relative path under DST. The PCA panels of
+``experiments.report`` then read the thinned files as they read the full ones (the PCA is
+fit on the thinned states).
 """
 from __future__ import annotations
 
