@@ -93,7 +93,8 @@ class Config:
     # step (its row is written when the episodes end, episode_length iterations later).
     # "host": between chunks, episode_length sequential physics steps of their own. "auto":
     # chunk on one accelerator; host on a CPU (where a physics step costs in proportion to
-    # its batch, so nothing is gained) and when sharded. eval_obs_steps always run on host.
+    # its batch, so nothing is gained) and when sharded. eval_obs_steps run in the chunk too
+    # when they are at least episode_length x num_envs env steps apart, else on host.
     eval_mode: str = "auto"
     run_dir: str | None = None  # None: runs/<task>-<variant>-<seed>-<time>
     log_backends: tuple[str, ...] = LOG_BACKENDS

@@ -22,6 +22,13 @@ control step per iteration, until ``episode_length`` steps are done. Slots are u
 before the slot is needed again). Which slot finishes in which chunk follows from the
 schedule alone, so the host reads finished slots without any flag. ``Program.flush`` runs
 the evaluation at the final step and every one still running, with no training, at the end.
+
+The evaluations that also save their visited observations (``Config.eval_obs_steps``, Fig.
+5's stages) run in the chunk as well, recording into one buffer ``EvalSlots.obs`` that the
+host reads with the slot, when the stages are at least ``episode_length x num_envs`` env
+steps apart (so that one recording is read before the next starts: ``obs_in_chunk``).
+Otherwise they run on host, between chunks, as every evaluation does without in-chunk
+slots.
 """
 from __future__ import annotations
 
@@ -56,6 +63,8 @@ class EvalSlots:
     cost: jax.Array  # [n, S, P]
     fail: jax.Array  # [n, S, P] int32 steps with any selected constraint violated
     viol: jax.Array  # [n, S, P, K] int32 violated steps per constraint
+    obs: jax.Array  # [S, P, T, O] the observations visited by the recording evaluation
+    obs_label: jax.Array  # [] int32: the env step it evaluates (-1: none yet)
 
 
 @struct.dataclass
@@ -121,10 +130,11 @@ class Trainer:
                                          and jax.default_backend() != "cpu"))
         # In-chunk evaluations before total_steps (their slots step with the training envs);
         # the one at total_steps runs in flush.
+        self.obs_in_chunk = self.eval_in_chunk and self._stages_apart()
         self.regular_evals = [s for s in self.eval_steps()
                               if not self.on_host(s) and s < cfg.total_steps]
         if self.eval_in_chunk and all(self.on_host(s) for s in self.eval_steps()):
-            self.eval_in_chunk = False
+            self.eval_in_chunk = self.obs_in_chunk = False
         self.steps_evals = bool(self.regular_evals)  # slots in the training chunk's batch
         self.n_slots = self._slots_needed() if self.eval_in_chunk else 0
         self._program = None
@@ -143,9 +153,24 @@ class Trainer:
         n = max(1, -(-(-(-self.horizon // c) * c) // every))
         if cfg.total_steps % cfg.eval_interval:
             n += 1
-        # Never more slots than evaluations: eval j (j = 1 .. ceil(total / every)) has slot
-        # j mod n, distinct for every j when n reaches their count.
-        return min(n, -(-cfg.total_steps // cfg.eval_interval))
+        # Never more slots than evaluations: eval j (j = 1 .. ceil(total / every), and j = 0
+        # when step 0 is evaluated in the chunk) has slot j mod n, distinct for every j when
+        # n reaches their count.
+        return min(n, -(-cfg.total_steps // cfg.eval_interval) + (not self.on_host(0)
+                                                                   and 0 in self._eval_steps))
+
+    def _stages_apart(self) -> bool:
+        """Whether consecutive ``eval_obs_steps`` (up to total_steps) are at least an
+        evaluation episode's env steps apart, so one recording buffer serves them all: a stage
+        at s finishes at iteration s / E + H and is read at that chunk's end, no later than the
+        next stage's first iteration (stages lie on chunk boundaries)."""
+        cfg = self.cfg
+        stages = self.obs_stages()
+        return all(b - a >= self.horizon * cfg.num_envs for a, b in zip(stages, stages[1:]))
+
+    def obs_stages(self) -> tuple[int, ...]:
+        """The evaluation steps that save their visited observations, ascending."""
+        return tuple(sorted({s for s in self.cfg.eval_obs_steps if s <= self.cfg.total_steps}))
 
     def eval_steps(self) -> list[int]:
         """Every env step at which this run evaluates (train's schedule), ascending."""
@@ -162,7 +187,8 @@ class Trainer:
 
     def on_host(self, env_steps: int) -> bool:
         """Whether the evaluation at ``env_steps`` runs on host (between chunks)."""
-        return not self.eval_in_chunk or env_steps in self.cfg.eval_obs_steps
+        return not self.eval_in_chunk or (not self.obs_in_chunk
+                                          and env_steps in self.cfg.eval_obs_steps)
 
     def slot_of(self, env_steps):
         """The slot of the evaluation at ``env_steps`` (an int, or traced in the chunk)."""
@@ -231,6 +257,20 @@ class Trainer:
                    violations=ev.viol[k])
         return jax.tree.map(np.asarray, jax.device_get(out))
 
+    def recorded(self, ts: TrainState) -> int:
+        """The env step whose in-chunk evaluation records (or last recorded) its visited
+        observations; -1 when none has, or without in-chunk recording."""
+        return int(ts.evals.obs_label) if self.obs_in_chunk else -1
+
+    def read_obs(self, ts: TrainState, env_steps: int) -> np.ndarray:
+        """The visited observations [S, episodes, T, O] of the finished in-chunk evaluation
+        of ``env_steps`` (one of ``obs_stages``), as ``evaluate(keep_obs=True)`` gives them."""
+        self.read_slot(ts, env_steps)  # raises unless that evaluation has finished
+        if self.recorded(ts) != env_steps:
+            raise RuntimeError(f"the observation buffer holds the evaluation of step "
+                               f"{self.recorded(ts)}, not of step {env_steps}")
+        return np.asarray(jax.device_get(ts.evals.obs), np.float32)
+
     # ------------------------------------------------------------------ init
     def init(self) -> TrainState:
         if jax.process_count() == 1:
@@ -270,7 +310,12 @@ class Trainer:
                          t=jnp.full((n,), self.horizon, jnp.int32),
                          ret=jnp.zeros((n, s, p)), cost=jnp.zeros((n, s, p)),
                          fail=jnp.zeros((n, s, p), jnp.int32),
-                         viol=jnp.zeros((n, s, p, k), jnp.int32))
+                         viol=jnp.zeros((n, s, p, k), jnp.int32),
+                         # allocated whether or not this config records, so that a run
+                         # resumed with other eval_obs_steps restores the same state
+                         obs=jnp.zeros((s, p, self.horizon, self.env.observation_size),
+                                       jnp.float32),
+                         obs_label=jnp.int32(-1))
 
     def abstract_state(self):
         return jax.eval_shape(self._init, jax.ShapeDtypeStruct((self.cfg.seeds, 2), jnp.uint32))
@@ -299,10 +344,17 @@ class Trainer:
         if not self.eval_in_chunk or not (self.steps_evals or force):
             return ts
         cfg = self.cfg
+        first = (env_steps == 0) if not self.on_host(0) and 0 in self._eval_steps else False
         due = jnp.bool_(True) if force else (
-            (env_steps > 0) & (env_steps % cfg.eval_interval == 0) & (env_steps < cfg.total_steps))
+            ((env_steps > 0) & (env_steps % cfg.eval_interval == 0) | first)
+            & (env_steps < cfg.total_steps))
         for host_step in cfg.eval_obs_steps:
-            due = due & (env_steps != host_step)
+            if self.on_host(host_step):
+                due = due & (env_steps != host_step)
+        stage = False
+        if self.obs_in_chunk:
+            for s in self.obs_stages():
+                stage = stage | (env_steps == s)
 
         def start(ev: EvalSlots) -> EvalSlots:
             k = self.slot_of(env_steps)
@@ -315,7 +367,9 @@ class Trainer:
                               label=ev.label.at[k].set(env_steps), t=ev.t.at[k].set(0),
                               ret=ev.ret.at[k].set(zero), cost=ev.cost.at[k].set(zero),
                               fail=ev.fail.at[k].set(jnp.zeros_like(ev.fail[0])),
-                              viol=ev.viol.at[k].set(jnp.zeros_like(ev.viol[0])))
+                              viol=ev.viol.at[k].set(jnp.zeros_like(ev.viol[0])),
+                              obs_label=jnp.where(stage, env_steps, ev.obs_label).astype(
+                                  jnp.int32))
 
         return ts.replace(evals=jax.lax.cond(due, start, lambda ev: ev, ts.evals))
 
@@ -331,6 +385,15 @@ class Trainer:
         on = active[:, None, None]
         violated = ~nxt.info["constraints"]
         keep = lambda new, old: jnp.where(active.reshape((-1,) + (1,) * (new.ndim - 1)), new, old)
+        if self.obs_in_chunk:  # the recording slot's observations before this step
+            k = self.slot_of(jnp.maximum(ev.obs_label, 0))
+            t = ev.t[k]
+            rec = (ev.obs_label >= 0) & (ev.label[k] == ev.obs_label) & (t < self.horizon)
+            t = jnp.minimum(t, self.horizon - 1)
+            now = jax.lax.dynamic_index_in_dim(ev.env_state.obs, k, 0, keepdims=False)
+            old = jax.lax.dynamic_index_in_dim(ev.obs, t, 2, keepdims=False)
+            ev = ev.replace(obs=jax.lax.dynamic_update_index_in_dim(
+                ev.obs, jnp.where(rec, now, old), t, 2))
         return ev.replace(
             env_state=jax.tree.map(keep, nxt, ev.env_state),
             t=ev.t + active.astype(jnp.int32),

@@ -13,6 +13,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import os
 import pathlib
 import sys
 import time
@@ -103,9 +104,10 @@ def pick_resume_step(ckpt_dir: pathlib.Path, resume_step: int | None) -> int | N
 
 
 def trim_logs(run_dir: pathlib.Path, env_steps: int) -> None:
-    """On resume, rows logged after the checkpoint are moved aside (not deleted). An eval
-    row counts as logged when its evaluation finished (``finished_at``: in-chunk
-    evaluations finish after their step)."""
+    """On resume, rows logged after the checkpoint are moved aside (not deleted), and so are
+    the visited states that such an eval row's evaluation saved (``eval_obs/<step>.npy`` to
+    ``eval_obs.after-<env_steps>/``). An eval row counts as logged when its evaluation
+    finished (``finished_at``: in-chunk evaluations finish after their step)."""
     for stream in ("train", "eval"):
         path = run_dir / f"{stream}.jsonl"
         if not path.exists():
@@ -134,6 +136,13 @@ def trim_logs(run_dir: pathlib.Path, env_steps: int) -> None:
                 csv.writer(f).writerows([head] + body)
         print(f"resume: {len(later)} {stream} rows logged after step {env_steps} moved to "
               f"{aside}")
+        for r in later if stream == "eval" else []:  # the states an in-chunk one saved
+            obs = run_dir / "eval_obs" / f"{r['env_steps']}.npy"
+            if obs.exists():
+                obs_aside = run_dir / f"eval_obs.after-{env_steps}"
+                obs_aside.mkdir(exist_ok=True)
+                os.replace(obs, obs_aside / obs.name)
+                print(f"resume: {obs} (saved after step {env_steps}) moved to {obs_aside}")
 
 
 def resume_tidy(run_dir: pathlib.Path, cfg: Config, env_steps: int) -> None:

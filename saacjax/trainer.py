@@ -72,22 +72,31 @@ class _Run:
         if self.callback is not None:
             self.callback(stream, row)
 
+    def save_obs(self, env_steps: int, obs, main: bool) -> None:
+        """The visited observations [S, episodes, T, O] of the evaluation at ``env_steps``."""
+        if main:
+            obs_dir = self.run_dir / "eval_obs"
+            obs_dir.mkdir(exist_ok=True)
+            np.save(obs_dir / f"{env_steps}.npy", np.asarray(obs, np.float32))
+
     def evaluate_on_host(self, ts: TrainState, env_steps: int, main: bool) -> None:
         cfg = self.cfg
         keep = env_steps in cfg.eval_obs_steps
         out = self.trainer.evaluate(ts, env_steps, keep_obs=keep)
         if keep:
-            obs = np.asarray(out.pop("obs"), np.float32)
-            if main:
-                obs_dir = self.run_dir / "eval_obs"
-                obs_dir.mkdir(exist_ok=True)
-                np.save(obs_dir / f"{env_steps}.npy", obs)
+            self.save_obs(env_steps, out.pop("obs"), main)
         self.emit("eval", eval_row(cfg, self.trainer.env, env_steps, out))
 
-    def read_finished(self, ts: TrainState, steps: Sequence[int], now: int) -> None:
+    def read_finished(self, ts: TrainState, steps: Sequence[int], now: int,
+                      main: bool) -> None:
+        """Log the in-chunk evaluations of ``steps``, finished by env step ``now``, with the
+        observations of the one that recorded them."""
+        tr = self.trainer
         for s in sorted(steps):
-            self.emit("eval", eval_row(self.cfg, self.trainer.env, s,
-                                       self.trainer.read_slot(ts, s), finished_at=now))
+            self.emit("eval", eval_row(self.cfg, tr.env, s, tr.read_slot(ts, s),
+                                       finished_at=now))
+            if tr.recorded(ts) == s:
+                self.save_obs(s, tr.read_obs(ts, s), main)
 
     def checkpoint(self, ts: TrainState, multi: bool) -> None:
         if not multi:
@@ -169,7 +178,7 @@ def _loop(runs: list[_Run], states: tuple, program: Program, max_wall_s: float |
     ran = False
     t_call = time.perf_counter()
     for r, ts in zip(runs, states):
-        if r.env_steps == 0 and 0 in r.cfg.eval_obs_steps:
+        if r.env_steps == 0 and 0 in r.cfg.eval_obs_steps and r.trainer.on_host(0):
             r.evaluate_on_host(ts, 0, main)
     while runs[0].env_steps < total:
         t0 = time.perf_counter()
@@ -186,7 +195,7 @@ def _loop(runs: list[_Run], states: tuple, program: Program, max_wall_s: float |
             row = train_row(tr.env, now, time.perf_counter() - r.t_start,
                             per_chunk * cfg.seeds / dt, metrics[i], ts.stats, learned[i])
             r.emit("train", row)
-            r.read_finished(ts, tr.finishing(prev_iter, now // cfg.num_envs), now)
+            r.read_finished(ts, tr.finishing(prev_iter, now // cfg.num_envs), now, main)
             if now < total and now in tr.eval_steps() and tr.on_host(now):
                 r.evaluate_on_host(ts, now, main)
         now = runs[0].env_steps
@@ -208,7 +217,7 @@ def _loop(runs: list[_Run], states: tuple, program: Program, max_wall_s: float |
         states = list(program.flush(tuple(states)))
         for r, ts in zip(runs, states):
             tr = r.trainer
-            r.read_finished(ts, tr.pending_at_end(), total)
+            r.read_finished(ts, tr.pending_at_end(), total, main)
             if tr.on_host(total):
                 r.evaluate_on_host(ts, total, main)
             r.checkpoint(ts, multi)

@@ -9,6 +9,7 @@ within a few CPU iterations, the env here evaluates 30-step episodes (``Short``:
 with episode_length 30; the training episodes keep their 1000-step time limit, which lives
 in the env's step)."""
 import dataclasses
+import json
 
 import jax
 import numpy as np
@@ -289,3 +290,91 @@ def test_runs_of_other_schedules_get_programs_of_their_own(tmp_path, short):
     assert len(seen) == 2 and all("program of 1 run" in s for s in seen)
     assert ra.finished and rb.finished
     assert [r["env_steps"] for r in rb.train_rows] == [40]
+
+
+# Fig. 5's stages in the chunk: 30-step episodes on 2 envs a seed are 60 env steps, and the
+# stages here are 80 apart, so one recording buffer serves them (stage 160 is the final
+# evaluation, in flush).
+STAGES = dict(total_steps=160, eval_obs_steps=(0, 80, 160))
+
+
+def test_in_chunk_states_equal_host_states(short, tmp_path):
+    tr = Trainer(cfg("sac", "x", **STAGES), short)
+    assert tr.obs_in_chunk and not any(tr.on_host(s) for s in (0, 80, 160))
+    assert tr.regular_evals == [0, 40, 80, 120] and tr.n_slots == 2
+    assert [tr.slot_of(s) for s in (0, 40, 80, 120, 160)] == [0, 1, 0, 1, 0]
+    ts = tr.init()
+    host = {0: tr.evaluate(ts, 0, keep_obs=True)}
+    # stage 0 records during iterations 0-29: read after the third chunk (env step 60)
+    for _ in range(3):
+        ts, _, _ = tr.chunk(ts)
+    assert tr.recorded(ts) == 0
+    got = {0: tr.read_obs(ts, 0)}
+    ts, _, _ = tr.chunk(ts)  # env step 80: stage 80 starts with this policy
+    host[80] = tr.evaluate(ts, 80, keep_obs=True)
+    for _ in range(2):
+        ts, _, _ = tr.chunk(ts)
+    with pytest.raises(RuntimeError, match="holds the evaluation of step 80, not of step 40"):
+        tr.read_obs(ts, 40)  # finished in slot 1, but not a stage: nothing recorded
+    ts, _, _ = tr.chunk(ts)
+    got[80] = tr.read_obs(ts, 80)
+    with pytest.raises(RuntimeError, match="slot 0 holds step 80 after 30 steps"):
+        tr.read_obs(ts, 0)  # stage 0's slot went on to step 80
+    ts, _, _ = tr.chunk(ts)
+    host[160] = tr.evaluate(ts, 160, keep_obs=True)
+    ts = tr.flush(ts)
+    got[160] = tr.read_obs(ts, 160)
+    obs_size = short.observation_size
+    for s in (0, 80, 160):
+        assert got[s].shape == host[s]["obs"].shape == (2, 2, 30, obs_size)
+        # the host's episodes to float rounding (the slots step inside the training batch),
+        # and a snapshot per stage (a stale or shifted recording differs by O(1))
+        np.testing.assert_allclose(got[s], host[s]["obs"], rtol=1e-5, atol=1e-5)
+        np.testing.assert_allclose(tr.read_slot(ts, s)["return_"] if s == 160 else
+                                   host[s]["return_"], host[s]["return_"], rtol=1e-5)
+    assert np.abs(got[80] - got[160]).max() > 1e-2
+    # train() saves what the slots recorded, and logs each stage when its episodes end
+    run = saacjax.train(cfg("sac", tmp_path / "run", **STAGES), env=short)
+    assert [(r["env_steps"], r["finished_at"]) for r in run.eval_rows] == [
+        (0, 60), (40, 100), (80, 140), (120, 160), (160, 160)]
+    for s in (0, 80, 160):
+        np.testing.assert_array_equal(np.load(run.run_dir / "eval_obs" / f"{s}.npy"), got[s])
+    assert sorted(p.name for p in (run.run_dir / "eval_obs").iterdir()) == [
+        "0.npy", "160.npy", "80.npy"]
+
+
+def test_stopped_mid_recording_resumes_to_the_same_states(short, tmp_path):
+    # stopped after the first chunk (env step 20), while stage 0 records until step 60
+    c = cfg("sac", tmp_path / "run", **STAGES)
+    first = saacjax.train(c, env=short, max_wall_s=1e-9)
+    assert not first.finished and not (tmp_path / "run" / "eval_obs").exists()
+    again = saacjax.train(c, env=short, resume=True)
+    whole = saacjax.train(c.replace(run_dir=str(tmp_path / "whole")), env=short)
+    for s in (0, 80, 160):
+        np.testing.assert_array_equal(np.load(again.run_dir / "eval_obs" / f"{s}.npy"),
+                                      np.load(whole.run_dir / "eval_obs" / f"{s}.npy"))
+    assert [r["return"] for r in read_jsonl(again.run_dir / "eval.jsonl")] == \
+        [r["return"] for r in whole.eval_rows]
+
+
+def test_stages_closer_than_an_episode_run_on_host(short):
+    # 40 env steps apart, an episode is 60: the stages evaluate on host, the others in slots
+    tr = Trainer(cfg("sac", "x", eval_obs_steps=(40, 80)), short)
+    assert tr.eval_in_chunk and not tr.obs_in_chunk
+    assert tr.on_host(40) and tr.on_host(80) and not tr.on_host(120)
+    assert tr.regular_evals == [] and tr.pending_at_end() == [120]
+
+
+def test_resume_sets_aside_states_saved_after_the_checkpoint(tmp_path):
+    from saacjax.rundir import trim_logs
+    rows = [{"env_steps": 0, "finished_at": 60}, {"env_steps": 40, "finished_at": 100},
+            {"env_steps": 80, "finished_at": 140}]
+    (tmp_path / "eval.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    (tmp_path / "eval_obs").mkdir()
+    for s in (0, 80):
+        np.save(tmp_path / "eval_obs" / f"{s}.npy", np.full((1, 1, 2, 3), s, np.float32))
+    trim_logs(tmp_path, 120)  # resumed from step 120: stage 80 will be read again at 140
+    assert [r["env_steps"] for r in read_jsonl(tmp_path / "eval.jsonl")] == [0, 40]
+    assert [p.name for p in (tmp_path / "eval_obs").iterdir()] == ["0.npy"]
+    moved = tmp_path / "eval_obs.after-120" / "80.npy"
+    assert np.load(moved).max() == 80
