@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import pathlib
 import time
 from typing import Callable, Sequence
@@ -73,11 +74,16 @@ class _Run:
             self.callback(stream, row)
 
     def save_obs(self, env_steps: int, obs, main: bool) -> None:
-        """The visited observations [S, episodes, T, O] of the evaluation at ``env_steps``."""
+        """The visited observations [S, episodes, T, O] of the evaluation at ``env_steps``,
+        as ``eval_obs/<env_steps>.npy`` (written whole under another name first, so that a
+        reader while training goes on sees the whole file or none)."""
         if main:
             obs_dir = self.run_dir / "eval_obs"
             obs_dir.mkdir(exist_ok=True)
-            np.save(obs_dir / f"{env_steps}.npy", np.asarray(obs, np.float32))
+            tmp = obs_dir / f".{env_steps}.npy.tmp"
+            with open(tmp, "wb") as f:
+                np.save(f, np.asarray(obs, np.float32))
+            os.replace(tmp, obs_dir / f"{env_steps}.npy")
 
     def evaluate_on_host(self, ts: TrainState, env_steps: int, main: bool) -> None:
         cfg = self.cfg
