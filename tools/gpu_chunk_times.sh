@@ -8,6 +8,7 @@
 set -u
 . "$(dirname "$0")/gpu_quiet.sh"
 py=${PYTHON:-python3}
+preflight
 IFS=';' read -r -a specs <<< "${SPECS:?set SPECS}"
 for spec in "${specs[@]}"; do
   read -r proto methods steps seeds <<< "$spec"

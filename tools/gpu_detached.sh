@@ -26,6 +26,7 @@ elif running; then
 else
   [ -f "$job/rc" ] && echo "the last start ended with rc $(cat "$job/rc"): starting again" \
     | tee -a "$log"
+  preflight
   mkdir -p "$job" && rm -f "$job/rc" "$job/pid"
   setsid bash -c 'job=$1; shift; echo $$ > "$job/pid"; "$@" >> "$job/out" 2>&1
                   echo $? > "$job/rc"' _ "$job" \

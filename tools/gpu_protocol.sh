@@ -15,6 +15,7 @@ set -u
 proto=$1; shift
 mins=${MINUTES:-}
 py=${PYTHON:-python3}
+preflight
 log="$OUT/$proto-$(date -u +%H%M%S).log"
 t0=$(date +%s)
 $py -m experiments.run "$proto" --results /tmp/res ${mins:+--max-minutes "$mins"} \
