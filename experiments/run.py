@@ -129,7 +129,8 @@ def run(name: str, *, results="results", seeds: int | None = None, steps: int | 
                        "eval_interval": first.eval_interval,
                        "eval_episodes": first.eval_episodes},
             "overrides": {k: v for k, v in sorted(overrides.items())
-                          if k not in ("seeds", "total_steps", "progress")}}
+                          if k not in ("seeds", "total_steps", "progress",
+                                       "checkpoint_interval")}}
     if first_seed is not None:
         meta["seeds"] = None  # the sum of the blocks: see seed_blocks
         path = exp_dir / "protocol.json"

@@ -130,7 +130,8 @@ class Trainer:
                                          and jax.default_backend() != "cpu"))
         # In-chunk evaluations before total_steps (their slots step with the training envs);
         # the one at total_steps runs in flush.
-        self.obs_in_chunk = self.eval_in_chunk and self._stages_apart()
+        self.obs_in_chunk = self.eval_in_chunk and bool(self.obs_stages()) and \
+            self._stages_apart()
         self.regular_evals = [s for s in self.eval_steps()
                               if not self.on_host(s) and s < cfg.total_steps]
         if self.eval_in_chunk and all(self.on_host(s) for s in self.eval_steps()):

@@ -29,8 +29,10 @@ from saacjax.logger import read_jsonl
 # Fields that may change when a run is resumed (everything else must match the saved run):
 # a longer (or shorter, if not yet reached) total_steps continues the same run. The steps
 # at which evaluation states are saved only add files (a protocol places them at fractions
-# of total_steps, so more steps move the stages still ahead; states saved stay).
-RESUMABLE_CHANGES = ("total_steps", "progress", "log_backends", "eval_obs_steps")
+# of total_steps, so more steps move the stages still ahead; states saved stay). How often
+# checkpoints are written changes nothing that is computed.
+RESUMABLE_CHANGES = ("total_steps", "progress", "log_backends", "eval_obs_steps",
+                     "checkpoint_interval")
 
 
 def config_diff(saved: Config, wanted: Config) -> dict[str, tuple[Any, Any]]:
@@ -141,8 +143,11 @@ def trim_logs(run_dir: pathlib.Path, env_steps: int) -> None:
             if obs.exists():
                 obs_aside = run_dir / f"eval_obs.after-{env_steps}"
                 obs_aside.mkdir(exist_ok=True)
-                os.replace(obs, obs_aside / obs.name)
-                print(f"resume: {obs} (saved after step {env_steps}) moved to {obs_aside}")
+                target, n = obs_aside / obs.name, 1
+                while target.exists():  # set aside at this step before: keep both
+                    target, n = obs_aside / f"{obs.stem}.{n}.npy", n + 1
+                os.replace(obs, target)
+                print(f"resume: {obs} (saved after step {env_steps}) moved to {target}")
 
 
 def resume_tidy(run_dir: pathlib.Path, cfg: Config, env_steps: int) -> None:

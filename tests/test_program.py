@@ -309,7 +309,7 @@ def test_in_chunk_states_equal_host_states(short, tmp_path):
     for _ in range(3):
         ts, _, _ = tr.chunk(ts)
     assert tr.recorded(ts) == 0
-    got = {0: tr.read_obs(ts, 0)}
+    got, ret = {0: tr.read_obs(ts, 0)}, {0: tr.read_slot(ts, 0)["return_"]}
     ts, _, _ = tr.chunk(ts)  # env step 80: stage 80 starts with this policy
     host[80] = tr.evaluate(ts, 80, keep_obs=True)
     for _ in range(2):
@@ -317,21 +317,20 @@ def test_in_chunk_states_equal_host_states(short, tmp_path):
     with pytest.raises(RuntimeError, match="holds the evaluation of step 80, not of step 40"):
         tr.read_obs(ts, 40)  # finished in slot 1, but not a stage: nothing recorded
     ts, _, _ = tr.chunk(ts)
-    got[80] = tr.read_obs(ts, 80)
+    got[80], ret[80] = tr.read_obs(ts, 80), tr.read_slot(ts, 80)["return_"]
     with pytest.raises(RuntimeError, match="slot 0 holds step 80 after 30 steps"):
         tr.read_obs(ts, 0)  # stage 0's slot went on to step 80
     ts, _, _ = tr.chunk(ts)
     host[160] = tr.evaluate(ts, 160, keep_obs=True)
     ts = tr.flush(ts)
-    got[160] = tr.read_obs(ts, 160)
+    got[160], ret[160] = tr.read_obs(ts, 160), tr.read_slot(ts, 160)["return_"]
     obs_size = short.observation_size
     for s in (0, 80, 160):
         assert got[s].shape == host[s]["obs"].shape == (2, 2, 30, obs_size)
         # the host's episodes to float rounding (the slots step inside the training batch),
         # and a snapshot per stage (a stale or shifted recording differs by O(1))
         np.testing.assert_allclose(got[s], host[s]["obs"], rtol=1e-5, atol=1e-5)
-        np.testing.assert_allclose(tr.read_slot(ts, s)["return_"] if s == 160 else
-                                   host[s]["return_"], host[s]["return_"], rtol=1e-5)
+        np.testing.assert_allclose(ret[s], host[s]["return_"], rtol=1e-5)
     assert np.abs(got[80] - got[160]).max() > 1e-2
     # train() saves what the slots recorded, and logs each stage when its episodes end
     run = saacjax.train(cfg("sac", tmp_path / "run", **STAGES), env=short)
@@ -348,6 +347,7 @@ def test_stopped_mid_recording_resumes_to_the_same_states(short, tmp_path):
     c = cfg("sac", tmp_path / "run", **STAGES)
     first = saacjax.train(c, env=short, max_wall_s=1e-9)
     assert not first.finished and not (tmp_path / "run" / "eval_obs").exists()
+    assert ckpt_lib.steps(tmp_path / "run" / "checkpoints") == [20]
     again = saacjax.train(c, env=short, resume=True)
     whole = saacjax.train(c.replace(run_dir=str(tmp_path / "whole")), env=short)
     for s in (0, 80, 160):
@@ -363,6 +363,8 @@ def test_stages_closer_than_an_episode_run_on_host(short):
     assert tr.eval_in_chunk and not tr.obs_in_chunk
     assert tr.on_host(40) and tr.on_host(80) and not tr.on_host(120)
     assert tr.regular_evals == [] and tr.pending_at_end() == [120]
+    none = Trainer(cfg("sac", "x"), short)  # no stages: nothing to record
+    assert none.eval_in_chunk and not none.obs_in_chunk and none.obs_stages() == ()
 
 
 def test_resume_sets_aside_states_saved_after_the_checkpoint(tmp_path):
@@ -378,3 +380,9 @@ def test_resume_sets_aside_states_saved_after_the_checkpoint(tmp_path):
     assert [p.name for p in (tmp_path / "eval_obs").iterdir()] == ["0.npy"]
     moved = tmp_path / "eval_obs.after-120" / "80.npy"
     assert np.load(moved).max() == 80
+    # resumed from 120 once more, after stage 80 was saved again: both copies are kept
+    (tmp_path / "eval.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    np.save(tmp_path / "eval_obs" / "80.npy", np.full((1, 1, 2, 3), 81, np.float32))
+    trim_logs(tmp_path, 120)
+    assert np.load(moved).max() == 80
+    assert np.load(tmp_path / "eval_obs.after-120" / "80.1.npy").max() == 81
