@@ -6,8 +6,8 @@
 # tools/gpu_detached.sh runs the same part without stopping at each call's end.
 # Checkpoints come at each call's stop and at the end, not every 100k steps: a part's
 # checkpoints all go with its machine, and on an H200 each periodic one of table1's SAC +
-# SAAC-MSD cost 10-17 s (docs/benchmarks.md). CKPT_INTERVAL=N sets another interval; it must
-# be the same in every call of a part (a resumed run keeps its config).
+# SAAC-MSD cost 10-17 s (docs/benchmarks.md). CKPT_INTERVAL=N sets another interval (a
+# resumed run may change it).
 # usage: MINUTES=8 bash tools/gpu_protocol.sh PROTOCOL [experiments.run options ...]
 set -u
 . "$(dirname "$0")/gpu_quiet.sh"
