@@ -157,8 +157,7 @@ class Trainer:
         # Never more slots than evaluations: eval j (j = 1 .. ceil(total / every), and j = 0
         # when step 0 is evaluated in the chunk) has slot j mod n, distinct for every j when
         # n reaches their count.
-        return min(n, -(-cfg.total_steps // cfg.eval_interval) + (not self.on_host(0)
-                                                                   and 0 in self._eval_steps))
+        return min(n, -(-cfg.total_steps // cfg.eval_interval) + (0 in self.regular_evals))
 
     def _stages_apart(self) -> bool:
         """Whether consecutive ``eval_obs_steps`` (up to total_steps) are at least an
@@ -246,14 +245,20 @@ class Trainer:
                 self.mesh, P("d") if self.shard_axis == "seed" else P()))
         return distributed.fetch(fn(ts.learner.actor, keys))
 
-    def read_slot(self, ts: TrainState, env_steps: int) -> dict:
-        """A finished in-chunk evaluation, in ``evaluate``'s format."""
+    def _finished_slot(self, ts: TrainState, env_steps: int) -> int:
+        """The slot of the in-chunk evaluation of ``env_steps``; RuntimeError unless it holds
+        that evaluation, finished."""
         ev = ts.evals
         k = self.slot_of(env_steps)
         label, t = int(ev.label[k]), int(ev.t[k])
         if label != env_steps or t != self.horizon:
             raise RuntimeError(f"evaluation slot {k} holds step {label} after {t} steps, not "
                                f"the finished evaluation of step {env_steps}")
+        return k
+
+    def read_slot(self, ts: TrainState, env_steps: int) -> dict:
+        """A finished in-chunk evaluation, in ``evaluate``'s format."""
+        ev, k = ts.evals, self._finished_slot(ts, env_steps)
         out = dict(return_=ev.ret[k], cost=ev.cost[k], failures=ev.fail[k],
                    violations=ev.viol[k])
         return jax.tree.map(np.asarray, jax.device_get(out))
@@ -266,7 +271,7 @@ class Trainer:
     def read_obs(self, ts: TrainState, env_steps: int) -> np.ndarray:
         """The visited observations [S, episodes, T, O] of the finished in-chunk evaluation
         of ``env_steps`` (one of ``obs_stages``), as ``evaluate(keep_obs=True)`` gives them."""
-        self.read_slot(ts, env_steps)  # raises unless that evaluation has finished
+        self._finished_slot(ts, env_steps)
         if self.recorded(ts) != env_steps:
             raise RuntimeError(f"the observation buffer holds the evaluation of step "
                                f"{self.recorded(ts)}, not of step {env_steps}")
@@ -345,17 +350,15 @@ class Trainer:
         if not self.eval_in_chunk or not (self.steps_evals or force):
             return ts
         cfg = self.cfg
-        first = (env_steps == 0) if not self.on_host(0) and 0 in self._eval_steps else False
+        first = (env_steps == 0) if 0 in self.regular_evals else False
         due = jnp.bool_(True) if force else (
             ((env_steps > 0) & (env_steps % cfg.eval_interval == 0) | first)
             & (env_steps < cfg.total_steps))
-        for host_step in cfg.eval_obs_steps:
-            if self.on_host(host_step):
-                due = due & (env_steps != host_step)
-        stage = False
-        if self.obs_in_chunk:
-            for s in self.obs_stages():
-                stage = stage | (env_steps == s)
+        stage = False  # an evaluation that records its observations
+        for s in cfg.eval_obs_steps if not self.obs_in_chunk else ():
+            due = due & (env_steps != s)  # on host
+        for s in self.obs_stages() if self.obs_in_chunk else ():
+            stage = stage | (env_steps == s)
 
         def start(ev: EvalSlots) -> EvalSlots:
             k = self.slot_of(env_steps)

@@ -19,19 +19,14 @@ PY
   $py tools/thin_states.py "/tmp/res/$proto" "/tmp/pack/$proto" | tee -a "$log"
   tar czf "$OUT/$proto.tgz" -C /tmp/pack "$proto"
   ls -la "$OUT"
-  for d in /tmp/res/"$proto"/*/; do
+  for d in /tmp/pack/"$proto"/*/; do  # the packed copy: whole rows only
     echo "== $d"; tail -n 1 "$d/train.csv" 2>/dev/null | cut -c1-300
     $py - "$d" <<'PY'
 import json, sys, pathlib
 p = pathlib.Path(sys.argv[1]) / "eval.jsonl"
 if p.exists():
-    rows = []
-    for line in p.read_text().splitlines():
-        try:
-            rows.append(json.loads(line))
-        except ValueError:  # a row being appended
-            pass
-    rows.sort(key=lambda r: r["env_steps"])
+    rows = sorted((json.loads(l) for l in p.read_text().splitlines() if l.strip()),
+                  key=lambda r: r["env_steps"])
     print(" ".join(f"{r['env_steps']//1000}k:{r['return_mean']:.0f}" for r in rows))
 PY
   done
