@@ -11,6 +11,11 @@ eval_obs/<env_steps>.npy where states were saved). Written into DIR:
   states.png     only where eval_obs exist: PCA of the visited evaluation states at each
                  saved stage, fit on all methods' states of that stage pooled (Fig. 5)
 
+A table whose methods were trained in different sessions (so in different experiment
+directories, e.g. docs/runs/<card>-<date>/table1/) is reported from one of them with
+``--join OTHER_DIR``: the other directories' methods join its table, and joined.json records
+them there, so that ``python -m experiments.report DIR`` alone rebuilds the joined table.
+
 The numbers come from experiments.metrics; see its docstring for the conventions.
 """
 from __future__ import annotations
@@ -18,6 +23,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import pathlib
 import sys
 from typing import Mapping, Sequence
@@ -146,10 +152,65 @@ def join_blocks(method: str, method_dir: pathlib.Path) -> Run:
                summary, states, [b.dir.name for b in blocks])
 
 
-def load_experiment(exp_dir) -> tuple[dict, dict[str, Run]]:
+JOINED = "joined.json"  # in an experiment directory: the others whose methods it joins
+
+
+def load_experiment(exp_dir, joined: Sequence | None = None) -> tuple[dict, dict[str, Run]]:
     """(protocol.json contents or {}, method -> Run) in the protocol's method order; a
-    method trained in seed blocks (``<method>/seeds-<a>-<b>/``) is one joined Run."""
+    method trained in seed blocks (``<method>/seeds-<a>-<b>/``) is one joined Run.
+
+    ``joined``: other experiment directories of the same protocol and layout whose methods
+    join this one's (methods trained in another session, on another machine); None reads
+    them from ``exp_dir/joined.json`` (paths relative to exp_dir), where ``write_report``
+    records them. A method found in two directories is an error."""
     exp_dir = pathlib.Path(exp_dir)
+    if joined is None:
+        joined = [exp_dir / p for p in read_joined(exp_dir)]
+    meta, runs = _load_one(exp_dir)
+    where = {m: exp_dir for m in runs}
+    for other in map(pathlib.Path, joined):
+        if other.resolve() == exp_dir.resolve():
+            raise ValueError(f"{other} is the experiment directory itself: join other ones")
+        meta_o, runs_o = _load_one(other)
+        for key in ("protocol", "seeds", "steps", "layout"):
+            if key in meta and key in meta_o and meta[key] != meta_o[key]:
+                raise ValueError(
+                    f"{other} is not {exp_dir}'s experiment: its protocol.json has {key} "
+                    f"{meta_o[key]!r} against {meta[key]!r}; join only runs of one protocol "
+                    f"and layout")
+        for m, r in runs_o.items():
+            if m in runs:
+                raise ValueError(f"method {m} is in both {where[m]} and {other}: keep one of "
+                                 f"them (or train the other's seeds as a seed block)")
+            runs[m], where[m] = r, other
+    order = _method_order(meta, runs)
+    return meta, {m: runs[m] for m in order}
+
+
+def read_joined(exp_dir) -> list[str]:
+    """The directories recorded in ``exp_dir/joined.json``, relative to exp_dir."""
+    path = pathlib.Path(exp_dir) / JOINED
+    if not path.exists():
+        return []
+    try:
+        dirs = json.loads(path.read_text())["joined"]
+        if not (isinstance(dirs, list) and all(isinstance(d, str) for d in dirs)):
+            raise TypeError
+    except (ValueError, KeyError, TypeError):
+        raise ValueError(f"{path} is not a list of directories ({{\"joined\": [...]}}): "
+                         f"fix or delete it, and name the directories with --join") from None
+    return dirs
+
+
+def _method_order(meta: dict, runs: Mapping[str, Run]) -> list[str]:
+    name = meta["protocol"]
+    order = list(meta.get("methods") or (protocols.PROTOCOLS[name].methods
+                                         if name in protocols.PROTOCOLS else ()))
+    return [m for m in order if m in runs] + sorted(m for m in runs if m not in order)
+
+
+def _load_one(exp_dir: pathlib.Path) -> tuple[dict, dict[str, Run]]:
+    """One experiment directory's protocol.json (or {}) and its runs, unordered."""
     if not exp_dir.is_dir():
         raise ValueError(f"{exp_dir} is not a directory")
     meta_path = exp_dir / "protocol.json"
@@ -164,12 +225,8 @@ def load_experiment(exp_dir) -> tuple[dict, dict[str, Run]]:
         raise ValueError(f"{exp_dir} holds no run directories (<method>/config.json); run "
                          f"`python -m experiments.run <protocol>` first")
     meta.setdefault("protocol", exp_dir.name)
-    name = meta["protocol"]
-    order = list(meta.get("methods") or (protocols.PROTOCOLS[name].methods
-                                         if name in protocols.PROTOCOLS else ()))
-    order += sorted(m for m in found if m not in order)
-    return meta, {m: join_blocks(m, found[m]) if m in blocked else load_run(found[m], m)
-                  for m in order if m in found}
+    return meta, {m: join_blocks(m, p) if m in blocked else load_run(p, m)
+                  for m, p in found.items()}
 
 
 # ---------------------------------------------------------------------- the table
@@ -283,8 +340,16 @@ def _eff_cell(e: metrics.Efficiency | None) -> str:
     return f"×{e.ratio:.2f} (T={e.step:,})"
 
 
+def _where(run: Run, exp_dir: pathlib.Path | None) -> str:
+    """A run's directory as the report names it: its name, or its path from exp_dir when it
+    lies in a joined experiment directory."""
+    if exp_dir is None or run.dir.parent.resolve() == exp_dir.resolve():
+        return f"{run.dir.name}/"
+    return os.path.relpath(run.dir, exp_dir) + "/"
+
+
 def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | None,
-             f: float, figures: list[str]) -> str:
+             f: float, figures: list[str], exp_dir: pathlib.Path | None = None) -> str:
     name = meta.get("protocol")
     proto = protocols.PROTOCOLS.get(name) if name else None
     first = next(iter(runs.values()))
@@ -313,7 +378,12 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         f"- efficiency threshold: f = {f:g} of R* (SAC's maximum seed-mean evaluation "
         f"return)" + (f" = {eff0.target / f:,.2f}; f·R* = {eff0.target:,.2f}"
                       if eff0 else ""),
-        "- σ: standard deviation across seeds (ddof = 0)", ""]
+        "- σ: standard deviation across seeds (ddof = 0)"]
+    joined = [r for r in runs.values() if _where(r, exp_dir) != f"{r.dir.name}/"]
+    if joined:
+        lines.append("- joined from other experiment directories: " + ", ".join(
+            f"{_name(r.method)} (`{_where(r, exp_dir)}`)" for r in joined))
+    lines.append("")
     off = protocol_deviations(runs, proto)
     if off:
         lines += ["**Warning: not the paper's protocol** (" + "; ".join(off) + "). The numbers "
@@ -360,7 +430,7 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
     for r in runs.values():
         s = r.summary or {}
         wall = f"{s['wall_time_s']:.0f}" if "wall_time_s" in s else "-"
-        where = f"`{r.dir.name}/`" + (f" (seed blocks {', '.join(r.blocks)})" if r.blocks
+        where = f"`{_where(r, exp_dir)}`" + (f" (seed blocks {', '.join(r.blocks)})" if r.blocks
                                       else "")
         lines.append(f"| {_name(r.method)} | {where} | {r.env_steps:,} | "
                      f"{'yes' if r.finished else 'no'} | {wall} | {s.get('device', '-')} |")
@@ -472,11 +542,19 @@ def plot_states(runs: Mapping[str, Run], path, stages: list[int]) -> None:
 
 
 # ---------------------------------------------------------------------- entry points
-def write_report(exp_dir, f: float = 0.95, out: str = "report.md") -> pathlib.Path:
+def write_report(exp_dir, f: float = 0.95, out: str = "report.md",
+                 join: Sequence | None = None) -> pathlib.Path:
+    """The report of exp_dir, written into it. ``join``: other experiment directories whose
+    methods join exp_dir's (``load_experiment``); given, they are recorded in
+    exp_dir/joined.json, so that a later report of exp_dir joins them too; None reads that
+    file."""
     if not 0 < f <= 1:
         raise ValueError(f"f={f!r}: the threshold fraction must lie in (0, 1], e.g. 0.95")
     exp_dir = pathlib.Path(exp_dir)
-    meta, runs = load_experiment(exp_dir)
+    meta, runs = load_experiment(exp_dir, join)
+    if join is not None:
+        rel = [os.path.relpath(d, exp_dir) for d in join]
+        (exp_dir / JOINED).write_text(json.dumps({"joined": rel}, indent=1) + "\n")
     rows, note = table(runs, f=f)
     eff0 = next((r.efficiency for r in rows if r.efficiency), None)
     figures = []
@@ -493,7 +571,7 @@ def write_report(exp_dir, f: float = 0.95, out: str = "report.md") -> pathlib.Pa
         plot_states(runs, exp_dir / "states.png", stages)
         figures.append("states.png")
     path = exp_dir / out
-    path.write_text(markdown(meta, runs, rows, note, f, figures))
+    path.write_text(markdown(meta, runs, rows, note, f, figures, exp_dir))
     return path
 
 
@@ -504,9 +582,14 @@ def main(argv=None) -> int:
     p.add_argument("--f", type=float, default=0.95,
                    help="efficiency threshold as a fraction of R* (default 0.95)")
     p.add_argument("--out", default="report.md", help="file name inside exp_dir")
+    p.add_argument("--join", action="append", metavar="DIR",
+                   help="another experiment directory of the same protocol and layout whose "
+                        "methods join exp_dir's table, e.g. one trained in another session "
+                        "(repeatable). Recorded in exp_dir/joined.json, which later reports "
+                        "of exp_dir read; without --join, that file names them")
     args = p.parse_args(argv)
     try:
-        path = write_report(args.exp_dir, f=args.f, out=args.out)
+        path = write_report(args.exp_dir, f=args.f, out=args.out, join=args.join)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

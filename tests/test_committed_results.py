@@ -36,8 +36,12 @@ def test_some_results_are_committed():
 @pytest.mark.parametrize("exp", COMMITTED, ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_committed_report_rebuilds_from_the_committed_logs(exp, tmp_path):
     committed = (exp / "report.md").read_text()
-    copy = tmp_path / exp.name
-    shutil.copytree(exp, copy, ignore=shutil.ignore_patterns("*.png", "report.md"))
+    # the whole docs/runs tree (a few MB of logs), so that the directories a report joins
+    # (its joined.json, relative paths) come along
+    runs = ROOT / "docs" / "runs"
+    shutil.copytree(runs, tmp_path / "runs", ignore=shutil.ignore_patterns("*.png",
+                                                                          "report.md"))
+    copy = tmp_path / "runs" / exp.relative_to(runs)
     rebuilt = report.write_report(copy).read_text()
     want, got = _tables(committed), _tables(rebuilt)
     assert want and got == want

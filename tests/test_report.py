@@ -257,6 +257,58 @@ def test_report_joins_seed_blocks_as_one_run(tmp_path):
         report.load_experiment(blocks)
 
 
+def test_report_joins_methods_of_other_experiment_directories(tmp_path):
+    """SAC trained in one session's directory and SAAC-MSD in another's give the table of
+    both trained in one; the join is recorded, so a later report of the first directory
+    joins again; a method in both, another protocol or a bad record is refused."""
+    per_seed = [[x - 1, x, x + 1] for x in SAC]
+    msd = [[9] * 3, [95, 96, 97], [99] * 3, [99] * 3, [101, 99, 100]]
+    whole = tmp_path / "whole" / "table1"
+    first, second = tmp_path / "h100-day1" / "table1", tmp_path / "h200-day2" / "table1"
+    for exp, methods in ((whole, ("sac", "saac-msd")), (first, ("sac",)),
+                         (second, ("saac-msd",))):
+        if "sac" in methods:
+            _fake_run(exp, "sac", "walker_walk", per_seed, [10, 20, 30])
+        if "saac-msd" in methods:
+            _fake_run(exp, "saac-msd", "walker_walk", msd, [4, 6, 8])
+        (exp / "protocol.json").write_text(json.dumps(
+            {"protocol": "table1", "seeds": 3, "layout": {"num_envs_per_seed": 1}}))
+    table = lambda text: [l for l in text.splitlines()  # our rows: 5 cells
+                          if l.startswith("| SA") and l.count("|") == 6]
+    want = table(report.write_report(whole).read_text())
+    assert len(want) == 2 and want[1].startswith("| SAAC-MSD | ×2.00 (T=2,000) |")
+    alone = report.write_report(first).read_text()  # SAC's row only, before the join
+    assert table(alone) == want[:1]
+    text = report.write_report(first, join=[second]).read_text()
+    assert table(text) == want
+    assert "- joined from other experiment directories: SAAC-MSD " \
+           "(`../../h200-day2/table1/saac-msd/`)" in text
+    assert "| SAAC-MSD | `../../h200-day2/table1/saac-msd/` | 5,000 | yes |" in text
+    assert json.loads((first / "joined.json").read_text()) == {
+        "joined": ["../../h200-day2/table1"]}
+    assert report.write_report(first).read_text() == text  # joined.json: joined again
+    assert report.main([str(first)]) == 0
+    # refused: a method in both, another protocol's directory, itself, a bad record
+    dup = tmp_path / "h200-day3" / "table1"
+    _fake_run(dup, "sac", "walker_walk", per_seed, [1, 2, 3])
+    with pytest.raises(ValueError, match=r"method sac is in both .*day1/table1 and "
+                                         r".*day3/table1"):
+        report.load_experiment(first, [second, dup])
+    (dup / "protocol.json").write_text(json.dumps({"protocol": "table2", "seeds": 3}))
+    with pytest.raises(ValueError, match="its protocol.json has protocol 'table2' against "
+                                         "'table1'"):
+        report.load_experiment(first, [dup])
+    (dup / "protocol.json").write_text(json.dumps(
+        {"protocol": "table1", "layout": {"num_envs_per_seed": 100}}))
+    with pytest.raises(ValueError, match="has layout"):
+        report.load_experiment(first, [dup])
+    with pytest.raises(ValueError, match="is the experiment directory itself"):
+        report.load_experiment(first, [first / ".." / "table1"])
+    (first / "joined.json").write_text('{"joined": "../../h200-day2/table1"}')
+    with pytest.raises(ValueError, match="joined.json is not a list of directories"):
+        report.load_experiment(first)
+
+
 def test_report_names_the_seeds_of_blocks_with_a_gap(tmp_path):
     exp = tmp_path / "table1"
     _block(exp, "sac", 0, [[x, x] for x in SAC], [10, 20])
