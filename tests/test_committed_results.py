@@ -48,3 +48,26 @@ def test_committed_report_rebuilds_from_the_committed_logs(exp, tmp_path):
     # the run-level facts above the table too (seeds, steps, layout, threshold)
     facts = lambda text: [l for l in text.splitlines() if l.startswith("- ")]
     assert facts(rebuilt) == facts(committed)
+
+
+def test_joint_velocity_shares_rebuild_from_the_committed_states():
+    """docs/results.md's shares of table1's visited evaluation states beyond the joint-speed
+    bound at c = 0.7 and c = 1 (tools/joint_velocity_margin.py), from the committed states:
+    SAC at step 0 has 9 of its 2,970 recorded states beyond 45.5 rad/s and none beyond 65,
+    and the states' own constraint flags agree with the 45.5 bound (checked by the tool)."""
+    import importlib.util
+
+    import envs
+    spec = importlib.util.spec_from_file_location(
+        "joint_velocity_margin", ROOT / "tools" / "joint_velocity_margin.py")
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    env = envs.make("walker_walk")
+    cols, flag = tool.joint_speed_columns(env)
+    assert (cols, flag) == (slice(18, 24), 25)  # 7 bodies x 2 + height, qvel[3:9], flags
+    exp = ROOT / "docs" / "runs" / "h200-2026-12-17" / "table1"
+    rows = {m: tool.run_dir_rows(exp / m, env, (0.7, 1.0)) for m in ("sac", "saac-msd")}
+    first = rows["sac"][0]
+    assert first["states"] == 2970 and round(first["over"][0.7] * 2970) == 9
+    assert all(r["over"][1.0] == 0.0 and r["max"] < 65.0 for rs in rows.values() for r in rs)
+    assert len(rows["saac-msd"]) == 4 and rows["saac-msd"][1]["over"][0.7] == 0.0
