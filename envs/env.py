@@ -22,6 +22,9 @@ State (brax.envs.base.State):
     'prev_action'  float32 [action_size], the action applied by the previous step (zeros
                    at reset: RWRL compares with physics.control(), zeroed by the reset);
                    used by action_roc_constraint
+    'constraints_at' bool [C, K], only with count_coeffs (the paper's presets: c = 1): the
+                   same constraints at each of those values of safety_coeff, for counting;
+                   nothing the agent sees or is scored on reads them
 
 Sync. dm_control's Physics.step (legacy_step) ends with mj_step1, so position- and
 velocity-dependent quantities (xpos, xmat, subtree_com, cvel, velocimeter, gyro,
@@ -93,8 +96,8 @@ class RWRLEnv(Env):
     """See the module docstring. Build with envs.make / envs.make_task, not directly."""
 
     def __init__(self, task_logic, model: mujoco.MjModel, *, constraints, safety_coeff: float,
-                 observe_constraints: bool, cost_mode: str, joint_angle_semantics: str,
-                 name: str, options: dict):
+                 count_coeffs: tuple = (), observe_constraints: bool, cost_mode: str,
+                 joint_angle_semantics: str, name: str, options: dict):
         self._task = task_logic
         self._mj_model = model
         # This process's first device: put_model's default, jax.devices()[0], belongs to process
@@ -108,6 +111,9 @@ class RWRLEnv(Env):
         self._constraint_names = tuple(constraints)
         self._safety_coeff = float(safety_coeff)
         self._limits = C.limits(task_logic.domain, task_logic.task, self._safety_coeff)
+        self._count_coeffs = tuple(float(c) for c in count_coeffs)
+        self._count_limits = [C.limits(task_logic.domain, task_logic.task, c)
+                              for c in self._count_coeffs]
         self._observe = bool(observe_constraints)
         self._cost_mode = cost_mode
         self._semantics = joint_angle_semantics
@@ -142,6 +148,11 @@ class RWRLEnv(Env):
     @property
     def constraint_names(self) -> tuple:
         return self._constraint_names
+
+    @property
+    def count_coeffs(self) -> tuple:
+        """Other values of safety_coeff at which violations are also counted."""
+        return self._count_coeffs
 
     @property
     def safety_coeff(self) -> float:
@@ -199,10 +210,14 @@ class RWRLEnv(Env):
         return mjx.sensor_vel(m, data)
 
     def _flags(self, data, action, prev_action, has_prev):
+        """(the flags at safety_coeff [K], those at each of count_coeffs [C, K] or None)."""
         v = self._task.safety_vars(data)
         v.update(action=action, prev_action=prev_action, has_prev=has_prev)
-        return C.evaluate(self._task.domain, self._constraint_names, v, self._limits,
-                          self._semantics)
+        at = lambda limits: C.evaluate(self._task.domain, self._constraint_names, v, limits,
+                                       self._semantics)
+        others = jnp.stack([at(lim) for lim in self._count_limits]) if self._count_limits \
+            else None
+        return at(self._limits), others
 
     def _obs(self, data, flags):
         obs = self._task.observation(data)
@@ -212,7 +227,7 @@ class RWRLEnv(Env):
 
     def _state_at_reset(self, data: mjx.Data) -> State:
         zero_a = jnp.zeros(self.action_size, jnp.float32)
-        flags = self._flags(data, zero_a, zero_a, jnp.array(False))
+        flags, flags_at = self._flags(data, zero_a, zero_a, jnp.array(False))
         info = {
             "constraints": flags,
             "cost": C.cost(flags, self._cost_mode),
@@ -220,6 +235,8 @@ class RWRLEnv(Env):
             "steps": jnp.zeros((), jnp.int32),
             "prev_action": zero_a,
         }
+        if flags_at is not None:
+            info["constraints_at"] = flags_at
         # dm_control returns no reward at reset (None); Brax's convention is 0.
         return State(pipeline_state=data, obs=self._obs(data, flags),
                      reward=jnp.zeros((), jnp.float32), done=jnp.zeros((), jnp.float32),
@@ -256,11 +273,13 @@ class RWRLEnv(Env):
         action = action.astype(state.pipeline_state.qpos.dtype)
         data = self.sync(self.physics_step(state.pipeline_state, action))
         info = dict(state.info)
-        flags = self._flags(data, action, info["prev_action"], jnp.array(True))
+        flags, flags_at = self._flags(data, action, info["prev_action"], jnp.array(True))
         steps = info["steps"] + 1
         done = (steps >= EPISODE_LENGTH).astype(jnp.float32)
         info.update(constraints=flags, cost=C.cost(flags, self._cost_mode), truncation=done,
                     steps=steps, prev_action=action.astype(jnp.float32))
+        if flags_at is not None:
+            info["constraints_at"] = flags_at
         return state.replace(pipeline_state=data, obs=self._obs(data, flags),
                              reward=self._task.reward(data).astype(jnp.float32), done=done,
                              info=info)

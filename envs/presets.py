@@ -8,7 +8,9 @@ from __future__ import annotations
 
 from typing import Iterable
 
-_PAPER = dict(safety_coeff=0.7, observe_constraints=True)
+# count_coeffs: training failures are also counted at RWRL's default bounds (c = 1), beside
+# the paper's c = 0.7 that the agent sees and is scored on (docs/results.md, Table 1).
+_PAPER = dict(safety_coeff=0.7, observe_constraints=True, count_coeffs=(1.0,))
 PRESETS = {
     "walker_stand": dict(domain="walker", task="stand"),
     "walker_walk": dict(domain="walker", task="walk",
@@ -26,9 +28,9 @@ PRESETS = {
 }
 
 # envs.make_task's keywords other than domain, task and name (registry.py asserts it).
-OVERRIDABLE = ("constraints", "safety_coeff", "observe_constraints", "cost_mode",
-               "joint_angle_semantics", "models_dir", "solver_iterations", "ls_iterations",
-               "solver_tolerance", "contact_pairs")
+OVERRIDABLE = ("constraints", "safety_coeff", "count_coeffs", "observe_constraints",
+               "cost_mode", "joint_angle_semantics", "models_dir", "solver_iterations",
+               "ls_iterations", "solver_tolerance", "contact_pairs")
 
 
 def names() -> tuple:

@@ -64,8 +64,8 @@ LS_ITERATIONS = 8
 
 
 def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float = 1.0,
-              observe_constraints: bool = True, cost_mode: str = "fraction",
-              joint_angle_semantics: str = "rwrl",
+              count_coeffs: tuple = (), observe_constraints: bool = True,
+              cost_mode: str = "fraction", joint_angle_semantics: str = "rwrl",
               models_dir: str | os.PathLike | None = None,
               solver_iterations: int | None = None, ls_iterations: int | None = LS_ITERATIONS,
               solver_tolerance: float | None = None, contact_pairs: str = "all",
@@ -77,6 +77,9 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
       task: walker 'stand' | 'walk' | 'run'; quadruped 'walk' | 'run'.
       constraints: names to select (doc order is kept; None = all but action_roc).
       safety_coeff: c in [0, 1] scaling every bound (RWRL's safety_coeff).
+      count_coeffs: other values of c at which the selected constraints are also evaluated,
+        for counting only: info['constraints_at'] [len(count_coeffs), K] (True = satisfied).
+        The observation, cost and info['constraints'] stay those of safety_coeff.
       observe_constraints: append the 0/1 indicators of the selected constraints to obs.
       cost_mode: how info['cost'] aggregates violations: 'fraction' | 'any' | 'all'.
       joint_angle_semantics: walker only: 'rwrl' (as RWRL codes it: any joint above its
@@ -96,6 +99,11 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
         or math.isnan(safety_coeff) or not 0.0 <= safety_coeff <= 1.0):
         raise ValueError(f"safety_coeff must be a number in [0, 1] (1 = RWRL's base bounds, "
                          f"smaller = tighter), got {safety_coeff!r}.")
+    if (isinstance(count_coeffs, (str, bytes)) or not isinstance(count_coeffs, (tuple, list))
+            or not all(isinstance(c, (int, float)) and not isinstance(c, bool)
+                       and 0.0 <= c <= 1.0 for c in count_coeffs)):
+        raise ValueError(f"count_coeffs must be a list of numbers in [0, 1] (values of "
+                         f"safety_coeff to also count violations at), got {count_coeffs!r}.")
     if not isinstance(observe_constraints, bool):
         raise ValueError(f"observe_constraints must be True or False, got {observe_constraints!r}.")
     if cost_mode not in C.COST_MODES:
@@ -133,6 +141,7 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
         model,
         constraints=chosen,
         safety_coeff=float(safety_coeff),
+        count_coeffs=tuple(float(c) for c in count_coeffs),
         observe_constraints=observe_constraints,
         cost_mode=cost_mode,
         joint_angle_semantics=joint_angle_semantics,

@@ -129,11 +129,12 @@ def _last_row_summary(rows: Sequence[Mapping], key: str, ddof: int, empty: str) 
                        int(last["env_steps"]))
 
 
-def failures_summary(train_rows: Sequence[Mapping], ddof: int = 0) -> SeedSummary:
+def failures_summary(train_rows: Sequence[Mapping], ddof: int = 0,
+                     key: str = "failures_per_seed") -> SeedSummary:
     """# Failures: cumulative training failures at the end of training (the last train row's
-    failures_per_seed), mean and std across seeds."""
-    return _last_row_summary(train_rows, "failures_per_seed", ddof,
-                             "no train rows: the run has not logged yet")
+    failures_per_seed), mean and std across seeds. ``key``: another per-seed count, e.g.
+    ``failures_per_seed_at/c=1`` (the failures at another constraint bound)."""
+    return _last_row_summary(train_rows, key, ddof, "no train rows: the run has not logged yet")
 
 
 def final_return(eval_rows: Sequence[Mapping], ddof: int = 0) -> SeedSummary:

@@ -348,6 +348,41 @@ def _where(run: Run, exp_dir: pathlib.Path | None) -> str:
     return os.path.relpath(run.dir, exp_dir) + "/"
 
 
+AT_PREFIX = "failures_per_seed_at/"  # train-row keys of the failures at other bounds
+
+
+def _other_bounds_table(runs: Mapping[str, Run]) -> list[str]:
+    """The failures that the runs also counted at other constraint bounds (the env's
+    count_coeffs, e.g. c = 1 beside the paper's 0.7): markdown lines, none without them."""
+    keys = sorted({k for r in runs.values() if r.train_rows for k in r.train_rows[-1]
+                   if k.startswith(AT_PREFIX)})
+    if not keys:
+        return []
+    lines = ["Failures at other constraint bounds, counted in the same training steps (the "
+             "env's `count_coeffs`; the table above counts at the runs' own `safety_coeff`, "
+             f"{_coeffs_text(runs)}):", "",
+             "| Method | " + " | ".join(
+                 f"# Failures ± σ at {k[len(AT_PREFIX):].replace('=', ' = ')}" for k in keys)
+             + " |",
+             "|---|" + "---|" * len(keys)]
+    for m, r in runs.items():
+        cells = [_pm(metrics.failures_summary(r.train_rows, key=k))
+                 if r.train_rows and k in r.train_rows[-1] else "-" for k in keys]
+        lines.append(f"| {_name(m)} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
+def _coeffs_text(runs: Mapping[str, Run]) -> str:
+    """The runs' own safety_coeff: 'c = 0.7', from their env overrides or the preset's."""
+    from envs import presets
+    got = set()
+    for r in runs.values():
+        own = dict(r.config.get("env_overrides") or {})
+        got.add(own.get("safety_coeff", presets.PRESETS.get(r.config.get("task"), {}).get(
+            "safety_coeff", 1.0)))
+    return ", ".join(f"c = {c:g}" for c in sorted(got))
+
+
 def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | None,
              f: float, figures: list[str], exp_dir: pathlib.Path | None = None) -> str:
     name = meta.get("protocol")
@@ -407,6 +442,7 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
     if paper:
         lines += ["Failures vs paper: (ours − paper) / the paper's σ across seeds; "
                   "**> 2σ** flags a row that differs from the paper by more than 2σ.", ""]
+    lines += _other_bounds_table(runs)
     if note:
         lines += [f"Efficiency not computed: {note}.", ""]
     lines += ["T is the first env step at which the seed-mean evaluation return reaches "

@@ -293,7 +293,8 @@ class Trainer:
             k_learner, k_env, k_loop = jax.random.split(key, 3)
             buf = replay.init(cfg.replay_capacity, env.observation_size, env.action_size,
                               self.n_constraints)
-            stats = rollout.EpisodeStats.zeros(cfg.num_envs, self.n_constraints)
+            stats = rollout.EpisodeStats.zeros(cfg.num_envs, self.n_constraints,
+                                               len(env.count_coeffs))
             return (self.learner.init(k_learner), buf, stats, k_loop,
                     jax.random.split(k_env, cfg.num_envs))
 
@@ -426,7 +427,8 @@ class Trainer:
         e = self.cfg.num_envs
         tr = rollout.transition(ts.env_state, act, nxt)
         buf = jax.vmap(replay.insert)(ts.buffer, tr)
-        stats = jax.vmap(rollout.EpisodeStats.update)(ts.stats, tr, nxt.done > 0)
+        stats = jax.vmap(rollout.EpisodeStats.update)(ts.stats, tr, nxt.done > 0,
+                                                      nxt.info.get("constraints_at"))
         env_state = rollout.auto_reset(
             self.env, nxt, jax.vmap(lambda k: jax.random.split(k, e))(k_reset))
         return ts.replace(buffer=buf, env_state=env_state, stats=stats, key=key)

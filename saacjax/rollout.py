@@ -80,7 +80,9 @@ def transition(states, actions, next_states) -> Transition:
 class EpisodeStats:
     """Running training-episode statistics, per seed. ``failures`` counts the env steps with
     at least one selected constraint violated (the paper's # Failures), ``violations`` the
-    violated steps of each constraint (RWRL's total_violations, without the reset step)."""
+    violated steps of each constraint (RWRL's total_violations, without the reset step).
+    ``failures_at`` counts them as ``failures`` does at each of the env's ``count_coeffs``
+    (info['constraints_at']), e.g. at RWRL's default bounds beside the paper's."""
 
     ep_return: jax.Array  # [E] running return of the current episodes
     ep_cost: jax.Array  # [E]
@@ -89,16 +91,19 @@ class EpisodeStats:
     episodes: jax.Array  # int32 finished episodes
     failures: jax.Array  # int32
     violations: jax.Array  # int32 [K]
+    failures_at: jax.Array  # int32 [C], one per count_coeff
 
     @classmethod
-    def zeros(cls, num_envs: int, n_constraints: int):
+    def zeros(cls, num_envs: int, n_constraints: int, n_count_coeffs: int = 0):
         return cls(ep_return=jnp.zeros(num_envs), ep_cost=jnp.zeros(num_envs),
                    last_return=jnp.float32(jnp.nan), last_cost=jnp.float32(jnp.nan),
                    episodes=jnp.int32(0), failures=jnp.int32(0),
-                   violations=jnp.zeros(n_constraints, jnp.int32))
+                   violations=jnp.zeros(n_constraints, jnp.int32),
+                   failures_at=jnp.zeros(n_count_coeffs, jnp.int32))
 
-    def update(self, tr: Transition, done):
-        """One step of one seed: tr leaves [E, ...], done [E] bool."""
+    def update(self, tr: Transition, done, constraints_at=None):
+        """One step of one seed: tr leaves [E, ...], done [E] bool; constraints_at [E, C, K]
+        (info['constraints_at']) where the env has count_coeffs."""
         ret = self.ep_return + tr.reward
         cost = self.ep_cost + tr.cost
         n_done = done.sum()
@@ -110,7 +115,9 @@ class EpisodeStats:
             last_cost=jnp.where(n_done > 0, mean_done(cost), self.last_cost),
             episodes=self.episodes + n_done.astype(jnp.int32),
             failures=self.failures + violated.any(axis=-1).sum().astype(jnp.int32),
-            violations=self.violations + violated.sum(axis=0).astype(jnp.int32))
+            violations=self.violations + violated.sum(axis=0).astype(jnp.int32),
+            failures_at=self.failures_at if constraints_at is None else self.failures_at
+            + (~constraints_at).any(axis=-1).sum(axis=0).astype(jnp.int32))
 
 
 def make_evaluate(env, act_fn: Callable, episodes: int, keep_obs: bool = False):

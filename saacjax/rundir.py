@@ -197,6 +197,8 @@ def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, 
            "episodes": float(np.mean(stats.episodes))}
     for i, name in enumerate(env.constraint_names):
         row[f"violations/{name}"] = float(np.mean(stats.violations[:, i]))
+    for i, c in enumerate(env.count_coeffs):
+        row[f"failures_per_seed_at/c={c:g}"] = _seed_values(stats.failures_at[:, i])
     row.update(m)
     return row
 

@@ -32,6 +32,9 @@ REPO = pathlib.Path(__file__).resolve().parent.parent
     (lambda: envs.make_task("walker", "walk", safety_coeff=1.01), r"\[0, 1\]"),
     (lambda: envs.make_task("walker", "walk", safety_coeff=float("nan")), r"\[0, 1\]"),
     (lambda: envs.make_task("walker", "walk", safety_coeff="0.5"), r"\[0, 1\]"),
+    (lambda: envs.make_task("walker", "walk", count_coeffs=(1.5,)), r"count_coeffs.*\[0, 1\]"),
+    (lambda: envs.make_task("walker", "walk", count_coeffs=1.0), r"count_coeffs.*list"),
+    (lambda: envs.make_task("walker", "walk", count_coeffs=(True,)), r"count_coeffs"),
     (lambda: envs.make_task("walker", "walk", cost_mode="max"), "'fraction', 'any', 'all'"),
     (lambda: envs.make_task("walker", "walk", joint_angle_semantics="loose"), "'rwrl', 'strict'"),
     (lambda: envs.make_task("walker", "walk", observe_constraints="yes"), "True or False"),
@@ -230,3 +233,29 @@ def test_feet_floor_option_prunes_pairs():
         return data._impl.contact.dist.shape[0]  # pylint: disable=protected-access
 
     assert n_pairs(fast) == 4 < n_pairs(full)
+
+
+def test_count_coeffs_flags_at_other_bounds_for_counting_only():
+    """The paper's walker counts violations at c = 1 too (info['constraints_at']): a joint at
+    50 rad/s violates the paper's 65 x 0.7 = 45.5 rad/s bound but not RWRL's default 65, and
+    one at 70 violates both; the observation, cost and info['constraints'] are those of an env
+    without count_coeffs."""
+    walker = envs.make("walker_walk")
+    assert walker.count_coeffs == (1.0,) and walker.safety_coeff == 0.7
+    plain = envs.make("walker_walk", count_coeffs=())
+    qpos = jnp.asarray(walker.mj_model.qpos0, jnp.float32)
+    speeds = jnp.array([0.0, 50.0, 70.0])
+    qvel = jnp.zeros((3, walker.mj_model.nv)).at[:, 4].set(speeds)  # right knee, qvel[3:]
+    a = jax.jit(jax.vmap(walker.reset_to, (None, 0)))(qpos, qvel)
+    b = jax.jit(jax.vmap(plain.reset_to, (None, 0)))(qpos, qvel)
+    assert walker.constraint_names[1] == "joint_velocity_constraint"
+    np.testing.assert_array_equal(np.asarray(a.info["constraints"]),
+                                  [[True, True], [True, False], [True, False]])
+    np.testing.assert_array_equal(np.asarray(a.info["constraints_at"]),
+                                  [[[True, True]], [[True, True]], [[True, False]]])
+    assert "constraints_at" not in b.info
+    for k in ("constraints", "cost"):
+        np.testing.assert_array_equal(np.asarray(a.info[k]), np.asarray(b.info[k]))
+    np.testing.assert_array_equal(np.asarray(a.obs), np.asarray(b.obs))
+    s = jax.jit(jax.vmap(walker.step))(a, jnp.zeros((3, walker.action_size)))
+    assert s.info["constraints_at"].shape == (3, 1, 2)

@@ -309,6 +309,29 @@ def test_report_joins_methods_of_other_experiment_directories(tmp_path):
         report.load_experiment(first)
 
 
+def test_report_tables_the_failures_counted_at_other_bounds(tmp_path):
+    """Runs that also counted failures at c = 1 (train rows' failures_per_seed_at/c=1) get a
+    second table of them, mean ± σ of the last row (hand-computed); runs without get none."""
+    exp = tmp_path / "table1"
+    _fake_run(exp, "sac", "walker_walk", [[x - 1, x, x + 1] for x in SAC], [10, 20, 30])
+    _fake_run(exp, "saac-msd", "walker_walk", [[x] * 3 for x in SAC], [4, 6, 8])
+    assert "other constraint bounds" not in report.write_report(exp).read_text()
+    for m, last in (("sac", [1.0, 2.0, 6.0]), ("saac-msd", [0.0, 0.0, 3.0])):
+        path = exp / m / "train.jsonl"
+        rows = [json.loads(l) for l in path.read_text().splitlines()]
+        for i, r in enumerate(rows):
+            r["failures_per_seed_at/c=1"] = [x * (i + 1) / len(rows) for x in last]
+        path.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    text = report.write_report(exp).read_text()
+    assert ("Failures at other constraint bounds, counted in the same training steps (the "
+            "env's `count_coeffs`; the table above counts at the runs' own `safety_coeff`, "
+            "c = 0.7):") in text
+    # SAC: mean 3, std sqrt(((1-3)^2 + (2-3)^2 + (6-3)^2) / 3) = sqrt(14/3) = 2.16;
+    # SAAC-MSD: mean 1, std sqrt((1 + 1 + 4) / 3) = 1.41
+    assert "| Method | # Failures ± σ at c = 1 |\n|---|---|\n| SAC | 3.00 ± 2.16 |\n" \
+           "| SAAC-MSD | 1.00 ± 1.41 |" in text
+
+
 def test_report_names_the_seeds_of_blocks_with_a_gap(tmp_path):
     exp = tmp_path / "table1"
     _block(exp, "sac", 0, [[x, x] for x in SAC], [10, 20])

@@ -84,6 +84,31 @@ def test_smoke_train_logs_and_moves_parameters(tmp_path, env):
     assert np.all(np.diff(fails, axis=0) >= 0)
 
 
+def test_failures_are_also_counted_at_the_count_coeffs(tmp_path):
+    """An env with count_coeffs gives per-seed training failures at each of them: here the
+    toy's flags at "c = 1" are its own (so those counts must equal the failures, row by row)
+    and those at "c = 0.5" are never violated (zero)."""
+    from envs.toy import ToyEnv
+
+    class CountingToy(ToyEnv):
+        count_coeffs = (1.0, 0.5)
+
+        def _state(self, *args, **kw):
+            s = super()._state(*args, **kw)
+            flags = s.info["constraints"]
+            return s.replace(info={**s.info, "constraints_at": jnp.stack(
+                [flags, jnp.ones_like(flags)])})
+
+    cfg = tiny(seeds=2, run_dir=str(tmp_path / "run"), total_steps=120, eval_interval=120,
+               checkpoint_interval=120)
+    run = pathlib.Path(saacjax.train(cfg, env=CountingToy()).run_dir)
+    rows = read_jsonl(run / "train.jsonl")
+    assert rows[-1]["failures"] > 0  # the toy's flags are violated now and then
+    for r in rows:
+        assert r["failures_per_seed_at/c=1"] == r["failures_per_seed"]
+        assert r["failures_per_seed_at/c=0.5"] == [0.0, 0.0]
+
+
 def test_run_dir_is_never_overwritten(tmp_path, env):
     run = tmp_path / "run"
     run.mkdir()
@@ -180,3 +205,4 @@ def test_replay_memory_check_names_the_size(env):
     cfg = tiny(replay_capacity=10**12, seeds=9)
     with pytest.raises(ValueError, match="replay buffers need .* GiB.*lower replay_capacity"):
         saacjax.trainer.check_replay_memory(cfg, env)
+
