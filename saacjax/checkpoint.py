@@ -130,8 +130,9 @@ def restore(ckpt_dir, step: int, like):
     abstract = jax.tree.map(lambda x: x if isinstance(x, jax.ShapeDtypeStruct) else
                             jax.ShapeDtypeStruct(np.shape(x), np.asarray(x).dtype), like)
     leaves, treedef = jax.tree.flatten(abstract)
-    wanted, _ = _to_flat(jax.tree.map(lambda s: np.zeros(s.shape, s.dtype), abstract))
+    wanted, names = _to_flat(jax.tree.map(lambda s: np.zeros(s.shape, s.dtype), abstract))
     wanted = {k: jax.ShapeDtypeStruct(v.shape, v.dtype) for k, v in wanted.items()}
+    _check_layout(d / str(step), names)
     try:
         with _checkpointer() as ckptr:
             got = ckptr.restore(d / str(step), wanted)
@@ -141,6 +142,23 @@ def restore(ckpt_dir, step: int, like):
     except Exception as e:  # noqa: BLE001 - orbax raises many types; name the file and fix
         raise CheckpointError(f"checkpoint {d / str(step)} could not be restored into this "
                               f"run's train state ({type(e).__name__}: {e})") from e
+
+
+def _check_layout(step_dir: pathlib.Path, names: dict) -> None:
+    """The leaves are stored by index: a checkpoint of a train state laid out otherwise (an
+    older saacjax, e.g. before the episode statistics gained ``failures_at``) would restore
+    into the wrong leaves, so its leaves.json must name the same tree paths."""
+    path = step_dir / "leaves.json"
+    if not path.exists():
+        return
+    saved = json.loads(path.read_text())
+    if saved != names:
+        diff = sorted(set(saved.values()) ^ set(names.values()))
+        raise CheckpointError(
+            f"checkpoint {step_dir} holds a train state laid out otherwise than this run's "
+            f"(written by another saacjax version?): the leaves differ at {diff[:4]}"
+            f"{' ...' if len(diff) > 4 else ''}. Resume it with the version that wrote it, "
+            f"or train afresh in a new run directory")
 
 
 def set_aside(ckpt_dir, newer_than: int) -> list[pathlib.Path]:

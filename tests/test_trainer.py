@@ -206,3 +206,15 @@ def test_replay_memory_check_names_the_size(env):
     with pytest.raises(ValueError, match="replay buffers need .* GiB.*lower replay_capacity"):
         saacjax.trainer.check_replay_memory(cfg, env)
 
+
+def test_checkpoint_of_another_state_layout_is_refused(tmp_path):
+    """Leaves are stored by index: restoring a checkpoint into a train state with one more
+    leaf (as EpisodeStats' failures_at added) must fail naming the leaf, not fill the wrong
+    leaves; the same layout restores exactly."""
+    old = {"a": np.arange(3, dtype=np.int32), "z": np.ones(2, np.float32)}
+    ckpt_lib.save(tmp_path / "ck", 5, old)
+    got = ckpt_lib.restore(tmp_path / "ck", 5, old)
+    assert all(np.array_equal(got[k], old[k]) for k in old)
+    new = {"a": old["a"], "m": np.zeros(2, np.float32), "z": old["z"]}  # same shapes as "z"
+    with pytest.raises(ckpt_lib.CheckpointError, match=r"laid out otherwise.*\['m'\]"):
+        ckpt_lib.restore(tmp_path / "ck", 5, new)
