@@ -153,12 +153,14 @@ def _check_layout(step_dir: pathlib.Path, names: dict) -> None:
         return
     saved = json.loads(path.read_text())
     if saved != names:
-        diff = sorted(set(saved.values()) ^ set(names.values()))
+        # by stored key: a zero-sized leaf added (stored as no key) moves the later keys only
+        diff = [f"{k}: saved {saved.get(k, '-')}, wanted {names.get(k, '-')}"
+                for k in sorted(saved.keys() | names.keys()) if saved.get(k) != names.get(k)]
         raise CheckpointError(
             f"checkpoint {step_dir} holds a train state laid out otherwise than this run's "
-            f"(written by another saacjax version?): the leaves differ at {diff[:4]}"
-            f"{' ...' if len(diff) > 4 else ''}. Resume it with the version that wrote it, "
-            f"or train afresh in a new run directory")
+            f"(written by another saacjax version?): {len(diff)} stored leaves differ, "
+            f"{'; '.join(diff[:3])}{' ...' if len(diff) > 3 else ''}. Read it with the "
+            f"version that wrote it, or train afresh in a new run directory")
 
 
 def set_aside(ckpt_dir, newer_than: int) -> list[pathlib.Path]:

@@ -216,5 +216,11 @@ def test_checkpoint_of_another_state_layout_is_refused(tmp_path):
     got = ckpt_lib.restore(tmp_path / "ck", 5, old)
     assert all(np.array_equal(got[k], old[k]) for k in old)
     new = {"a": old["a"], "m": np.zeros(2, np.float32), "z": old["z"]}  # same shapes as "z"
-    with pytest.raises(ckpt_lib.CheckpointError, match=r"laid out otherwise.*\['m'\]"):
+    with pytest.raises(ckpt_lib.CheckpointError, match=r"laid out otherwise.*2 stored leaves "
+                       r"differ, leaf00001: saved \['z'\], wanted \['m'\]; leaf00002: saved -"):
         ckpt_lib.restore(tmp_path / "ck", 5, new)
+    # a zero-sized leaf (stored as none, as failures_at [S, 0] is) still moves the keys after it
+    empty = {"a": old["a"], "e": np.zeros((2, 0), np.int32), "z": old["z"]}
+    with pytest.raises(ckpt_lib.CheckpointError, match=r"leaf00001: saved \['z'\], wanted -; "
+                       r"leaf00002: saved -, wanted \['z'\]"):
+        ckpt_lib.restore(tmp_path / "ck", 5, empty)
