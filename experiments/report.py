@@ -162,22 +162,23 @@ def load_experiment(exp_dir, joined: Sequence | None = None) -> tuple[dict, dict
     ``joined``: other experiment directories of the same protocol and layout whose methods
     join this one's (methods trained in another session, on another machine); None reads
     them from ``exp_dir/joined.json`` (paths relative to exp_dir), where ``write_report``
-    records them. A method found in two directories is an error."""
+    records them. A method found in two directories is an error. Joins are not followed
+    further: a joined directory's own joined.json is not read."""
     exp_dir = pathlib.Path(exp_dir)
     if joined is None:
         joined = [exp_dir / p for p in read_joined(exp_dir)]
     meta, runs = _load_one(exp_dir)
     where = {m: exp_dir for m in runs}
-    for other in map(pathlib.Path, joined):
+    for other in _distinct(joined):
         if other.resolve() == exp_dir.resolve():
             raise ValueError(f"{other} is the experiment directory itself: join other ones")
         meta_o, runs_o = _load_one(other)
-        for key in ("protocol", "seeds", "steps", "layout"):
+        for key in ("protocol", "seeds", "steps", "layout", "overrides"):
             if key in meta and key in meta_o and meta[key] != meta_o[key]:
                 raise ValueError(
                     f"{other} is not {exp_dir}'s experiment: its protocol.json has {key} "
-                    f"{meta_o[key]!r} against {meta[key]!r}; join only runs of one protocol "
-                    f"and layout")
+                    f"{meta_o[key]!r} against {meta[key]!r}; join only runs of one protocol, "
+                    f"layout and overrides")
         for m, r in runs_o.items():
             if m in runs:
                 raise ValueError(f"method {m} is in both {where[m]} and {other}: keep one of "
@@ -185,6 +186,16 @@ def load_experiment(exp_dir, joined: Sequence | None = None) -> tuple[dict, dict
             runs[m], where[m] = r, other
     order = _method_order(meta, runs)
     return meta, {m: runs[m] for m in order}
+
+
+def _distinct(dirs) -> list[pathlib.Path]:
+    """The directories in order, each once (by resolved path)."""
+    out, seen = [], set()
+    for d in map(pathlib.Path, dirs):
+        if d.resolve() not in seen:
+            seen.add(d.resolve())
+            out.append(d)
+    return out
 
 
 def read_joined(exp_dir) -> list[str]:
@@ -588,9 +599,6 @@ def write_report(exp_dir, f: float = 0.95, out: str = "report.md",
         raise ValueError(f"f={f!r}: the threshold fraction must lie in (0, 1], e.g. 0.95")
     exp_dir = pathlib.Path(exp_dir)
     meta, runs = load_experiment(exp_dir, join)
-    if join is not None:
-        rel = [os.path.relpath(d, exp_dir) for d in join]
-        (exp_dir / JOINED).write_text(json.dumps({"joined": rel}, indent=1) + "\n")
     rows, note = table(runs, f=f)
     eff0 = next((r.efficiency for r in rows if r.efficiency), None)
     figures = []
@@ -608,6 +616,9 @@ def write_report(exp_dir, f: float = 0.95, out: str = "report.md",
         figures.append("states.png")
     path = exp_dir / out
     path.write_text(markdown(meta, runs, rows, note, f, figures, exp_dir))
+    if join is not None:  # recorded once the joined report is written
+        rel = [os.path.relpath(d, exp_dir) for d in _distinct(join)]
+        (exp_dir / JOINED).write_text(json.dumps({"joined": rel}, indent=1) + "\n")
     return path
 
 

@@ -302,6 +302,14 @@ def test_report_joins_methods_of_other_experiment_directories(tmp_path):
         {"protocol": "table1", "layout": {"num_envs_per_seed": 100}}))
     with pytest.raises(ValueError, match="has layout"):
         report.load_experiment(first, [dup])
+    (dup / "protocol.json").write_text(json.dumps(
+        {"protocol": "table1", "overrides": {"batch_size": 128}}))
+    (first / "protocol.json").write_text(json.dumps(
+        {"protocol": "table1", "seeds": 3, "layout": {"num_envs_per_seed": 1},
+         "overrides": {}}))
+    with pytest.raises(ValueError, match="has overrides .*layout and overrides"):
+        report.load_experiment(first, [dup])
+    assert report.load_experiment(first, [second, second])[1].keys() == {"sac", "saac-msd"}
     with pytest.raises(ValueError, match="is the experiment directory itself"):
         report.load_experiment(first, [first / ".." / "table1"])
     (first / "joined.json").write_text('{"joined": "../../h200-day2/table1"}')
