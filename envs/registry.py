@@ -104,6 +104,9 @@ def make_task(domain: str, task: str, *, constraints=None, safety_coeff: float =
                        and 0.0 <= c <= 1.0 for c in count_coeffs)):
         raise ValueError(f"count_coeffs must be a list of numbers in [0, 1] (values of "
                          f"safety_coeff to also count violations at), got {count_coeffs!r}.")
+    if len({f"{c:g}" for c in count_coeffs}) < len(count_coeffs):
+        raise ValueError(f"count_coeffs {count_coeffs!r} repeats a value (as the logs name "
+                         f"them, c={{c:g}}): give each once.")
     if not isinstance(observe_constraints, bool):
         raise ValueError(f"observe_constraints must be True or False, got {observe_constraints!r}.")
     if cost_mode not in C.COST_MODES:

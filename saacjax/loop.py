@@ -294,7 +294,7 @@ class Trainer:
             buf = replay.init(cfg.replay_capacity, env.observation_size, env.action_size,
                               self.n_constraints)
             stats = rollout.EpisodeStats.zeros(cfg.num_envs, self.n_constraints,
-                                               len(env.count_coeffs))
+                                               len(rollout.count_coeffs(env)))
             return (self.learner.init(k_learner), buf, stats, k_loop,
                     jax.random.split(k_env, cfg.num_envs))
 
@@ -428,7 +428,7 @@ class Trainer:
         tr = rollout.transition(ts.env_state, act, nxt)
         buf = jax.vmap(replay.insert)(ts.buffer, tr)
         stats = jax.vmap(rollout.EpisodeStats.update)(ts.stats, tr, nxt.done > 0,
-                                                      nxt.info.get("constraints_at"))
+                                                      rollout.constraints_at(self.env, nxt))
         env_state = rollout.auto_reset(
             self.env, nxt, jax.vmap(lambda k: jax.random.split(k, e))(k_reset))
         return ts.replace(buffer=buf, env_state=env_state, stats=stats, key=key)

@@ -76,6 +76,27 @@ def transition(states, actions, next_states) -> Transition:
                       next_obs=next_states.obs, terminal=terminal, truncated=truncated)
 
 
+def count_coeffs(env) -> tuple:
+    """The env's other constraint bounds to count failures at (RWRLEnv.count_coeffs); an env
+    without the attribute has none."""
+    return tuple(getattr(env, "count_coeffs", ()))
+
+
+def constraints_at(env, states):
+    """info['constraints_at'] of a batch of states [S, E, C, K], None for an env without
+    count_coeffs; an env that declares them must provide it (checked when traced)."""
+    n = len(count_coeffs(env))
+    if not n:
+        return None
+    flags = states.info.get("constraints_at")
+    k = states.info["constraints"].shape[-1]
+    if flags is None or flags.shape[-2:] != (n, k):
+        raise ValueError(f"{getattr(env, 'name', type(env).__name__)} declares count_coeffs "
+                         f"{count_coeffs(env)} but its states' info['constraints_at'] is "
+                         f"{None if flags is None else flags.shape}, not [..., {n}, {k}]")
+    return flags
+
+
 @struct.dataclass
 class EpisodeStats:
     """Running training-episode statistics, per seed. ``failures`` counts the env steps with

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from saacjax import checkpoint as ckpt_lib
-from saacjax import distributed
+from saacjax import distributed, rollout
 from saacjax.config import Config
 from saacjax.logger import read_jsonl
 
@@ -197,7 +197,7 @@ def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, 
            "episodes": float(np.mean(stats.episodes))}
     for i, name in enumerate(env.constraint_names):
         row[f"violations/{name}"] = float(np.mean(stats.violations[:, i]))
-    for i, c in enumerate(env.count_coeffs):
+    for i, c in enumerate(rollout.count_coeffs(env)):
         row[f"failures_per_seed_at/c={c:g}"] = _seed_values(stats.failures_at[:, i])
     row.update(m)
     return row

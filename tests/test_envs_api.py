@@ -35,6 +35,7 @@ REPO = pathlib.Path(__file__).resolve().parent.parent
     (lambda: envs.make_task("walker", "walk", count_coeffs=(1.5,)), r"count_coeffs.*\[0, 1\]"),
     (lambda: envs.make_task("walker", "walk", count_coeffs=1.0), r"count_coeffs.*list"),
     (lambda: envs.make_task("walker", "walk", count_coeffs=(True,)), r"count_coeffs"),
+    (lambda: envs.make_task("walker", "walk", count_coeffs=(1.0, 1)), r"repeats a value"),
     (lambda: envs.make_task("walker", "walk", cost_mode="max"), "'fraction', 'any', 'all'"),
     (lambda: envs.make_task("walker", "walk", joint_angle_semantics="loose"), "'rwrl', 'strict'"),
     (lambda: envs.make_task("walker", "walk", observe_constraints="yes"), "True or False"),

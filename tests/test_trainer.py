@@ -108,6 +108,12 @@ def test_failures_are_also_counted_at_the_count_coeffs(tmp_path):
         assert r["failures_per_seed_at/c=1"] == r["failures_per_seed"]
         assert r["failures_per_seed_at/c=0.5"] == [0.0, 0.0]
 
+    class Undeclared(ToyEnv):  # declares count_coeffs, never gives their flags
+        count_coeffs = (1.0,)
+    with pytest.raises(ValueError, match=r"declares count_coeffs \(1.0,\) but its states' "
+                                         r"info\['constraints_at'\] is None"):
+        saacjax.train(cfg.replace(run_dir=str(tmp_path / "bad")), env=Undeclared())
+
 
 def test_run_dir_is_never_overwritten(tmp_path, env):
     run = tmp_path / "run"
