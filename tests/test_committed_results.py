@@ -52,9 +52,8 @@ def test_committed_report_rebuilds_from_the_committed_logs(exp, tmp_path):
 
 def test_joint_velocity_shares_rebuild_from_the_committed_states():
     """docs/results.md's shares of table1's visited evaluation states beyond the joint-speed
-    bound at c = 0.7 and c = 1 (tools/joint_velocity_margin.py), from the committed states:
-    SAC at step 0 has 9 of its 2,970 recorded states beyond 45.5 rad/s and none beyond 65,
-    and the states' own constraint flags agree with the 45.5 bound (checked by the tool)."""
+    bound at c = 0.7 and c = 1 (tools/joint_velocity_margin.py), from the committed states,
+    whose own constraint flags agree with the 45.5 rad/s bound (checked by the tool)."""
     import importlib.util
 
     import envs
@@ -67,7 +66,12 @@ def test_joint_velocity_shares_rebuild_from_the_committed_states():
     assert (cols, flag) == (slice(18, 24), 25)  # 7 bodies x 2 + height, qvel[3:9], flags
     exp = ROOT / "docs" / "runs" / "h200-2026-12-17" / "table1"
     rows = {m: tool.run_dir_rows(exp / m, env, (0.7, 1.0)) for m in ("sac", "saac-msd")}
-    first = rows["sac"][0]
-    assert first["states"] == 2970 and round(first["over"][0.7] * 2970) == 9
-    assert all(r["over"][1.0] == 0.0 and r["max"] < 65.0 for rs in rows.values() for r in rs)
-    assert len(rows["saac-msd"]) == 4 and rows["saac-msd"][1]["over"][0.7] == 0.0
+    # results.md's table: states beyond 45.5 rad/s of 2,970 per stage (0, 200k, 400k, 600k),
+    # none beyond 65, and the largest joint speed
+    want = {"sac": ([9, 1, 1, 2], [54.2, 46.4, 49.4, 50.3]),
+            "saac-msd": ([7, 0, 1, 2], [54.2, 45.4, 54.4, 52.7])}
+    for m, (over, top) in want.items():
+        assert [r["states"] for r in rows[m]] == [2970] * 4
+        assert [round(r["over"][0.7] * 2970) for r in rows[m]] == over
+        assert [r["over"][1.0] for r in rows[m]] == [0.0] * 4
+        assert [round(r["max"], 1) for r in rows[m]] == top

@@ -42,11 +42,17 @@ def shares(speed: np.ndarray, coeffs) -> dict:
 
 def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
     cols, flag = joint_speed_columns(env)
-    c_run = dict(json.loads((run / "config.json").read_text()).get("env_overrides") or {}
-                 ).get("safety_coeff", env.safety_coeff)
+    cfg = json.loads((run / "config.json").read_text())
+    if cfg.get("task") != "walker_walk":
+        raise ValueError(f"{run} is a {cfg.get('task')} run: this tool reads walker_walk's "
+                         f"observations only")
+    c_run = dict(cfg.get("env_overrides") or {}).get("safety_coeff", env.safety_coeff)
     rows = []
     for path in sorted((run / "eval_obs").glob("*.npy"), key=lambda p: int(p.stem)):
         obs = np.load(path)
+        if obs.shape[-1] != env.observation_size:
+            raise ValueError(f"{path}: observations of {obs.shape[-1]} values, not the "
+                             f"walker's {env.observation_size} with its constraint flags")
         speed = np.abs(obs[..., cols]).max(-1)
         agree = float(((obs[..., flag] == 0) == (speed > BOUND * c_run)).mean())
         if agree < 1.0:
