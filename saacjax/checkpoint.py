@@ -163,6 +163,15 @@ def _check_layout(step_dir: pathlib.Path, names: dict) -> None:
             f"version that wrote it, or train afresh in a new run directory")
 
 
+def free_path(directory: pathlib.Path, name: str, ext: str = "") -> pathlib.Path:
+    """``directory/name``, or when that exists the first free ``<stem>.<n><ext>`` (``name`` =
+    ``<stem><ext>``): what is set aside twice under one name keeps both."""
+    target, stem, n = directory / name, name[: len(name) - len(ext)], 1
+    while target.exists():
+        target, n = directory / f"{stem}.{n}{ext}", n + 1
+    return target
+
+
 def set_aside(ckpt_dir, newer_than: int) -> list[pathlib.Path]:
     """Move checkpoints newer than ``newer_than`` (e.g. a corrupt one, when resuming from an
     older step) into ``ckpt_dir/set-aside/``; nothing is deleted. Returns the new paths."""
@@ -174,11 +183,7 @@ def set_aside(ckpt_dir, newer_than: int) -> list[pathlib.Path]:
         stem = name[: -len(MANIFEST)] if name.endswith(MANIFEST) else name
         if stem.isdigit() and int(stem) > newer_than:
             aside.mkdir(exist_ok=True)
-            target = aside / name
-            n = 1
-            while target.exists():
-                target = aside / f"{name}.{n}"
-                n += 1
+            target = free_path(aside, name)
             os.replace(d / name, target)
             moved.append(target)
     return moved

@@ -143,9 +143,7 @@ def trim_logs(run_dir: pathlib.Path, env_steps: int) -> None:
             if obs.exists():
                 obs_aside = run_dir / f"eval_obs.after-{env_steps}"
                 obs_aside.mkdir(exist_ok=True)
-                target, n = obs_aside / obs.name, 1
-                while target.exists():  # set aside at this step before: keep both
-                    target, n = obs_aside / f"{obs.stem}.{n}.npy", n + 1
+                target = ckpt_lib.free_path(obs_aside, obs.name, ".npy")
                 os.replace(obs, target)
                 print(f"resume: {obs} (saved after step {env_steps}) moved to {target}")
 
