@@ -29,7 +29,6 @@ from brax.envs.base import Env, State
 
 class ToyEnv(Env):
     constraint_names = ("speed", "effort")
-    count_coeffs = ()  # RWRLEnv's other bounds to count at: none here
     dt = 0.05
 
     def __init__(self, action_size: int = 2, time_limit: int = 1000, name: str = "walker_walk"):

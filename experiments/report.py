@@ -351,12 +351,15 @@ def _eff_cell(e: metrics.Efficiency | None) -> str:
     return f"×{e.ratio:.2f} (T={e.step:,})"
 
 
+def _joined(run: Run, exp_dir: pathlib.Path | None) -> bool:
+    """Whether a run lies in a joined experiment directory rather than in exp_dir."""
+    return exp_dir is not None and run.dir.parent.resolve() != exp_dir.resolve()
+
+
 def _where(run: Run, exp_dir: pathlib.Path | None) -> str:
     """A run's directory as the report names it: its name, or its path from exp_dir when it
     lies in a joined experiment directory."""
-    if exp_dir is None or run.dir.parent.resolve() == exp_dir.resolve():
-        return f"{run.dir.name}/"
-    return os.path.relpath(run.dir, exp_dir) + "/"
+    return (os.path.relpath(run.dir, exp_dir) if _joined(run, exp_dir) else run.dir.name) + "/"
 
 
 AT_PREFIX = "failures_per_seed_at/"  # train-row keys of the failures at other bounds
@@ -425,7 +428,7 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         f"return)" + (f" = {eff0.target / f:,.2f}; f·R* = {eff0.target:,.2f}"
                       if eff0 else ""),
         "- σ: standard deviation across seeds (ddof = 0)"]
-    joined = [r for r in runs.values() if _where(r, exp_dir) != f"{r.dir.name}/"]
+    joined = [r for r in runs.values() if _joined(r, exp_dir)]
     if joined:
         lines.append("- joined from other experiment directories: " + ", ".join(
             f"{_name(r.method)} (`{_where(r, exp_dir)}`)" for r in joined))
