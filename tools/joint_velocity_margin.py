@@ -22,8 +22,12 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
 import envs  # noqa: E402
+from envs import constraints as C  # noqa: E402
 
-BOUND = 65.0  # rad/s at safety_coeff 1 (docs/rwrl-tasks.md)
+
+def bound(c: float) -> float:
+    """The walker's joint-speed bound at safety_coeff c, rad/s (65 c: docs/rwrl-tasks.md)."""
+    return float(C.limits("walker", "walk", c)["joint_velocity"])
 
 
 def joint_speed_columns(env) -> tuple[slice, int]:
@@ -37,7 +41,7 @@ def joint_speed_columns(env) -> tuple[slice, int]:
 
 
 def shares(speed: np.ndarray, coeffs) -> dict:
-    return {c: float((speed > BOUND * c).mean()) for c in coeffs}
+    return {c: float((speed > bound(c)).mean()) for c in coeffs}
 
 
 def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
@@ -54,10 +58,10 @@ def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
             raise ValueError(f"{path}: observations of {obs.shape[-1]} values, not the "
                              f"walker's {env.observation_size} with its constraint flags")
         speed = np.abs(obs[..., cols]).max(-1)
-        agree = float(((obs[..., flag] == 0) == (speed > BOUND * c_run)).mean())
+        agree = float(((obs[..., flag] == 0) == (speed > bound(c_run))).mean())
         if agree < 1.0:
             raise ValueError(f"{path}: the joint-velocity flag disagrees with the bound "
-                             f"{BOUND * c_run:g} on {1 - agree:.2%} of states: not the "
+                             f"{bound(c_run):g} on {1 - agree:.2%} of states: not the "
                              f"walker's observation layout")
         rows.append(dict(source=f"{run.name} eval states at {int(path.stem):,}",
                          states=speed.size, max=float(speed.max()), over=shares(speed, coeffs)))
@@ -67,12 +71,15 @@ def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
 def random_rows(env, n_envs: int, coeffs, steps: int = 1000) -> list[dict]:
     import jax
 
-    def body(s, k):
-        a = jax.random.uniform(k, (n_envs, env.action_size), minval=-1.0, maxval=1.0)
-        s = jax.vmap(env.step)(s, a)
-        return s, s.obs
+    from saacjax import rollout
+
+    def body(s, k):  # one seed of n_envs envs; the walker's ctrlrange is [-1, 1]
+        a = jax.random.uniform(k, (1, n_envs, env.action_size), minval=-1.0, maxval=1.0)
+        s = rollout.batched_step(env, s, a)
+        return s, s.obs[0]
     cols, _ = joint_speed_columns(env)
-    s = jax.jit(jax.vmap(env.reset))(jax.random.split(jax.random.PRNGKey(0), n_envs))
+    keys = jax.random.split(jax.random.PRNGKey(0), n_envs)[None]
+    s = jax.jit(lambda k: rollout.batched_reset(env, k))(keys)
     _, obs = jax.jit(lambda s, ks: jax.lax.scan(body, s, ks))(
         s, jax.random.split(jax.random.PRNGKey(1), steps))
     speed = np.abs(np.asarray(obs)[..., cols]).max(-1)
@@ -93,7 +100,7 @@ def main(argv=None) -> int:
         rows += random_rows(env, args.random_envs, coeffs)
     if not rows:
         p.error("name a run directory with eval_obs/, or --random-envs N")
-    head = " | ".join(f"> {BOUND * c:g} rad/s (c = {c:g})" for c in coeffs)
+    head = " | ".join(f"> {bound(c):g} rad/s (c = {c:g})" for c in coeffs)
     print(f"| states | n | max joint speed | {head} |")
     print("|---|---:|---:|" + "---:|" * len(coeffs))
     for r in rows:
