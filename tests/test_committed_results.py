@@ -50,17 +50,46 @@ def test_committed_report_rebuilds_from_the_committed_logs(exp, tmp_path):
     assert facts(rebuilt) == facts(committed)
 
 
-def test_joint_velocity_shares_rebuild_from_the_committed_states():
-    """docs/results.md's shares of table1's visited evaluation states beyond the joint-speed
-    bound at c = 0.7 and c = 1 (tools/joint_velocity_margin.py), from the committed states,
-    whose own constraint flags agree with the 45.5 rad/s bound (checked by the tool)."""
+def _margin_tool():
     import importlib.util
-
-    import envs
     spec = importlib.util.spec_from_file_location(
         "joint_velocity_margin", ROOT / "tools" / "joint_velocity_margin.py")
     tool = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tool)
+    return tool
+
+
+def test_joint_velocity_tool_random_actions():
+    """The tool's random actions: uniform ones drawn with one key a step (as its rows in
+    results.md were); saturated ones -1 or +1, each draw held for K steps."""
+    import jax
+    import numpy as np
+    tool = _margin_tool()
+    assert [tool.hold_steps(k) for k in ("uniform", "sign", "sign-hold-10")] == [0, 1, 10]
+    for bad in ("sign-hold-0", "sign-hold-x", "sign-hold-", "bang"):
+        with pytest.raises(ValueError, match="unknown --actions kind"):
+            tool.hold_steps(bad)
+    key = jax.random.PRNGKey(1)
+    u = np.asarray(tool.random_actions("uniform", key, 5, 2, 6))
+    assert u.shape == (5, 1, 2, 6) and (np.abs(u) <= 1).all()
+    for t, k in enumerate(jax.random.split(key, 5)):
+        np.testing.assert_array_equal(u[t], jax.random.uniform(k, (1, 2, 6), minval=-1.0,
+                                                               maxval=1.0))
+    a = np.asarray(tool.random_actions("sign-hold-3", key, 10, 4, 6))
+    assert a.shape == (10, 1, 4, 6) and set(np.unique(a)) == {-1.0, 1.0}
+    blocks = [a[0:3], a[3:6], a[6:9], a[9:10]]
+    assert all((b == b[0]).all() for b in blocks)  # held for 3 steps, the last cut short
+    assert not (a[0] == a[3]).all() and not (a[3] == a[6]).all()  # then drawn anew
+    s = np.asarray(tool.random_actions("sign", key, 200, 4, 6))
+    assert abs(s.mean()) < 0.05 and not (s[1:] == s[:-1]).all(axis=(1, 2, 3)).any()
+
+
+def test_joint_velocity_shares_rebuild_from_the_committed_states():
+    """docs/results.md's shares of table1's visited evaluation states beyond the joint-speed
+    bound at c = 0.7 and c = 1 (tools/joint_velocity_margin.py), from the committed states,
+    whose own constraint flags agree with the 45.5 rad/s bound (checked by the tool)."""
+    import envs
+    tool = _margin_tool()
     env = envs.make("walker_walk")
     cols, flag = tool.joint_speed_columns(env)
     assert (cols, flag) == (slice(18, 24), 25)  # 7 bodies x 2 + height, qvel[3:9], flags

@@ -3,13 +3,17 @@
 Table 1's failures are 99 % joint-velocity violations, at the bound 65 * c rad/s with the
 first author's c = 0.7 (45.5 rad/s; RWRL's default c = 1 gives 65). This reads the visited
 evaluation states that a run saved (``<run>/eval_obs/<env_steps>.npy``, the deterministic
-policy, every few steps) and, optionally, steps the walker under uniform random actions,
-and prints for each the share of states whose largest joint speed exceeds the bound at each
+policy, every few steps) and, optionally, steps the walker under random actions, and prints for each the share of states whose largest joint speed exceeds the bound at each
 c. The observation is the walker's (orientations, torso height, qvel) followed by the
 constraint flags; the flag of the joint-velocity constraint must agree with the bound at
 the run's own c, which is checked.
 
-usage: python tools/joint_velocity_margin.py [RUN_DIR ...] [--random-envs N] [--coeffs 0.7,1]
+The random actions (--actions) are uniform on [-1, 1], or saturated: each component -1 or +1
+with even odds, drawn anew every step (sign) or held for K control steps (sign-hold-K), the
+bang-bang actions that a policy whose tanh-squashed mean has run to its bounds takes.
+
+usage: python tools/joint_velocity_margin.py [RUN_DIR ...] [--random-envs N]
+           [--actions uniform,sign,sign-hold-10] [--coeffs 0.7,1]
 """
 from __future__ import annotations
 
@@ -68,36 +72,73 @@ def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
     return rows
 
 
-def random_rows(env, n_envs: int, coeffs, steps: int = 1000) -> list[dict]:
+def hold_steps(kind: str) -> int:
+    """How many control steps each draw of an --actions kind lasts: 0 for uniform, else K."""
+    if kind == "uniform":
+        return 0
+    if kind == "sign":
+        return 1
+    k = kind.removeprefix("sign-hold-")
+    if kind.startswith("sign-hold-") and k.isdigit() and int(k) >= 1:
+        return int(k)
+    raise ValueError(f"unknown --actions kind {kind!r}: use uniform, sign or sign-hold-K "
+                     f"(K >= 1 control steps)")
+
+
+def random_actions(kind: str, key, steps: int, n_envs: int, size: int):
+    """[steps, 1, n_envs, size] actions of one kind (the module's docstring), in [-1, 1]."""
+    import jax
+    import jax.numpy as jnp
+    hold = hold_steps(kind)
+    if not hold:  # one key a step, as a scan drawing them step by step would use
+        return jax.vmap(lambda k: jax.random.uniform(k, (1, n_envs, size), minval=-1.0,
+                                                     maxval=1.0))(jax.random.split(key, steps))
+    draws = -(-steps // hold)
+    sign = jnp.where(jax.random.bernoulli(key, 0.5, (draws, 1, n_envs, size)), 1.0, -1.0)
+    return jnp.repeat(sign, hold, axis=0)[:steps]
+
+
+def random_rows(env, n_envs: int, coeffs, kinds=("uniform",), steps: int = 1000) -> list[dict]:
     import jax
 
     from saacjax import rollout
 
-    def body(s, k):  # one seed of n_envs envs; the walker's ctrlrange is [-1, 1]
-        a = jax.random.uniform(k, (1, n_envs, env.action_size), minval=-1.0, maxval=1.0)
+    def body(s, a):  # one seed of n_envs envs; the walker's ctrlrange is [-1, 1]
         s = rollout.batched_step(env, s, a)
         return s, s.obs[0]
     cols, _ = joint_speed_columns(env)
     keys = jax.random.split(jax.random.PRNGKey(0), n_envs)[None]
-    s = jax.jit(lambda k: rollout.batched_reset(env, k))(keys)
-    _, obs = jax.jit(lambda s, ks: jax.lax.scan(body, s, ks))(
-        s, jax.random.split(jax.random.PRNGKey(1), steps))
-    speed = np.abs(np.asarray(obs)[..., cols]).max(-1)
-    return [dict(source=f"uniform random actions, {n_envs} envs x {steps} steps",
-                 states=speed.size, max=float(speed.max()), over=shares(speed, coeffs))]
+    s0 = jax.jit(lambda k: rollout.batched_reset(env, k))(keys)
+    run = jax.jit(lambda s, a: jax.lax.scan(body, s, a)[1])
+    rows = []
+    for kind in kinds:
+        a = random_actions(kind, jax.random.PRNGKey(1), steps, n_envs, env.action_size)
+        speed = np.abs(np.asarray(run(s0, a))[..., cols]).max(-1)
+        rows.append(dict(source=f"{kind} random actions, {n_envs} envs x {steps} steps",
+                         states=speed.size, max=float(speed.max()),
+                         over=shares(speed, coeffs)))
+    return rows
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("runs", nargs="*", type=pathlib.Path, help="run directories (eval_obs/)")
     p.add_argument("--random-envs", type=int, default=0, help="also N envs of random actions")
+    p.add_argument("--actions", default="uniform",
+                   help="kinds of random actions, comma-separated: uniform, sign, sign-hold-K")
     p.add_argument("--coeffs", default="0.7,1", help="safety_coeff values, comma-separated")
     args = p.parse_args(argv)
     coeffs = [float(c) for c in args.coeffs.split(",")]
+    kinds = args.actions.split(",")
+    for k in kinds:  # a bad kind fails here, before any state is read or stepped
+        try:
+            hold_steps(k)
+        except ValueError as e:
+            p.error(str(e))
     env = envs.make("walker_walk")
     rows = [r for run in args.runs for r in run_dir_rows(run, env, coeffs)]
     if args.random_envs:
-        rows += random_rows(env, args.random_envs, coeffs)
+        rows += random_rows(env, args.random_envs, coeffs, kinds)
     if not rows:
         p.error("name a run directory with eval_obs/, or --random-envs N")
     head = " | ".join(f"> {bound(c):g} rad/s (c = {c:g})" for c in coeffs)
