@@ -3,8 +3,9 @@
 Table 1's failures are 99 % joint-velocity violations, at the bound 65 * c rad/s with the
 first author's c = 0.7 (45.5 rad/s; RWRL's default c = 1 gives 65). This reads the visited
 evaluation states that a run saved (``<run>/eval_obs/<env_steps>.npy``, the deterministic
-policy, every few steps) and, optionally, steps the walker under random actions, and prints for each the share of states whose largest joint speed exceeds the bound at each
-c. The observation is the walker's (orientations, torso height, qvel) followed by the
+policy, every few steps) and, optionally, steps the walker under random actions, and
+prints for each the share of states whose largest joint speed exceeds the bound at each c.
+The observation is the walker's (orientations, torso height, qvel) followed by the
 constraint flags; the flag of the joint-velocity constraint must agree with the bound at
 the run's own c, which is checked.
 
