@@ -33,6 +33,21 @@ OVERRIDABLE = ("constraints", "safety_coeff", "count_coeffs", "observe_constrain
                "ls_iterations", "solver_tolerance", "contact_pairs")
 
 
+def setting(task: str, overrides, key: str):
+    """The value of envs.make_task's keyword ``key`` in a run of preset ``task`` with env
+    ``overrides`` (a dict or pairs, as a run's config records them): the override, else the
+    preset's, else make_task's default (an unknown task has only the last two)."""
+    own = dict(overrides or {})
+    if key in own:
+        return own[key]
+    if key in PRESETS.get(task, {}):
+        return PRESETS[task][key]
+    import inspect
+
+    from envs.registry import make_task  # registry imports this module
+    return inspect.signature(make_task).parameters[key].default
+
+
 def names() -> tuple:
     """The valid names for envs.make, sorted."""
     return tuple(sorted(PRESETS))

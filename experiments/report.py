@@ -389,11 +389,8 @@ def _other_bounds_table(runs: Mapping[str, Run]) -> list[str]:
 def _coeffs_text(runs: Mapping[str, Run]) -> str:
     """The runs' own safety_coeff: 'c = 0.7', from their env overrides or the preset's."""
     from envs import presets
-    got = set()
-    for r in runs.values():
-        own = dict(r.config.get("env_overrides") or {})
-        got.add(own.get("safety_coeff", presets.PRESETS.get(r.config.get("task"), {}).get(
-            "safety_coeff", 1.0)))
+    got = {presets.setting(r.config.get("task"), r.config.get("env_overrides"), "safety_coeff")
+           for r in runs.values()}
     return ", ".join(f"c = {c:g}" for c in sorted(got))
 
 

@@ -260,3 +260,16 @@ def test_count_coeffs_flags_at_other_bounds_for_counting_only():
     np.testing.assert_array_equal(np.asarray(a.obs), np.asarray(b.obs))
     s = jax.jit(jax.vmap(walker.step))(a, jnp.zeros((3, walker.action_size)))
     assert s.info["constraints_at"].shape == (3, 1, 2)
+
+
+def test_preset_setting_is_override_then_preset_then_make_task_default():
+    """presets.setting, which the report and tools use to read a run's safety_coeff from its
+    config: the override, else the preset's (walker_walk: the paper's 0.7), else
+    make_task's default (RWRL's c = 1)."""
+    from envs import presets
+    assert presets.setting("walker_walk", {"safety_coeff": 0.5}, "safety_coeff") == 0.5
+    assert presets.setting("walker_walk", [("safety_coeff", 0.3)], "safety_coeff") == 0.3
+    assert presets.setting("walker_walk", None, "safety_coeff") == 0.7
+    assert presets.setting("walker_walk", {}, "count_coeffs") == (1.0,)
+    assert presets.setting("walker_run", {}, "safety_coeff") == 1.0
+    assert presets.setting("no_such_task", None, "cost_mode") == "fraction"

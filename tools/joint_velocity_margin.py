@@ -28,6 +28,7 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
 import envs  # noqa: E402
 from envs import constraints as C  # noqa: E402
+from envs import presets  # noqa: E402
 
 
 def bound(c: float) -> float:
@@ -55,7 +56,7 @@ def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
     if cfg.get("task") != "walker_walk":
         raise ValueError(f"{run} is a {cfg.get('task')} run: this tool reads walker_walk's "
                          f"observations only")
-    c_run = dict(cfg.get("env_overrides") or {}).get("safety_coeff", env.safety_coeff)
+    c_run = presets.setting(cfg["task"], cfg.get("env_overrides"), "safety_coeff")
     rows = []
     for path in sorted((run / "eval_obs").glob("*.npy"), key=lambda p: int(p.stem)):
         obs = np.load(path)
