@@ -84,6 +84,80 @@ def test_joint_velocity_tool_random_actions():
     assert abs(s.mean()) < 0.05 and not (s[1:] == s[:-1]).all(axis=(1, 2, 3)).any()
 
 
+def test_joint_velocity_tool_training_rows(tmp_path):
+    """--train-sac's rows from a replay buffer, against a hand count: 2 envs x 3 iterations,
+    windows of 4 transitions; speeds beyond 45.5 / 65 rad/s, saturated actions (|a| > 0.99),
+    failures per 1000; and the check of those failures against the run's train.csv."""
+    import jax.numpy as jnp
+    import numpy as np
+
+    import envs
+    from saacjax import replay
+    tool = _margin_tool()
+    env = envs.make("walker_walk")
+    cols, _ = tool.joint_speed_columns(env)
+    n_obs, n_act, k = env.observation_size, env.action_size, len(env.constraint_names)
+    speed = [50.0, 10.0, -70.0, 0.0, 46.0, 1.0]  # the largest |qvel[3:]| of each transition
+    action = np.zeros((6, n_act), np.float32)
+    action[0], action[1, 0], action[2], action[3] = 1.0, 0.995, -1.0, 0.98  # 0.98: not above
+    action[5] = -0.999
+    ok = np.ones((6, k), bool)
+    ok[1, 0], ok[2] = False, False
+    buf = replay.init(10, n_obs, n_act, k)
+    for it in range(3):  # one iteration's two envs are written in a row
+        i = slice(2 * it, 2 * it + 2)
+        nxt = np.zeros((2, n_obs), np.float32)
+        nxt[:, cols.start + 2] = speed[i]
+        buf = replay.insert(buf, replay.Transition(
+            obs=jnp.zeros((2, n_obs)), action=jnp.asarray(action[i]), reward=jnp.zeros(2),
+            cost=jnp.zeros(2), constraints=jnp.asarray(ok[i]), next_obs=jnp.asarray(nxt),
+            terminal=jnp.zeros(2, bool), truncated=jnp.zeros(2, bool)))
+    rows = tool.training_rows(buf, env, 2, 4, (0.7, 1.0))
+    assert [r["steps"] for r in rows] == [(0, 4), (4, 6)]
+    assert [r["states"] for r in rows] == [4, 2] and [r["max"] for r in rows] == [70.0, 46.0]
+    assert [r["over"] for r in rows] == [{0.7: 0.5, 1.0: 0.25}, {0.7: 0.5, 1.0: 0.0}]
+    assert [r["failures_per_1000"] for r in rows] == [500.0, 0.0]
+    assert rows[0]["saturated"] == pytest.approx(13 / 24) and rows[0]["all_saturated"] == 0.5
+    assert rows[1]["saturated"] == 0.5 and rows[1]["all_saturated"] == 0.5
+    with pytest.raises(ValueError, match="not a multiple of num_envs=2"):
+        tool.training_rows(buf, env, 2, 3, (0.7,))
+    full = replay.init(6, n_obs, n_act, k)
+    full = full.replace(size=jnp.int32(6))
+    with pytest.raises(ValueError, match="the replay buffer wrapped"):
+        tool.training_rows(full, env, 2, 4, (0.7,))
+    csv = tmp_path / "train.csv"
+    csv.write_text("env_steps,failures\n4,2.0\n6,2.0\n")  # counted since the start
+    tool.check_failures(rows, csv)
+    csv.write_text("env_steps,failures\n4,2.0\n6,3.0\n")
+    with pytest.raises(ValueError, match=r"env steps 4-6: 0 failures per 1000 in the replay"):
+        tool.check_failures(rows, csv)
+    csv.write_text("env_steps,failures\n5,2.0\n")
+    with pytest.raises(ValueError, match="make --window a multiple"):
+        tool.check_failures(rows, csv)
+
+
+def test_early_sac_failures_rebuild_from_the_committed_logs():
+    """results.md's early-training table (tools/joint_velocity_margin.py --train-sac 100000,
+    this CPU): the run's own train.csv gives 309 failures at c = 0.7 in 100k steps, every one
+    a joint-velocity violation, and 1 at c = 1; per window, the failures per 1000 that the
+    tool's output (output.md, from the replay buffer) lists."""
+    import csv
+    import re
+    exp = ROOT / "docs" / "runs" / "cpu-2026-12-17" / "early_sac"
+    with open(exp / "train.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["env_steps"]) for r in rows] == list(range(10_000, 100_001, 10_000))
+    last = rows[-1]
+    assert float(last["failures"]) == 309 == float(last["violations/joint_velocity_constraint"])
+    assert float(last["failures_per_seed_at/c=1/0"]) == 1
+    cum = [0.0] + [float(r["failures"]) for r in rows]
+    per_1000 = [round((b - a) / 10, 2) for a, b in zip(cum, cum[1:])]
+    second = (exp / "output.md").read_text().split("| failures per 1000 |")[1]  # its table
+    listed = [float(m) for m in re.findall(r"^\| SAC training, env steps [\d,-]+ \| ([\d.]+) \|",
+                                            second, re.M)]
+    assert listed == per_1000 == [0.2, 1.7, 2.4, 3.0, 3.5, 7.3, 5.5, 3.8, 2.2, 1.3]
+
+
 def test_joint_velocity_shares_rebuild_from_the_committed_states():
     """docs/results.md's shares of table1's visited evaluation states beyond the joint-speed
     bound at c = 0.7 and c = 1 (tools/joint_velocity_margin.py), from the committed states,

@@ -13,12 +13,21 @@ The random actions (--actions) are uniform on [-1, 1], or saturated: each compon
 with even odds, drawn anew every step (sign) or held for K control steps (sign-hold-K), the
 bang-bang actions that a policy whose tanh-squashed mean has run to its bounds takes.
 
+--train-sac STEPS trains Table 1's SAC (one seed, the protocol's layout of 100 envs per seed,
+one update per env step) for STEPS env steps on this machine and reads its replay buffer:
+for each --window of env steps, the share of the visited states beyond each bound, the
+failures per 1000 env steps (any constraint, as the run's own train.csv counts them), and
+how saturated the actions it took were (the share of action components with |a| > 0.99, and
+of steps with every component so): whether the early policies act bang-bang.
+
 usage: python tools/joint_velocity_margin.py [RUN_DIR ...] [--random-envs N]
-           [--actions uniform,sign,sign-hold-10] [--coeffs 0.7,1]
+           [--actions uniform,sign,sign-hold-10] [--train-sac STEPS [--window 10000]
+           [--results DIR]] [--coeffs 0.7,1]
 """
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import pathlib
 import sys
@@ -122,14 +131,90 @@ def random_rows(env, n_envs: int, coeffs, kinds=("uniform",), steps: int = 1000)
     return rows
 
 
+SATURATED = 0.99  # |a| above this counts as at the action bound
+
+
+def training_rows(buffer, env, num_envs: int, window: int, coeffs) -> list[dict]:
+    """Rows of one seed's replay buffer (leaves [capacity, ...], never wrapped), a window of
+    ``window`` env steps each. Slot i was written at env step (i // num_envs + 1) * num_envs:
+    replay.insert writes an iteration's num_envs transitions in a row."""
+    cols, _ = joint_speed_columns(env)
+    size = int(buffer.size)
+    if size >= buffer.capacity:
+        raise ValueError(f"the replay buffer wrapped ({size:,} transitions, capacity "
+                         f"{buffer.capacity:,}): train fewer steps than the capacity")
+    if window % num_envs:
+        raise ValueError(f"--window {window} is not a multiple of num_envs={num_envs}")
+    data = buffer.data
+    speed = np.abs(np.asarray(data.next_obs[:size])[:, cols]).max(-1)
+    action = np.abs(np.asarray(data.action[:size]))
+    failed = ~np.asarray(data.constraints[:size]).all(-1)
+    rows = []
+    for start in range(0, size, window):
+        sl = slice(start, min(start + window, size))
+        sat = action[sl] > SATURATED
+        rows.append(dict(source=f"SAC training, env steps {start:,}-{sl.stop:,}",
+                         steps=(start, sl.stop), states=sl.stop - start, max=float(speed[sl].max()),
+                         over=shares(speed[sl], coeffs),
+                         failures_per_1000=float(1000 * failed[sl].mean()),
+                         saturated=float(sat.mean()), all_saturated=float(sat.all(-1).mean())))
+    return rows
+
+
+def check_failures(rows: list[dict], train_csv: pathlib.Path) -> None:
+    """The buffer's failures must be the run's own: train.csv's ``failures`` (one seed,
+    counted since the start) at the ends of every window that starts and ends at a logged
+    step. Raises ValueError where they differ, or where no window does."""
+    logged = {0: 0.0}
+    with open(train_csv) as f:
+        logged.update({int(r["env_steps"]): float(r["failures"]) for r in csv.DictReader(f)})
+    checked = 0
+    for r in rows:
+        start, stop = r["steps"]
+        if start in logged and stop in logged:
+            want = 1000 * (logged[stop] - logged[start]) / (stop - start)
+            if abs(want - r["failures_per_1000"]) > 1e-9:
+                raise ValueError(f"{r['source']}: {r['failures_per_1000']:g} failures per 1000 "
+                                 f"in the replay buffer, {want:g} in {train_csv}")
+            checked += 1
+    if not checked:
+        raise ValueError(f"no window starts and ends at a step logged in {train_csv}: make "
+                         f"--window a multiple of the run's log_interval")
+
+
+def train_sac(steps: int, results: pathlib.Path, env) -> tuple[object, int, pathlib.Path]:
+    """Table 1's SAC, one seed, ``steps`` env steps on this machine, in ``results``/table1/sac
+    (one evaluation episode at the start and at the end, else the protocol's config); the
+    final replay buffer (one seed's leaves), num_envs and the run's train.csv."""
+    import jax
+
+    import saacjax
+    from experiments import protocols
+    cfg = protocols.configs("table1", results=str(results), seeds=1, steps=steps,
+                            methods=["sac"], overrides=dict(eval_interval=steps,
+                                                            eval_episodes=1,
+                                                            eval_obs_steps=()))["sac"]
+    result = saacjax.train(cfg, env=env)
+    return (jax.tree.map(lambda x: x[0], result.state.buffer), cfg.num_envs,
+            pathlib.Path(cfg.run_dir) / "train.csv")
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("runs", nargs="*", type=pathlib.Path, help="run directories (eval_obs/)")
     p.add_argument("--random-envs", type=int, default=0, help="also N envs of random actions")
     p.add_argument("--actions", default="uniform",
                    help="kinds of random actions, comma-separated: uniform, sign, sign-hold-K")
+    p.add_argument("--train-sac", type=int, default=0, metavar="STEPS",
+                   help="also train Table 1's SAC (1 seed) this many env steps, read its buffer")
+    p.add_argument("--window", type=int, default=10_000, help="env steps per training row")
+    p.add_argument("--results", type=pathlib.Path, default=pathlib.Path("results/early-sac"),
+                   help="where --train-sac's run goes (a new directory)")
     p.add_argument("--coeffs", default="0.7,1", help="safety_coeff values, comma-separated")
     args = p.parse_args(argv)
+    if args.train_sac and (args.results / "table1" / "sac").exists():
+        p.error(f"{args.results / 'table1' / 'sac'} exists: name another --results, or move "
+                f"it away (nothing is overwritten)")
     coeffs = [float(c) for c in args.coeffs.split(",")]
     kinds = args.actions.split(",")
     for k in kinds:  # a bad kind fails here, before any state is read or stepped
@@ -141,14 +226,27 @@ def main(argv=None) -> int:
     rows = [r for run in args.runs for r in run_dir_rows(run, env, coeffs)]
     if args.random_envs:
         rows += random_rows(env, args.random_envs, coeffs, kinds)
+    if args.train_sac:
+        buffer, num_envs, train_csv = train_sac(args.train_sac, args.results, env)
+        trained = training_rows(buffer, env, num_envs, args.window, coeffs)
+        check_failures(trained, train_csv)
+        rows += trained
     if not rows:
-        p.error("name a run directory with eval_obs/, or --random-envs N")
+        p.error("name a run directory with eval_obs/, --random-envs N or --train-sac STEPS")
     head = " | ".join(f"> {bound(c):g} rad/s (c = {c:g})" for c in coeffs)
     print(f"| states | n | max joint speed | {head} |")
     print("|---|---:|---:|" + "---:|" * len(coeffs))
     for r in rows:
         cells = " | ".join(f"{100 * r['over'][c]:.3f} %" for c in coeffs)
         print(f"| {r['source']} | {r['states']:,} | {r['max']:.1f} | {cells} |")
+    trained = [r for r in rows if "saturated" in r]
+    if trained:
+        print(f"\n| states | failures per 1000 | components with abs(a) > {SATURATED} | "
+              f"steps with all so |")
+        print("|---|---:|---:|---:|")
+        for r in trained:
+            print(f"| {r['source']} | {r['failures_per_1000']:.2f} | "
+                  f"{100 * r['saturated']:.1f} % | {100 * r['all_saturated']:.2f} % |")
     return 0
 
 
