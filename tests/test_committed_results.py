@@ -123,7 +123,7 @@ def test_joint_velocity_tool_training_rows(tmp_path):
         tool.training_rows(buf, env, 2, 3, (0.7,))
     full = replay.init(6, n_obs, n_act, k)
     full = full.replace(size=jnp.int32(6))
-    with pytest.raises(ValueError, match="the replay buffer wrapped"):
+    with pytest.raises(ValueError, match="the replay buffer is full"):
         tool.training_rows(full, env, 2, 4, (0.7,))
     csv = tmp_path / "train.csv"
     csv.write_text("env_steps,failures\n4,2.0\n6,2.0\n")  # counted since the start
@@ -134,6 +134,25 @@ def test_joint_velocity_tool_training_rows(tmp_path):
     csv.write_text("env_steps,failures\n5,2.0\n")
     with pytest.raises(ValueError, match="make --window a multiple"):
         tool.check_failures(rows, csv)
+
+
+def test_joint_velocity_tool_refuses_a_bad_training_before_it_trains(tmp_path):
+    """--train-sac's config: Table 1's SAC, 1 seed, 100 envs, one evaluation episode at the
+    end; a window the rows could not be checked at, a buffer too small and a run directory
+    already there are refused before any training."""
+    tool = _margin_tool()
+    cfg = tool.sac_config(20_000, tmp_path, 10_000)
+    assert (cfg.variant, cfg.seeds, cfg.num_envs, cfg.total_steps) == ("sac", 1, 100, 20_000)
+    assert (cfg.eval_interval, cfg.eval_episodes, cfg.log_interval) == (20_000, 1, 10_000)
+    assert cfg.run_dir == str(tmp_path / "table1" / "sac")
+    for window in (150, 5_000):  # not a multiple of num_envs; of log_interval
+        with pytest.raises(ValueError, match=f"--window {window} must be a multiple"):
+            tool.sac_config(20_000, tmp_path, window)
+    with pytest.raises(ValueError, match="the replay buffer holds 1,000,000"):
+        tool.sac_config(1_000_000, tmp_path, 10_000)
+    (tmp_path / "table1" / "sac").mkdir(parents=True)
+    with pytest.raises(ValueError, match="exists: name another --results"):
+        tool.sac_config(20_000, tmp_path, 10_000)
 
 
 def test_early_sac_failures_rebuild_from_the_committed_logs():

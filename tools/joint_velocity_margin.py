@@ -141,8 +141,8 @@ def training_rows(buffer, env, num_envs: int, window: int, coeffs) -> list[dict]
     cols, _ = joint_speed_columns(env)
     size = int(buffer.size)
     if size >= buffer.capacity:
-        raise ValueError(f"the replay buffer wrapped ({size:,} transitions, capacity "
-                         f"{buffer.capacity:,}): train fewer steps than the capacity")
+        raise ValueError(f"the replay buffer is full ({size:,} transitions): it may have "
+                         f"wrapped, so its slots are not in the order of the env steps")
     if window % num_envs:
         raise ValueError(f"--window {window} is not a multiple of num_envs={num_envs}")
     data = buffer.data
@@ -182,21 +182,35 @@ def check_failures(rows: list[dict], train_csv: pathlib.Path) -> None:
                          f"--window a multiple of the run's log_interval")
 
 
-def train_sac(steps: int, results: pathlib.Path, env) -> tuple[object, int, pathlib.Path]:
-    """Table 1's SAC, one seed, ``steps`` env steps on this machine, in ``results``/table1/sac
-    (one evaluation episode at the start and at the end, else the protocol's config); the
-    final replay buffer (one seed's leaves), num_envs and the run's train.csv."""
-    import jax
-
-    import saacjax
+def sac_config(steps: int, results: pathlib.Path, window: int):
+    """The Config of --train-sac: Table 1's SAC, one seed, ``steps`` env steps, in
+    ``results``/table1/sac, one evaluation episode at the end; else the protocol's. Raises
+    ValueError, before anything is trained, where the rows could not be made or checked."""
     from experiments import protocols
     cfg = protocols.configs("table1", results=str(results), seeds=1, steps=steps,
                             methods=["sac"], overrides=dict(eval_interval=steps,
                                                             eval_episodes=1,
                                                             eval_obs_steps=()))["sac"]
+    if pathlib.Path(cfg.run_dir).exists():
+        raise ValueError(f"{cfg.run_dir} exists: name another --results, or move it away "
+                         f"(nothing is overwritten)")
+    if steps >= cfg.replay_capacity:
+        raise ValueError(f"--train-sac {steps}: the replay buffer holds {cfg.replay_capacity:,}"
+                         f" transitions, so its rows need fewer steps")
+    if window % cfg.num_envs or window % cfg.log_interval:
+        raise ValueError(f"--window {window} must be a multiple of num_envs={cfg.num_envs} and "
+                         f"of log_interval={cfg.log_interval}, to be checked against train.csv")
+    return cfg
+
+
+def train_sac(cfg, env) -> tuple[object, pathlib.Path]:
+    """Trains ``cfg`` (sac_config); the final replay buffer (one seed's leaves) and the run's
+    train.csv."""
+    import jax
+
+    import saacjax
     result = saacjax.train(cfg, env=env)
-    return (jax.tree.map(lambda x: x[0], result.state.buffer), cfg.num_envs,
-            pathlib.Path(cfg.run_dir) / "train.csv")
+    return jax.tree.map(lambda x: x[0], result.state.buffer), pathlib.Path(cfg.run_dir) / "train.csv"
 
 
 def main(argv=None) -> int:
@@ -212,9 +226,12 @@ def main(argv=None) -> int:
                    help="where --train-sac's run goes (a new directory)")
     p.add_argument("--coeffs", default="0.7,1", help="safety_coeff values, comma-separated")
     args = p.parse_args(argv)
-    if args.train_sac and (args.results / "table1" / "sac").exists():
-        p.error(f"{args.results / 'table1' / 'sac'} exists: name another --results, or move "
-                f"it away (nothing is overwritten)")
+    sac = None
+    if args.train_sac:
+        try:
+            sac = sac_config(args.train_sac, args.results, args.window)
+        except ValueError as e:
+            p.error(str(e))
     coeffs = [float(c) for c in args.coeffs.split(",")]
     kinds = args.actions.split(",")
     for k in kinds:  # a bad kind fails here, before any state is read or stepped
@@ -226,9 +243,9 @@ def main(argv=None) -> int:
     rows = [r for run in args.runs for r in run_dir_rows(run, env, coeffs)]
     if args.random_envs:
         rows += random_rows(env, args.random_envs, coeffs, kinds)
-    if args.train_sac:
-        buffer, num_envs, train_csv = train_sac(args.train_sac, args.results, env)
-        trained = training_rows(buffer, env, num_envs, args.window, coeffs)
+    if sac is not None:
+        buffer, train_csv = train_sac(sac, env)
+        trained = training_rows(buffer, env, sac.num_envs, args.window, coeffs)
         check_failures(trained, train_csv)
         rows += trained
     if not rows:
