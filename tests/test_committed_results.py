@@ -4,6 +4,7 @@
 cite. A report changed by hand, logs changed after the report, or report code that no
 longer reads old logs fails here.
 """
+import functools
 import pathlib
 import shutil
 
@@ -50,7 +51,8 @@ def test_committed_report_rebuilds_from_the_committed_logs(exp, tmp_path):
     assert facts(rebuilt) == facts(committed)
 
 
-def _margin_tool():
+@functools.cache
+def _margin_tool():  # the tool's module, loaded once
     import importlib.util
     spec = importlib.util.spec_from_file_location(
         "joint_velocity_margin", ROOT / "tools" / "joint_velocity_margin.py")

@@ -203,14 +203,12 @@ def sac_config(steps: int, results: pathlib.Path, window: int):
     return cfg
 
 
-def train_sac(cfg, env) -> tuple[object, pathlib.Path]:
-    """Trains ``cfg`` (sac_config); the final replay buffer (one seed's leaves) and the run's
-    train.csv."""
+def train_sac(cfg, env):
+    """Trains ``cfg`` (sac_config); the final replay buffer, one seed's leaves."""
     import jax
 
     import saacjax
-    result = saacjax.train(cfg, env=env)
-    return jax.tree.map(lambda x: x[0], result.state.buffer), pathlib.Path(cfg.run_dir) / "train.csv"
+    return jax.tree.map(lambda x: x[0], saacjax.train(cfg, env=env).state.buffer)
 
 
 def main(argv=None) -> int:
@@ -244,9 +242,8 @@ def main(argv=None) -> int:
     if args.random_envs:
         rows += random_rows(env, args.random_envs, coeffs, kinds)
     if sac is not None:
-        buffer, train_csv = train_sac(sac, env)
-        trained = training_rows(buffer, env, sac.num_envs, args.window, coeffs)
-        check_failures(trained, train_csv)
+        trained = training_rows(train_sac(sac, env), env, sac.num_envs, args.window, coeffs)
+        check_failures(trained, pathlib.Path(sac.run_dir) / "train.csv")
         rows += trained
     if not rows:
         p.error("name a run directory with eval_obs/, --random-envs N or --train-sac STEPS")
