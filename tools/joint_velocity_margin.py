@@ -241,6 +241,7 @@ def main(argv=None) -> int:
     rows = [r for run in args.runs for r in run_dir_rows(run, env, coeffs)]
     if args.random_envs:
         rows += random_rows(env, args.random_envs, coeffs, kinds)
+    trained = []  # --train-sac's rows, which also get the failures-and-actions table
     if sac is not None:
         trained = training_rows(train_sac(sac, env), env, sac.num_envs, args.window, coeffs)
         check_failures(trained, pathlib.Path(sac.run_dir) / "train.csv")
@@ -253,7 +254,6 @@ def main(argv=None) -> int:
     for r in rows:
         cells = " | ".join(f"{100 * r['over'][c]:.3f} %" for c in coeffs)
         print(f"| {r['source']} | {r['states']:,} | {r['max']:.1f} | {cells} |")
-    trained = [r for r in rows if "saturated" in r]
     if trained:
         print(f"\n| states | failures per 1000 | components with abs(a) > {SATURATED} | "
               f"steps with all so |")
