@@ -201,34 +201,34 @@ def test_joint_velocity_shares_rebuild_from_the_committed_states():
         assert [round(r["max"], 1) for r in rows[m]] == top
 
 
-def test_episode_start_failures_rebuild_from_the_committed_states():
-    """docs/results.md's episode-start finding (tools/episode_start.py, output.md beside it):
-    every flagged evaluation state of table1's policies from 200k on lies at step 31 or 62
-    of its episode, 7 of the 8 with a hip fastest; and dm_control's own walker, from its own
-    random reset under zero actions, stays below the 45.5 rad/s bound for 100 steps in 1000
-    episodes (largest joint speed 40.3 rad/s), so the pose alone does not fail; the first
-    300 episodes are rerun here."""
-    import importlib.util
-    import re
 
-    import envs
+def test_episode_start_failures_rebuild_from_the_committed_states(capsys, monkeypatch):
+    """docs/results.md's episode-start finding (tools/episode_start.py, output.md beside it),
+    rebuilt: the flagged evaluation states of table1's committed runs, every row as
+    committed, of which every one from 200k on lies at step 31 or 62 of its episode, 7 of the
+    8 with a hip fastest; and dm_control's own walker from its own random reset, 1000
+    episodes of 100 steps under zero and under uniform random actions, as committed: zero
+    actions never pass the 45.5 rad/s bound (fastest joint 40.3 rad/s)."""
+    import importlib.util
+
     spec = importlib.util.spec_from_file_location("episode_start",
                                                   ROOT / "tools" / "episode_start.py")
     tool = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tool)
-    env = envs.make("walker_walk")
-    runs = [ROOT / "docs" / "runs" / d / "table1" / m for d, m in (
+    runs = [f"docs/runs/{d}/table1/{m}" for d, m in (
         ("h200-2026-12-17", "sac"), ("h200-2026-12-17", "saac-msd"), ("h200-2026-12-19", "sac"))]
-    late = [r for run in runs for r in tool.flagged_states(run, env, 31)
-            if r["env_steps"] >= 200_000]
-    assert sorted(r["step"] for r in late) == [31] * 7 + [62]
-    assert sorted(r["joint"] for r in late) == ["left_hip"] * 3 + ["right_ankle"] + [
-        "right_hip"] * 4
     committed = (ROOT / "docs" / "runs" / "cpu-2026-12-19" / "episode_start" /
-                 "output.md").read_text()
-    assert len(re.findall(r"^\| docs/runs/\S+ \| [\d,]+ \|", committed, re.M)) == 31
+                 "output.md").read_text().splitlines()
+    rows = lambda lines: [l for l in lines if l.startswith("| docs/runs/")]
+    monkeypatch.chdir(ROOT)  # the committed table names the runs relative to the checkout
+    assert tool.main(runs) == 0
+    got = rows(capsys.readouterr().out.splitlines())
+    assert got == rows(committed) and len(got) == 31
+    late = [l.split(" | ") for l in got if int(l.split(" | ")[1].replace(",", "")) >= 200_000]
+    assert sorted(int(c[4]) for c in late) == [31] * 7 + [62]
+    assert sorted(c[5] for c in late) == ["left_hip"] * 3 + ["right_ankle"] + ["right_hip"] * 4
     pytest.importorskip("dm_control.suite")
-    # its first 300 episodes (the tool's seed) already hold the fastest of the 1000
-    row = tool.start_rows(tool.dm_control_speeds("zero", 300, 100), "zero", (0.7,))[0]
-    assert row["per_episode"] == 0 and round(row["max"], 1) == 40.3
-    assert "| zero | 0.7 | 1000 | 0.000 | 0.0 % | 40.3 |" in committed
+    assert tool.main(["--episodes", "1000", "--actions", "zero,uniform"]) == 0
+    table = [l for l in capsys.readouterr().out.splitlines() if l.startswith(("| zero", "| uni"))]
+    assert len(table) == 4 and all(l in committed for l in table)
+    assert table[0].startswith("| zero | 0.7 | 1000 | 0.000 | 0.0 % | 40.3 |")

@@ -7,14 +7,14 @@ per episode: docs/results.md). Two readings of that:
    ``stride``-th step of each episode of the deterministic policy) whose joint-velocity flag
    is set: at which step of its episode each lies, which joint is fastest there, and how fast.
 2. dm_control's own walker (float64 physics, its own random reset), stepped EPISODES times
-   for the first 100 control steps under actions that no trained policy chooses: zero
+   for the first 100 control steps under fixed kinds of actions, not a policy's: zero
    actions (the reset's random pose alone) and each --actions kind of
    tools/joint_velocity_margin.py (uniform, sign, sign-hold-K). For each: the steps per
    episode whose largest joint speed exceeds the bound at each c, the share of episodes with
    any, and the joint and the tenth of the 100 steps where they fall.
 
 usage: python tools/episode_start.py [RUN_DIR ...] [--episodes N] [--actions zero,uniform,sign]
-           [--coeffs 0.7,1] [--steps 100]
+           [--coeffs 0.7,1] [--steps 100] [--stride 31]
 """
 from __future__ import annotations
 
@@ -28,17 +28,32 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import joint_velocity_margin as jvm  # noqa: E402
 
+EPISODE_LENGTH = 1000  # control steps; dm_control starts a new episode after them
 JOINTS = ("right_hip", "right_knee", "right_ankle", "left_hip", "left_knee", "left_ankle")
+
+
+def check_run(run: pathlib.Path, env) -> list[pathlib.Path]:
+    """The saved evaluation states of ``run``, in step order. Raises ValueError where it is
+    not a walker_walk run with them, or where their joint-velocity flag disagrees with the
+    run's bound (tools/joint_velocity_margin.py's checks)."""
+    files = sorted((run / "eval_obs").glob("*.npy"), key=lambda p: int(p.stem))
+    if not (run / "config.json").is_file() or not files:
+        raise ValueError(f"{run}: not a run directory with config.json and eval_obs/*.npy")
+    jvm.run_dir_rows(run, env, [])
+    return files
 
 
 def flagged_states(run: pathlib.Path, env, stride: int) -> list[dict]:
     """One dict per saved evaluation state of ``run`` whose joint-velocity flag is set:
     env_steps (of the evaluation), seed, episode, step (of the episode), joint, speed."""
     cols, flag = jvm.joint_speed_columns(env)
-    jvm.run_dir_rows(run, env, [])  # checks the layout and the flag against the run's bound
     out = []
-    for path in sorted((run / "eval_obs").glob("*.npy"), key=lambda p: int(p.stem)):
+    for path in check_run(run, env):
         obs = np.load(path)  # [seeds, episodes, states, obs]
+        if -(-EPISODE_LENGTH // stride) != obs.shape[2]:
+            raise ValueError(f"{path}: {obs.shape[2]} states per episode, not the "
+                             f"{-(-EPISODE_LENGTH // stride)} of every {stride}th step: "
+                             f"pass the --stride its states were saved at")
         speed = np.abs(obs[..., cols])
         for s, e, k in np.argwhere(obs[..., flag] == 0):
             j = int(speed[s, e, k].argmax())
@@ -105,14 +120,24 @@ def main(argv=None) -> int:
                 p.error(f"{e}, or zero")
     if not args.runs and not args.episodes:
         p.error("name a run directory with eval_obs/, or --episodes N")
-    coeffs = [float(c) for c in args.coeffs.split(",")]
+    if args.episodes < 0 or not 1 <= args.steps <= EPISODE_LENGTH or args.stride < 1:
+        p.error(f"--episodes must be >= 0, --steps in 1..{EPISODE_LENGTH} (one episode) and "
+                f"--stride >= 1")
+    try:
+        coeffs = [float(c) for c in args.coeffs.split(",")]
+    except ValueError:
+        p.error(f"--coeffs {args.coeffs!r}: give numbers, comma-separated, e.g. 0.7,1")
     if args.runs:
         import envs
         env = envs.make("walker_walk")
+        try:  # every run is read and checked before anything is printed
+            flagged = {run: flagged_states(run, env, args.stride) for run in args.runs}
+        except (OSError, ValueError) as e:
+            p.error(str(e))
         print("| run | evaluation at | seed | episode | step | fastest joint | rad/s |")
         print("|---|---:|---:|---:|---:|---|---:|")
-        for run in args.runs:
-            for r in flagged_states(run, env, args.stride):
+        for run, rows in flagged.items():
+            for r in rows:
                 print(f"| {run} | {r['env_steps']:,} | {r['seed']} | {r['episode']} | "
                       f"{r['step']} | {r['joint']} | {r['speed']:.1f} |")
     if args.episodes:
