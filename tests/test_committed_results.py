@@ -232,3 +232,32 @@ def test_episode_start_failures_rebuild_from_the_committed_states(capsys, monkey
     table = [l for l in capsys.readouterr().out.splitlines() if l.startswith(("| zero", "| uni"))]
     assert len(table) == 4 and all(l in committed for l in table)
     assert table[0].startswith("| zero | 0.7 | 1000 | 0.000 | 0.0 % | 40.3 |")
+
+
+def test_layout_comparison_rebuilds_from_the_committed_logs():
+    """docs/results.md's layout paragraph: SAC in the paper's layout (1 env per seed, 5 seeds,
+    this CPU) has 180.60 failures per seed at 100k env steps, all joint-velocity ones, 0.44
+    and 0.42 of the two 100-env SAC runs' 413.00 and 429.00 at 100k (H200); 45.6 at 50k
+    against 77.33 and 93.56; 1 failure at c = 1 in 5 seeds."""
+    import csv
+    import json
+    import statistics
+
+    def row(run, step):
+        with open(ROOT / "docs" / "runs" / run / "train.csv") as f:
+            return next(r for r in csv.DictReader(f) if int(r["env_steps"]) == step)
+
+    def mean(r):
+        return statistics.mean(float(v) for k, v in r.items()
+                               if k.startswith("failures_per_seed/"))
+    one = "cpu-2026-12-19/table1-1env/sac"
+    cfg = json.loads((ROOT / "docs" / "runs" / one / "config.json").read_text())
+    assert (cfg["num_envs"], cfg["seeds"], cfg["task"]) == (1, 5, "walker_walk")
+    r = row(one, 100_000)
+    assert round(mean(r), 2) == 180.6 == float(r["violations/joint_velocity_constraint"])
+    assert sum(float(r[f"failures_per_seed_at/c=1/{i}"]) for i in range(5)) == 1
+    assert round(mean(row(one, 50_000)), 1) == 45.6
+    hundred = [mean(row(f"h200-2026-12-{d}/table1/sac", s)) for d in ("19", "17")
+               for s in (100_000, 50_000)]
+    assert [round(x, 2) for x in hundred] == [413.0, 77.33, 429.0, 93.56]
+    assert [round(180.6 / x, 2) for x in hundred[::2]] == [0.44, 0.42]
