@@ -235,29 +235,46 @@ def test_episode_start_failures_rebuild_from_the_committed_states(capsys, monkey
 
 
 def test_layout_comparison_rebuilds_from_the_committed_logs():
-    """docs/results.md's layout paragraph: SAC in the paper's layout (1 env per seed, 5 seeds,
-    this CPU) has 180.60 failures per seed at 100k env steps, all joint-velocity ones, 0.44
-    and 0.42 of the two 100-env SAC runs' 413.00 and 429.00 at 100k (H200); 45.6 at 50k
-    against 77.33 and 93.56; 1 failure at c = 1 in 5 seeds."""
+    """docs/results.md's layout paragraph, from the committed logs: SAC in the paper's layout
+    (1 env per seed, 5 seeds, this CPU; otherwise the 100-env runs' config) has 180.60 ±
+    120.25 failures per seed at 100k env steps (91 to 414, every seed above the paper's
+    65.88), all joint-velocity ones, 0.44 and 0.42 of the two 100-env SAC runs' 413.00 and
+    429.00 at 100k (H200); 45.6 at 50k against 77.33 and 93.56; session 15's one 100-env
+    seed on this CPU 309; 1 failure at c = 1 in 5 seeds; evaluation returns at 100k 784.40,
+    760.65 and 754.55."""
     import csv
     import json
     import statistics
 
-    def row(run, step):
-        with open(ROOT / "docs" / "runs" / run / "train.csv") as f:
-            return next(r for r in csv.DictReader(f) if int(r["env_steps"]) == step)
+    runs = ROOT / "docs" / "runs"
 
-    def mean(r):
-        return statistics.mean(float(v) for k, v in r.items()
-                               if k.startswith("failures_per_seed/"))
-    one = "cpu-2026-12-19/table1-1env/sac"
-    cfg = json.loads((ROOT / "docs" / "runs" / one / "config.json").read_text())
-    assert (cfg["num_envs"], cfg["seeds"], cfg["task"]) == (1, 5, "walker_walk")
-    r = row(one, 100_000)
-    assert round(mean(r), 2) == 180.6 == float(r["violations/joint_velocity_constraint"])
-    assert sum(float(r[f"failures_per_seed_at/c=1/{i}"]) for i in range(5)) == 1
-    assert round(mean(row(one, 50_000)), 1) == 45.6
-    hundred = [mean(row(f"h200-2026-12-{d}/table1/sac", s)) for d in ("19", "17")
-               for s in (100_000, 50_000)]
-    assert [round(x, 2) for x in hundred] == [413.0, 77.33, 429.0, 93.56]
-    assert [round(180.6 / x, 2) for x in hundred[::2]] == [0.44, 0.42]
+    def rows(run, name):
+        with open(runs / run / name) as f:
+            return {int(r["env_steps"]): r for r in csv.DictReader(f)}
+
+    def seeds(r, key="failures_per_seed"):
+        return [float(v) for k, v in r.items() if k.rsplit("/", 1)[0] == key]
+    one, hundred = "cpu-2026-12-19/table1-1env/sac", ("h200-2026-12-19/table1/sac",
+                                                      "h200-2026-12-17/table1/sac")
+    cfgs = [json.loads((runs / r / "config.json").read_text()) for r in (one, *hundred)]
+    assert (cfgs[0]["num_envs"], cfgs[0]["seeds"]) == (1, 5)
+    assert [(c["num_envs"], c["seeds"]) for c in cfgs[1:]] == [(100, 9)] * 2
+    differ = {"num_envs", "seeds", "total_steps", "checkpoint_interval", "eval_obs_steps",
+              "progress", "run_dir"}  # layout, length, and what does not change training
+    for c in cfgs[1:]:
+        assert {k for k in c if c[k] != cfgs[0].get(k)} <= differ
+    r = rows(one, "train.csv")[100_000]
+    v = seeds(r)
+    assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (180.6, 120.25)
+    assert (min(v), max(v)) == (91, 414) and min(v) > 65.88
+    assert statistics.mean(v) == float(r["violations/joint_velocity_constraint"])
+    assert sum(seeds(r, "failures_per_seed_at/c=1")) == 1
+    assert round(statistics.mean(seeds(rows(one, "train.csv")[50_000])), 1) == 45.6
+    theirs = [[statistics.mean(seeds(rows(h, "train.csv")[s])) for s in (100_000, 50_000)]
+              for h in hundred]
+    assert [[round(x, 2) for x in t] for t in theirs] == [[413.0, 77.33], [429.0, 93.56]]
+    assert [round(statistics.mean(v) / t[0], 2) for t in theirs] == [0.44, 0.42]
+    assert float(rows("cpu-2026-12-17/early_sac", "train.csv")[100_000]["failures"]) == 309
+    returns = [round(float(rows(d, "eval.csv")[100_000]["return_mean"]), 2)
+               for d in (one, *hundred)]
+    assert returns == [784.4, 760.65, 754.55]
