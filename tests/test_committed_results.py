@@ -52,13 +52,16 @@ def test_committed_report_rebuilds_from_the_committed_logs(exp, tmp_path):
 
 
 @functools.cache
-def _margin_tool():  # the tool's module, loaded once
+def _tool(name: str):  # tools/<name>.py as a module, loaded once
     import importlib.util
-    spec = importlib.util.spec_from_file_location(
-        "joint_velocity_margin", ROOT / "tools" / "joint_velocity_margin.py")
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
     tool = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tool)
     return tool
+
+
+def _margin_tool():
+    return _tool("joint_velocity_margin")
 
 
 def test_joint_velocity_tool_random_actions():
@@ -209,12 +212,7 @@ def test_episode_start_failures_rebuild_from_the_committed_states(capsys, monkey
     8 with a hip fastest; and dm_control's own walker from its own random reset, 1000
     episodes of 100 steps under zero and under uniform random actions, as committed: zero
     actions never pass the 45.5 rad/s bound (fastest joint 40.3 rad/s)."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("episode_start",
-                                                  ROOT / "tools" / "episode_start.py")
-    tool = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(tool)
+    tool = _tool("episode_start")
     runs = [f"docs/runs/{d}/table1/{m}" for d, m in (
         ("h200-2026-12-17", "sac"), ("h200-2026-12-17", "saac-msd"), ("h200-2026-12-19", "sac"))]
     committed = (ROOT / "docs" / "runs" / "cpu-2026-12-19" / "episode_start" /

@@ -26,9 +26,10 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import joint_velocity_margin as jvm  # noqa: E402
+import joint_velocity_margin as jvm  # noqa: E402  (it puts the checkout on sys.path)
 
-EPISODE_LENGTH = 1000  # control steps; dm_control starts a new episode after them
+import envs  # noqa: E402
+from envs.env import EPISODE_LENGTH  # noqa: E402  (dm_control's time limit too)
 JOINTS = ("right_hip", "right_knee", "right_ankle", "left_hip", "left_knee", "left_ankle")
 
 
@@ -128,7 +129,6 @@ def main(argv=None) -> int:
     except ValueError:
         p.error(f"--coeffs {args.coeffs!r}: give numbers, comma-separated, e.g. 0.7,1")
     if args.runs:
-        import envs
         env = envs.make("walker_walk")
         try:  # every run is read and checked before anything is printed
             flagged = {run: flagged_states(run, env, args.stride) for run in args.runs}
