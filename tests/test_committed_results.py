@@ -276,3 +276,58 @@ def test_layout_comparison_rebuilds_from_the_committed_logs():
     returns = [round(float(rows(d, "eval.csv")[100_000]["return_mean"]), 2)
                for d in (one, *hundred)]
     assert returns == [784.4, 760.65, 754.55]
+
+
+def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
+    """docs/results.md's paragraph on SAAC-MSD in the paper's layout: 1 env per seed, 5
+    seeds, this CPU, the same config as the 1-env SAC run but the variant. At 100k env steps
+    it has 291.80 ± 95.77 failures per seed (146 to 419), all joint-velocity ones, 1.62 times
+    the 1-env SAC's 180.60 (Welch's t 1.4), where the 100-env pair (session 12) had 0.63
+    (268.78 against 429.00); level to 50k (40.2 and 45.6), then more in every 10k chunk (44
+    to 59 against 16 to 38); beta 6.3e-13 and 6.1e-13 at 100k; evaluation return 703.74 ±
+    127.48 against 784.40 ± 161.32, short of f·R* = 745.18; 2 and 1 failures at c = 1."""
+    import csv
+    import json
+    import math
+    import statistics
+
+    runs = ROOT / "docs" / "runs"
+
+    def rows(run, name):
+        with open(runs / run / name) as f:
+            return {int(r["env_steps"]): r for r in csv.DictReader(f)}
+
+    def seeds(r, key="failures_per_seed"):
+        return [float(v) for k, v in r.items() if k.rsplit("/", 1)[0] == key]
+    msd, sac = "cpu-2026-12-20/table1-1env/saac-msd", "cpu-2026-12-19/table1-1env/sac"
+    pair = "h200-2026-12-17/table1/"
+    cm, cs = (json.loads((runs / r / "config.json").read_text()) for r in (msd, sac))
+    assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
+    assert (cm["variant"], cm["num_envs"], cm["seeds"]) == ("saac-msd", 1, 5)
+    tm, ts = rows(msd, "train.csv"), rows(sac, "train.csv")
+    v, w = seeds(tm[100_000]), seeds(ts[100_000])
+    assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (291.8, 95.77)
+    assert (min(v), max(v)) == (146, 419)
+    assert statistics.mean(v) == float(tm[100_000]["violations/joint_velocity_constraint"])
+    assert round(statistics.mean(v) / statistics.mean(w), 2) == 1.62
+    t = (statistics.mean(v) - statistics.mean(w)) / math.sqrt(
+        statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
+    assert round(t, 1) == 1.4
+    theirs = [statistics.mean(seeds(rows(pair + m, "train.csv")[100_000]))
+              for m in ("saac-msd", "sac")]
+    assert [round(x, 2) for x in theirs] == [268.78, 429.0]
+    assert round(theirs[0] / theirs[1], 2) == 0.63
+    assert [round(statistics.mean(seeds(r[50_000])), 1) for r in (tm, ts)] == [40.2, 45.6]
+    chunk = lambda r: [float(r[s]["failures"]) - float(r[s - 10_000]["failures"])
+                       for s in range(60_000, 100_001, 10_000)]
+    assert [round(x) for x in (min(chunk(tm)), max(chunk(tm)))] == [44, 59]
+    assert [round(x) for x in (min(chunk(ts)), max(chunk(ts)))] == [16, 38]
+    assert all(a > b for a, b in zip(chunk(tm), chunk(ts)))
+    betas = [float(r[100_000]["beta"]) for r in (tm, rows(pair + "saac-msd", "train.csv"))]
+    assert [f"{b:.1e}" for b in betas] == ["6.3e-13", "6.1e-13"]
+    assert float(tm[40_000]["repulsion"]) < 0.005 < float(tm[10_000]["repulsion"])
+    ret = lambda r: rows(r, "eval.csv")[100_000]
+    assert [(round(float(ret(r)["return_mean"]), 2), round(float(ret(r)["return_std"]), 2))
+            for r in (msd, sac)] == [(703.74, 127.48), (784.4, 161.32)]
+    assert round(0.95 * float(ret(sac)["return_mean"]), 2) == 745.18
+    assert [sum(seeds(r[100_000], "failures_per_seed_at/c=1")) for r in (tm, ts)] == [2, 1]
