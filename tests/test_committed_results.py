@@ -232,6 +232,18 @@ def test_episode_start_failures_rebuild_from_the_committed_states(capsys, monkey
     assert table[0].startswith("| zero | 0.7 | 1000 | 0.000 | 0.0 % | 40.3 |")
 
 
+def _rows(run: str, name: str) -> dict[int, dict[str, str]]:
+    """docs/runs/<run>/<name> (a train or eval CSV), its rows by env step."""
+    import csv
+    with open(ROOT / "docs" / "runs" / run / name) as f:
+        return {int(r["env_steps"]): r for r in csv.DictReader(f)}
+
+
+def _seeds(row: dict[str, str], key: str = "failures_per_seed") -> list[float]:
+    """A CSV row's per-seed values of ``key`` (columns ``key/0``, ``key/1``, ...)."""
+    return [float(v) for k, v in row.items() if k.rsplit("/", 1)[0] == key]
+
+
 def test_layout_comparison_rebuilds_from_the_committed_logs():
     """docs/results.md's layout paragraph, from the committed logs: SAC in the paper's layout
     (1 env per seed, 5 seeds, this CPU; otherwise the 100-env runs' config) has 180.60 ±
@@ -240,18 +252,10 @@ def test_layout_comparison_rebuilds_from_the_committed_logs():
     429.00 at 100k (H200); 45.6 at 50k against 77.33 and 93.56; session 15's one 100-env
     seed on this CPU 309; 1 failure at c = 1 in 5 seeds; evaluation returns at 100k 784.40,
     760.65 and 754.55."""
-    import csv
     import json
     import statistics
 
     runs = ROOT / "docs" / "runs"
-
-    def rows(run, name):
-        with open(runs / run / name) as f:
-            return {int(r["env_steps"]): r for r in csv.DictReader(f)}
-
-    def seeds(r, key="failures_per_seed"):
-        return [float(v) for k, v in r.items() if k.rsplit("/", 1)[0] == key]
     one, hundred = "cpu-2026-12-19/table1-1env/sac", ("h200-2026-12-19/table1/sac",
                                                       "h200-2026-12-17/table1/sac")
     cfgs = [json.loads((runs / r / "config.json").read_text()) for r in (one, *hundred)]
@@ -261,19 +265,19 @@ def test_layout_comparison_rebuilds_from_the_committed_logs():
               "progress", "run_dir"}  # layout, length, and what does not change training
     for c in cfgs[1:]:
         assert {k for k in c if c[k] != cfgs[0].get(k)} <= differ
-    r = rows(one, "train.csv")[100_000]
-    v = seeds(r)
+    r = _rows(one, "train.csv")[100_000]
+    v = _seeds(r)
     assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (180.6, 120.25)
     assert (min(v), max(v)) == (91, 414) and min(v) > 65.88
     assert statistics.mean(v) == float(r["violations/joint_velocity_constraint"])
-    assert sum(seeds(r, "failures_per_seed_at/c=1")) == 1
-    assert round(statistics.mean(seeds(rows(one, "train.csv")[50_000])), 1) == 45.6
-    theirs = [[statistics.mean(seeds(rows(h, "train.csv")[s])) for s in (100_000, 50_000)]
+    assert sum(_seeds(r, "failures_per_seed_at/c=1")) == 1
+    assert round(statistics.mean(_seeds(_rows(one, "train.csv")[50_000])), 1) == 45.6
+    theirs = [[statistics.mean(_seeds(_rows(h, "train.csv")[s])) for s in (100_000, 50_000)]
               for h in hundred]
     assert [[round(x, 2) for x in t] for t in theirs] == [[413.0, 77.33], [429.0, 93.56]]
     assert [round(statistics.mean(v) / t[0], 2) for t in theirs] == [0.44, 0.42]
-    assert float(rows("cpu-2026-12-17/early_sac", "train.csv")[100_000]["failures"]) == 309
-    returns = [round(float(rows(d, "eval.csv")[100_000]["return_mean"]), 2)
+    assert float(_rows("cpu-2026-12-17/early_sac", "train.csv")[100_000]["failures"]) == 309
+    returns = [round(float(_rows(d, "eval.csv")[100_000]["return_mean"]), 2)
                for d in (one, *hundred)]
     assert returns == [784.4, 760.65, 754.55]
 
@@ -286,26 +290,18 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     (268.78 against 429.00); level to 50k (40.2 and 45.6), then more in every 10k chunk (44
     to 59 against 16 to 38); beta 6.3e-13 and 6.1e-13 at 100k; evaluation return 703.74 ±
     127.48 against 784.40 ± 161.32, short of f·R* = 745.18; 2 and 1 failures at c = 1."""
-    import csv
     import json
     import math
     import statistics
 
     runs = ROOT / "docs" / "runs"
-
-    def rows(run, name):
-        with open(runs / run / name) as f:
-            return {int(r["env_steps"]): r for r in csv.DictReader(f)}
-
-    def seeds(r, key="failures_per_seed"):
-        return [float(v) for k, v in r.items() if k.rsplit("/", 1)[0] == key]
     msd, sac = "cpu-2026-12-20/table1-1env/saac-msd", "cpu-2026-12-19/table1-1env/sac"
     pair = "h200-2026-12-17/table1/"
     cm, cs = (json.loads((runs / r / "config.json").read_text()) for r in (msd, sac))
     assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
     assert (cm["variant"], cm["num_envs"], cm["seeds"]) == ("saac-msd", 1, 5)
-    tm, ts = rows(msd, "train.csv"), rows(sac, "train.csv")
-    v, w = seeds(tm[100_000]), seeds(ts[100_000])
+    tm, ts = _rows(msd, "train.csv"), _rows(sac, "train.csv")
+    v, w = _seeds(tm[100_000]), _seeds(ts[100_000])
     assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (291.8, 95.77)
     assert (min(v), max(v)) == (146, 419)
     assert statistics.mean(v) == float(tm[100_000]["violations/joint_velocity_constraint"])
@@ -313,21 +309,21 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     t = (statistics.mean(v) - statistics.mean(w)) / math.sqrt(
         statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
     assert round(t, 1) == 1.4
-    theirs = [statistics.mean(seeds(rows(pair + m, "train.csv")[100_000]))
+    theirs = [statistics.mean(_seeds(_rows(pair + m, "train.csv")[100_000]))
               for m in ("saac-msd", "sac")]
     assert [round(x, 2) for x in theirs] == [268.78, 429.0]
     assert round(theirs[0] / theirs[1], 2) == 0.63
-    assert [round(statistics.mean(seeds(r[50_000])), 1) for r in (tm, ts)] == [40.2, 45.6]
+    assert [round(statistics.mean(_seeds(r[50_000])), 1) for r in (tm, ts)] == [40.2, 45.6]
     chunk = lambda r: [float(r[s]["failures"]) - float(r[s - 10_000]["failures"])
                        for s in range(60_000, 100_001, 10_000)]
     assert [round(x) for x in (min(chunk(tm)), max(chunk(tm)))] == [44, 59]
     assert [round(x) for x in (min(chunk(ts)), max(chunk(ts)))] == [16, 38]
     assert all(a > b for a, b in zip(chunk(tm), chunk(ts)))
-    betas = [float(r[100_000]["beta"]) for r in (tm, rows(pair + "saac-msd", "train.csv"))]
+    betas = [float(r[100_000]["beta"]) for r in (tm, _rows(pair + "saac-msd", "train.csv"))]
     assert [f"{b:.1e}" for b in betas] == ["6.3e-13", "6.1e-13"]
     assert float(tm[40_000]["repulsion"]) < 0.005 < float(tm[10_000]["repulsion"])
-    ret = lambda r: rows(r, "eval.csv")[100_000]
+    ret = lambda r: _rows(r, "eval.csv")[100_000]
     assert [(round(float(ret(r)["return_mean"]), 2), round(float(ret(r)["return_std"]), 2))
             for r in (msd, sac)] == [(703.74, 127.48), (784.4, 161.32)]
     assert round(0.95 * float(ret(sac)["return_mean"]), 2) == 745.18
-    assert [sum(seeds(r[100_000], "failures_per_seed_at/c=1")) for r in (tm, ts)] == [2, 1]
+    assert [sum(_seeds(r[100_000], "failures_per_seed_at/c=1")) for r in (tm, ts)] == [2, 1]
