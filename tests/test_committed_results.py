@@ -287,9 +287,11 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     seeds, this CPU, the same config as the 1-env SAC run but the variant. At 100k env steps
     it has 291.80 ± 95.77 failures per seed (146 to 419), all joint-velocity ones, 1.62 times
     the 1-env SAC's 180.60 (Welch's t 1.4), where the 100-env pair (session 12) had 0.63
-    (268.78 against 429.00); level to 50k (40.2 and 45.6), then more in every 10k chunk (44
-    to 59 against 16 to 38); beta 6.3e-13 and 6.1e-13 at 100k; evaluation return 703.74 ±
-    127.48 against 784.40 ± 161.32, short of f·R* = 745.18; 2 and 1 failures at c = 1."""
+    (268.78 against 429.00), so 1.09 times that pair's SAAC-MSD; level to 50k (40.2 and
+    45.6), then more in every 10k chunk (44 to 59 against 16 to 38); at 40k beta 2.9e-5
+    (100-env 4.0e-5) and repulsion 0.004 (0.003), from 0.19 at 10k; at 50k beta 1.9e-6 and
+    beta x repulsion 3e-10; evaluation return 703.74 ± 127.48 against 784.40 ± 161.32, never
+    reaching f·R* = 745.18 (0.95 of SAC's best seed mean); 2 and 1 failures at c = 1."""
     import json
     import math
     import statistics
@@ -301,6 +303,7 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
     assert (cm["variant"], cm["num_envs"], cm["seeds"]) == ("saac-msd", 1, 5)
     tm, ts = _rows(msd, "train.csv"), _rows(sac, "train.csv")
+    tp = _rows(pair + "saac-msd", "train.csv")
     v, w = _seeds(tm[100_000]), _seeds(ts[100_000])
     assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (291.8, 95.77)
     assert (min(v), max(v)) == (146, 419)
@@ -309,21 +312,26 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     t = (statistics.mean(v) - statistics.mean(w)) / math.sqrt(
         statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
     assert round(t, 1) == 1.4
-    theirs = [statistics.mean(_seeds(_rows(pair + m, "train.csv")[100_000]))
-              for m in ("saac-msd", "sac")]
+    theirs = [statistics.mean(_seeds(r[100_000])) for r in (tp, _rows(pair + "sac", "train.csv"))]
     assert [round(x, 2) for x in theirs] == [268.78, 429.0]
     assert round(theirs[0] / theirs[1], 2) == 0.63
+    assert round(statistics.mean(v) / theirs[0], 2) == 1.09
     assert [round(statistics.mean(_seeds(r[50_000])), 1) for r in (tm, ts)] == [40.2, 45.6]
     chunk = lambda r: [float(r[s]["failures"]) - float(r[s - 10_000]["failures"])
-                       for s in range(60_000, 100_001, 10_000)]
+                       for s in range(60_000, 100_001, 10_000)]  # 50k-60k ... 90k-100k
     assert [round(x) for x in (min(chunk(tm)), max(chunk(tm)))] == [44, 59]
     assert [round(x) for x in (min(chunk(ts)), max(chunk(ts)))] == [16, 38]
     assert all(a > b for a, b in zip(chunk(tm), chunk(ts)))
-    betas = [float(r[100_000]["beta"]) for r in (tm, _rows(pair + "saac-msd", "train.csv"))]
-    assert [f"{b:.1e}" for b in betas] == ["6.3e-13", "6.1e-13"]
-    assert float(tm[40_000]["repulsion"]) < 0.005 < float(tm[10_000]["repulsion"])
-    ret = lambda r: _rows(r, "eval.csv")[100_000]
-    assert [(round(float(ret(r)["return_mean"]), 2), round(float(ret(r)["return_std"]), 2))
-            for r in (msd, sac)] == [(703.74, 127.48), (784.4, 161.32)]
-    assert round(0.95 * float(ret(sac)["return_mean"]), 2) == 745.18
+    f = lambda r, s, k: float(r[s][k])
+    assert [f"{f(r, 40_000, 'beta'):.1e}" for r in (tm, tp)] == ["2.9e-05", "4.0e-05"]
+    assert [round(f(r, 40_000, "repulsion"), 3) for r in (tm, tp)] == [0.004, 0.003]
+    assert round(f(tm, 10_000, "repulsion"), 2) == 0.19
+    assert f"{f(tm, 50_000, 'beta'):.1e}" == "1.9e-06"
+    assert f"{f(tm, 50_000, 'beta') * f(tm, 50_000, 'repulsion'):.0e}" == "3e-10"
+    ev = {r: _rows(r, "eval.csv") for r in (msd, sac)}
+    assert [(round(float(ev[r][100_000]["return_mean"]), 2),
+             round(float(ev[r][100_000]["return_std"]), 2)) for r in (msd, sac)] == [
+        (703.74, 127.48), (784.4, 161.32)]
+    best = {r: max(float(x["return_mean"]) for x in ev[r].values()) for r in (msd, sac)}
+    assert round(0.95 * best[sac], 2) == 745.18 > best[msd]  # SAAC-MSD: "not reached"
     assert [sum(_seeds(r[100_000], "failures_per_seed_at/c=1")) for r in (tm, ts)] == [2, 1]
