@@ -60,16 +60,12 @@ def _tool(name: str):  # tools/<name>.py as a module, loaded once
     return tool
 
 
-def _margin_tool():
-    return _tool("joint_velocity_margin")
-
-
 def test_joint_velocity_tool_random_actions():
     """The tool's random actions: uniform ones drawn with one key a step (as its rows in
     results.md were); saturated ones -1 or +1, each draw held for K steps."""
     import jax
     import numpy as np
-    tool = _margin_tool()
+    tool = _tool("joint_velocity_margin")
     assert [tool.hold_steps(k) for k in ("uniform", "sign", "sign-hold-10")] == [0, 1, 10]
     for bad in ("sign-hold-0", "sign-hold-x", "sign-hold-", "bang"):
         with pytest.raises(ValueError, match="unknown --actions kind"):
@@ -98,7 +94,7 @@ def test_joint_velocity_tool_training_rows(tmp_path):
 
     import envs
     from saacjax import replay
-    tool = _margin_tool()
+    tool = _tool("joint_velocity_margin")
     env = envs.make("walker_walk")
     cols, _ = tool.joint_speed_columns(env)
     n_obs, n_act, k = env.observation_size, env.action_size, len(env.constraint_names)
@@ -145,7 +141,7 @@ def test_joint_velocity_tool_refuses_a_bad_training_before_it_trains(tmp_path):
     """--train-sac's config: Table 1's SAC, 1 seed, 100 envs, one evaluation episode at the
     end; a window the rows could not be checked at, a buffer too small and a run directory
     already there are refused before any training."""
-    tool = _margin_tool()
+    tool = _tool("joint_velocity_margin")
     cfg = tool.sac_config(20_000, tmp_path, 10_000)
     assert (cfg.variant, cfg.seeds, cfg.num_envs, cfg.total_steps) == ("sac", 1, 100, 20_000)
     assert (cfg.eval_interval, cfg.eval_episodes, cfg.log_interval) == (20_000, 1, 10_000)
@@ -160,16 +156,21 @@ def test_joint_velocity_tool_refuses_a_bad_training_before_it_trains(tmp_path):
         tool.sac_config(20_000, tmp_path, 10_000)
 
 
+def _early_sac_rows() -> list[dict[str, str]]:
+    """train.csv of docs/runs/cpu-2026-12-17/early_sac (it has no JSONL logs)."""
+    import csv
+    with open(ROOT / "docs" / "runs" / "cpu-2026-12-17" / "early_sac" / "train.csv") as f:
+        return list(csv.DictReader(f))
+
+
 def test_early_sac_failures_rebuild_from_the_committed_logs():
     """results.md's early-training table (tools/joint_velocity_margin.py --train-sac 100000,
     this CPU): the run's own train.csv gives 309 failures at c = 0.7 in 100k steps, every one
     a joint-velocity violation, and 1 at c = 1; per window, the failures per 1000 that the
     tool's output (output.md, from the replay buffer) lists."""
-    import csv
     import re
     exp = ROOT / "docs" / "runs" / "cpu-2026-12-17" / "early_sac"
-    with open(exp / "train.csv") as f:
-        rows = list(csv.DictReader(f))
+    rows = _early_sac_rows()
     assert [int(r["env_steps"]) for r in rows] == list(range(10_000, 100_001, 10_000))
     last = rows[-1]
     assert float(last["failures"]) == 309 == float(last["violations/joint_velocity_constraint"])
@@ -187,7 +188,7 @@ def test_joint_velocity_shares_rebuild_from_the_committed_states():
     bound at c = 0.7 and c = 1 (tools/joint_velocity_margin.py), from the committed states,
     whose own constraint flags agree with the 45.5 rad/s bound (checked by the tool)."""
     import envs
-    tool = _margin_tool()
+    tool = _tool("joint_velocity_margin")
     env = envs.make("walker_walk")
     cols, flag = tool.joint_speed_columns(env)
     assert (cols, flag) == (slice(18, 24), 25)  # 7 bodies x 2 + height, qvel[3:9], flags
@@ -232,16 +233,12 @@ def test_episode_start_failures_rebuild_from_the_committed_states(capsys, monkey
     assert table[0].startswith("| zero | 0.7 | 1000 | 0.000 | 0.0 % | 40.3 |")
 
 
-def _rows(run: str, name: str) -> dict[int, dict[str, str]]:
-    """docs/runs/<run>/<name> (a train or eval CSV), its rows by env step."""
-    import csv
-    with open(ROOT / "docs" / "runs" / run / name) as f:
-        return {int(r["env_steps"]): r for r in csv.DictReader(f)}
-
-
-def _seeds(row: dict[str, str], key: str = "failures_per_seed") -> list[float]:
-    """A CSV row's per-seed values of ``key`` (columns ``key/0``, ``key/1``, ...)."""
-    return [float(v) for k, v in row.items() if k.rsplit("/", 1)[0] == key]
+def _run(path: str) -> tuple[dict, dict[int, dict], dict[int, dict]]:
+    """docs/runs/<path> as experiments.report reads it (report.load_run): its config, and its
+    train and eval rows (per-seed values as lists) by env step."""
+    run = report.load_run(ROOT / "docs" / "runs" / path)
+    by_step = lambda rows: {r["env_steps"]: r for r in rows}
+    return run.config, by_step(run.train_rows), by_step(run.eval_rows)
 
 
 def test_layout_comparison_rebuilds_from_the_committed_logs():
@@ -252,33 +249,32 @@ def test_layout_comparison_rebuilds_from_the_committed_logs():
     429.00 at 100k (H200); 45.6 at 50k against 77.33 and 93.56; session 15's one 100-env
     seed on this CPU 309; 1 failure at c = 1 in 5 seeds; evaluation returns at 100k 784.40,
     760.65 and 754.55."""
-    import json
     import statistics
 
-    runs = ROOT / "docs" / "runs"
     one, hundred = "cpu-2026-12-19/table1-1env/sac", ("h200-2026-12-19/table1/sac",
                                                       "h200-2026-12-17/table1/sac")
-    cfgs = [json.loads((runs / r / "config.json").read_text()) for r in (one, *hundred)]
+    (cfg, train, ev), *others = [_run(r) for r in (one, *hundred)]
+    cfgs = [cfg] + [o[0] for o in others]
     assert (cfgs[0]["num_envs"], cfgs[0]["seeds"]) == (1, 5)
     assert [(c["num_envs"], c["seeds"]) for c in cfgs[1:]] == [(100, 9)] * 2
     differ = {"num_envs", "seeds", "total_steps", "checkpoint_interval", "eval_obs_steps",
               "progress", "run_dir"}  # layout, length, and what does not change training
     for c in cfgs[1:]:
         assert {k for k in c if c[k] != cfgs[0].get(k)} <= differ
-    r = _rows(one, "train.csv")[100_000]
-    v = _seeds(r)
+    r = train[100_000]
+    v = r["failures_per_seed"]
     assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (180.6, 120.25)
     assert (min(v), max(v)) == (91, 414) and min(v) > 65.88
     assert statistics.mean(v) == float(r["violations/joint_velocity_constraint"])
-    assert sum(_seeds(r, "failures_per_seed_at/c=1")) == 1
-    assert round(statistics.mean(_seeds(_rows(one, "train.csv")[50_000])), 1) == 45.6
-    theirs = [[statistics.mean(_seeds(_rows(h, "train.csv")[s])) for s in (100_000, 50_000)]
-              for h in hundred]
+    assert sum(r["failures_per_seed_at/c=1"]) == 1
+    assert round(statistics.mean(train[50_000]["failures_per_seed"]), 1) == 45.6
+    theirs = [[statistics.mean(o[1][s]["failures_per_seed"]) for s in (100_000, 50_000)]
+              for o in others]
     assert [[round(x, 2) for x in t] for t in theirs] == [[413.0, 77.33], [429.0, 93.56]]
     assert [round(statistics.mean(v) / t[0], 2) for t in theirs] == [0.44, 0.42]
-    assert float(_rows("cpu-2026-12-17/early_sac", "train.csv")[100_000]["failures"]) == 309
-    returns = [round(float(_rows(d, "eval.csv")[100_000]["return_mean"]), 2)
-               for d in (one, *hundred)]
+    early = {int(r["env_steps"]): r for r in _early_sac_rows()}
+    assert float(early[100_000]["failures"]) == 309
+    returns = [round(float(e[100_000]["return_mean"]), 2) for e in [ev] + [o[2] for o in others]]
     assert returns == [784.4, 760.65, 754.55]
 
 
@@ -292,19 +288,15 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     (100-env 4.0e-5) and repulsion 0.004 (0.003), from 0.19 at 10k; at 50k beta 1.9e-6 and
     beta x repulsion 3e-10; evaluation return 703.74 ± 127.48 against 784.40 ± 161.32, never
     reaching f·R* = 745.18 (0.95 of SAC's best seed mean); 2 and 1 failures at c = 1."""
-    import json
     import math
     import statistics
 
-    runs = ROOT / "docs" / "runs"
-    msd, sac = "cpu-2026-12-20/table1-1env/saac-msd", "cpu-2026-12-19/table1-1env/sac"
-    pair = "h200-2026-12-17/table1/"
-    cm, cs = (json.loads((runs / r / "config.json").read_text()) for r in (msd, sac))
+    (cm, tm, em), (cs, ts, es) = (_run(r) for r in ("cpu-2026-12-20/table1-1env/saac-msd",
+                                                     "cpu-2026-12-19/table1-1env/sac"))
+    tp, tps = (_run(f"h200-2026-12-17/table1/{m}")[1] for m in ("saac-msd", "sac"))
     assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
     assert (cm["variant"], cm["num_envs"], cm["seeds"]) == ("saac-msd", 1, 5)
-    tm, ts = _rows(msd, "train.csv"), _rows(sac, "train.csv")
-    tp = _rows(pair + "saac-msd", "train.csv")
-    v, w = _seeds(tm[100_000]), _seeds(ts[100_000])
+    v, w = tm[100_000]["failures_per_seed"], ts[100_000]["failures_per_seed"]
     assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (291.8, 95.77)
     assert (min(v), max(v)) == (146, 419)
     assert statistics.mean(v) == float(tm[100_000]["violations/joint_velocity_constraint"])
@@ -312,11 +304,12 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     t = (statistics.mean(v) - statistics.mean(w)) / math.sqrt(
         statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
     assert round(t, 1) == 1.4
-    theirs = [statistics.mean(_seeds(r[100_000])) for r in (tp, _rows(pair + "sac", "train.csv"))]
+    theirs = [statistics.mean(r[100_000]["failures_per_seed"]) for r in (tp, tps)]
     assert [round(x, 2) for x in theirs] == [268.78, 429.0]
     assert round(theirs[0] / theirs[1], 2) == 0.63
     assert round(statistics.mean(v) / theirs[0], 2) == 1.09
-    assert [round(statistics.mean(_seeds(r[50_000])), 1) for r in (tm, ts)] == [40.2, 45.6]
+    assert [round(statistics.mean(r[50_000]["failures_per_seed"]), 1) for r in (tm, ts)] == [
+        40.2, 45.6]
     chunk = lambda r: [float(r[s]["failures"]) - float(r[s - 10_000]["failures"])
                        for s in range(60_000, 100_001, 10_000)]  # 50k-60k ... 90k-100k
     assert [round(x) for x in (min(chunk(tm)), max(chunk(tm)))] == [44, 59]
@@ -328,10 +321,9 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     assert round(f(tm, 10_000, "repulsion"), 2) == 0.19
     assert f"{f(tm, 50_000, 'beta'):.1e}" == "1.9e-06"
     assert f"{f(tm, 50_000, 'beta') * f(tm, 50_000, 'repulsion'):.0e}" == "3e-10"
-    ev = {r: _rows(r, "eval.csv") for r in (msd, sac)}
-    assert [(round(float(ev[r][100_000]["return_mean"]), 2),
-             round(float(ev[r][100_000]["return_std"]), 2)) for r in (msd, sac)] == [
+    assert [(round(float(e[100_000]["return_mean"]), 2),
+             round(float(e[100_000]["return_std"]), 2)) for e in (em, es)] == [
         (703.74, 127.48), (784.4, 161.32)]
-    best = {r: max(float(x["return_mean"]) for x in ev[r].values()) for r in (msd, sac)}
-    assert round(0.95 * best[sac], 2) == 745.18 > best[msd]  # SAAC-MSD: "not reached"
-    assert [sum(_seeds(r[100_000], "failures_per_seed_at/c=1")) for r in (tm, ts)] == [2, 1]
+    best = [max(float(x["return_mean"]) for x in e.values()) for e in (em, es)]
+    assert round(0.95 * best[1], 2) == 745.18 > best[0]  # SAAC-MSD: "not reached"
+    assert [sum(r[100_000]["failures_per_seed_at/c=1"]) for r in (tm, ts)] == [2, 1]
