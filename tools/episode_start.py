@@ -33,27 +33,21 @@ from envs.env import EPISODE_LENGTH  # noqa: E402  (dm_control's time limit too)
 JOINTS = ("right_hip", "right_knee", "right_ankle", "left_hip", "left_knee", "left_ankle")
 
 
-def check_run(run: pathlib.Path, env) -> list[pathlib.Path]:
-    """The saved evaluation states of ``run``, in step order. Raises ValueError where it is
-    not a walker_walk run with them, or where their joint-velocity flag disagrees with the
-    run's bound (tools/joint_velocity_margin.py's checks)."""
-    files = sorted((run / "eval_obs").glob("*.npy"), key=lambda p: int(p.stem))
-    if not (run / "config.json").is_file() or not files:
-        raise ValueError(f"{run}: not a run directory with config.json and eval_obs/*.npy")
-    jvm.run_dir_rows(run, env, [])
-    return files
-
-
 def flagged_states(run: pathlib.Path, env, stride: int) -> list[dict]:
     """One dict per saved evaluation state of ``run`` whose joint-velocity flag is set:
-    env_steps (of the evaluation), seed, episode, step (of the episode), joint, speed."""
+    env_steps (of the evaluation), seed, episode, step (of the episode), joint, speed.
+    Raises ValueError where ``run`` is not a walker_walk run with saved states, where their
+    flag disagrees with the run's bound (tools/joint_velocity_margin.py's checks), or where
+    they were not saved every ``stride``-th step."""
+    if not (run / "config.json").is_file() or not any((run / "eval_obs").glob("*.npy")):
+        raise ValueError(f"{run}: not a run directory with config.json and eval_obs/*.npy")
     cols, flag = jvm.joint_speed_columns(env)
+    per_episode = -(-EPISODE_LENGTH // stride)  # states saved at steps 0, stride, ...
     out = []
-    for path in check_run(run, env):
-        obs = np.load(path)  # [seeds, episodes, states, obs]
-        if -(-EPISODE_LENGTH // stride) != obs.shape[2]:
+    for path, obs in jvm.eval_states(run, env):  # obs: [seeds, episodes, states, obs]
+        if obs.shape[2] != per_episode:
             raise ValueError(f"{path}: {obs.shape[2]} states per episode, not the "
-                             f"{-(-EPISODE_LENGTH // stride)} of every {stride}th step: "
+                             f"{per_episode} of every {stride}th step: "
                              f"pass the --stride its states were saved at")
         speed = np.abs(obs[..., cols])
         for s, e, k in np.argwhere(obs[..., flag] == 0):

@@ -59,14 +59,17 @@ def shares(speed: np.ndarray, coeffs) -> dict:
     return {c: float((speed > bound(c)).mean()) for c in coeffs}
 
 
-def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
+def eval_states(run: pathlib.Path, env):
+    """(path, obs) for each file of visited evaluation states of walker_walk run ``run``
+    (eval_obs/<env_steps>.npy, [seeds, episodes, states, obs]), in step order, each checked
+    as it is loaded: the run's task, the observation size, and the joint-velocity flag
+    against the run's own bound. Raises ValueError on the first that fails."""
     cols, flag = joint_speed_columns(env)
     cfg = json.loads((run / "config.json").read_text())
     if cfg.get("task") != "walker_walk":
         raise ValueError(f"{run} is a {cfg.get('task')} run: this tool reads walker_walk's "
                          f"observations only")
     c_run = presets.setting(cfg["task"], cfg.get("env_overrides"), "safety_coeff")
-    rows = []
     for path in sorted((run / "eval_obs").glob("*.npy"), key=lambda p: int(p.stem)):
         obs = np.load(path)
         if obs.shape[-1] != env.observation_size:
@@ -78,6 +81,14 @@ def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
             raise ValueError(f"{path}: the joint-velocity flag disagrees with the bound "
                              f"{bound(c_run):g} on {1 - agree:.2%} of states: not the "
                              f"walker's observation layout")
+        yield path, obs
+
+
+def run_dir_rows(run: pathlib.Path, env, coeffs) -> list[dict]:
+    cols, _ = joint_speed_columns(env)
+    rows = []
+    for path, obs in eval_states(run, env):
+        speed = np.abs(obs[..., cols]).max(-1)
         rows.append(dict(source=f"{run.name} eval states at {int(path.stem):,}",
                          states=speed.size, max=float(speed.max()), over=shares(speed, coeffs)))
     return rows
