@@ -327,3 +327,116 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     best = [max(float(x["return_mean"]) for x in e.values()) for e in (em, es)]
     assert round(0.95 * best[1], 2) == 745.18 > best[0]  # SAAC-MSD: "not reached"
     assert [sum(r[100_000]["failures_per_seed_at/c=1"]) for r in (tm, ts)] == [2, 1]
+
+
+def _welch(v: list[float], w: list[float]) -> float:
+    """Welch's t of mean(w) - mean(v), with the seeds' sample variances."""
+    import math
+    import statistics
+    return (statistics.mean(w) - statistics.mean(v)) / math.sqrt(
+        statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
+
+
+def test_sac_to_1m_rebuilds_from_the_committed_logs():
+    """docs/results.md's Table 1 SAC row and its verdicts, from session 32's run (9 seeds x
+    1M env steps, 100 envs per seed, H200): 777.78 ± 326.19 failures at c = 0.7 (338 to
+    1,313; 772.22 joint-velocity, 5.56 joint-angle per seed), 390.00, 590.22 and 614.00 by
+    100k, 200k and 300k; after 300k, the seven chunks holding the episodes' first 100 steps
+    add 19.0 to 26.6 per seed (23.3 on average) and the other 63 chunks 0.89; 3 failures at
+    c = 1 (seed 1 by 10k, seed 0 by 150k, seed 5 by 710k); R* = 970.56 at 840k, f·R* =
+    922.03 first reached at 210k; final return 967.95 ± 5.31."""
+    import statistics
+
+    cfg, train, ev = _run("h200-2026-12-20/table1/sac")
+    assert (cfg["variant"], cfg["seeds"], cfg["num_envs"], cfg["total_steps"]) == (
+        "sac", 9, 100, 1_000_000)
+    assert max(train) == max(ev) == 1_000_000
+    last = train[1_000_000]
+    v = last["failures_per_seed"]
+    assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (777.78, 326.19)
+    assert (min(v), max(v)) == (338, 1313) and sum(v) == 7000
+    assert [round(float(last[f"violations/joint_{k}_constraint"]), 2)
+            for k in ("velocity", "angle")] == [772.22, 5.56]
+    mean = lambda s: round(statistics.mean(train[s]["failures_per_seed"]), 2)
+    assert [mean(s) for s in (100_000, 200_000, 300_000)] == [390.0, 590.22, 614.0]
+    assert round(mean(1_000_000) - mean(300_000), 2) == 163.78
+    chunk = {s: statistics.mean(train[s]["failures_per_seed"])
+             - statistics.mean(train[s - 10_000]["failures_per_seed"])
+             for s in range(310_000, 1_000_001, 10_000)}
+    starts = [chunk[s] for s in chunk if s % 100_000 == 10_000]  # each env's first 100 steps
+    assert len(starts) == 7 and len(chunk) - len(starts) == 63
+    assert (round(min(starts), 1), round(max(starts), 1)) == (19.0, 26.6)
+    assert round(statistics.mean(starts), 1) == 23.3
+    assert round(sum(chunk.values()) - sum(starts), 2) == 0.89
+    at1 = {s: train[s]["failures_per_seed_at/c=1"] for s in train}
+    firsts = {seed: min(s for s in at1 if at1[s][seed] > 0)
+              for seed in range(9) if at1[1_000_000][seed] > 0}
+    assert firsts == {1: 10_000, 0: 150_000, 5: 710_000} and sum(at1[1_000_000]) == 3
+    returns = {s: float(e["return_mean"]) for s, e in ev.items()}
+    best = max(returns, key=returns.get)
+    assert (best, round(returns[best], 2), round(0.95 * returns[best], 2)) == (
+        840_000, 970.56, 922.03)
+    assert min(s for s in returns if s > 0 and returns[s] >= 0.95 * returns[best]) == 210_000
+    assert (round(returns[1_000_000], 2), round(float(ev[1_000_000]["return_std"]), 2)) == (
+        967.95, 5.31)
+
+
+def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
+    """docs/results.md's comparison of session 32's SAAC-MSD alone (to 190k) with its SAC,
+    and docs/benchmarks.md's chunk times of the two: failures 229.56 ± 149.73 against 390.00
+    ± 161.34 at 100k (0.59, Welch's t 2.1) and 267.11 ± 166.72 against 586.78 ± 288.38 at
+    190k (0.46, t 2.7), where session 12's pair had 0.63 and 0.55 (t 2.3, 1.6, and 1.5 at
+    620k); level at 50k in both pairs; c = 1: 5 failures (seed 1 by 10k, 2 and 5 by 30k, 0
+    by 70k) against SAC's 2; beta and the repulsion fading as stated; evaluation ahead of SAC
+    from 70k to 90k (801.78 against 673.31); a 10k chunk 5.80 s (SAC) and 7.70 s (SAAC-MSD)."""
+    import json
+    import statistics
+
+    (cm, tm, em), (cs, ts, es) = (_run(f"h200-2026-12-20/table1/{m}")
+                                  for m in ("saac-msd", "sac"))
+    assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
+    assert max(tm) == 190_000 and max(em) == 90_000
+    f = lambda r, s: r[s]["failures_per_seed"]
+    stats = lambda v: (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2))
+    assert [stats(f(r, 100_000)) for r in (tm, ts)] == [(229.56, 149.73), (390.0, 161.34)]
+    assert [stats(f(r, 190_000)) for r in (tm, ts)] == [(267.11, 166.72), (586.78, 288.38)]
+    ratio = lambda a, b, s: round(statistics.mean(f(a, s)) / statistics.mean(f(b, s)), 2)
+    assert [ratio(tm, ts, s) for s in (100_000, 190_000)] == [0.59, 0.46]
+    assert [round(_welch(f(tm, s), f(ts, s)), 1) for s in (100_000, 190_000)] == [2.1, 2.7]
+    tp, tps = (_run(f"h200-2026-12-17/table1/{m}")[1] for m in ("saac-msd", "sac"))
+    assert [ratio(tp, tps, s) for s in (100_000, 190_000)] == [0.63, 0.55]
+    assert [round(_welch(f(tp, s), f(tps, s)), 1) for s in (100_000, 190_000, 620_000)] == [
+        2.3, 1.6, 1.5]
+    assert [round(statistics.mean(f(r, 50_000)), 1) for r in (tm, ts, tp, tps)] == [
+        77.0, 85.2, 91.4, 93.6]
+    at1 = {s: tm[s]["failures_per_seed_at/c=1"] for s in tm}
+    assert at1[190_000] == [1, 1, 1, 0, 0, 2, 0, 0, 0]
+    firsts = {seed: min(s for s in at1 if at1[s][seed] > 0) for seed in (0, 1, 2, 5)}
+    assert firsts == {1: 10_000, 2: 30_000, 5: 30_000, 0: 70_000}
+    assert at1[30_000][5] == 2 and sum(ts[190_000]["failures_per_seed_at/c=1"]) == 2
+    g = lambda r, s, k: float(r[s][k])
+    assert [f"{g(tm, s, 'beta'):.1e}" for s in (10_000, 40_000, 50_000, 100_000)] == [
+        "1.0e-02", "4.2e-05", "2.0e-06", "6.2e-13"]
+    assert [round(g(tm, s, "repulsion"), 3) for s in (20_000, 40_000)] == [0.187, 0.003]
+    for r in (tm, tp):  # at 50k: beta about 2e-6, beta x repulsion about 4e-10; then / 20, / 390
+        assert round(g(r, 50_000, "beta") * 1e6) == 2
+        assert round(g(r, 50_000, "beta") * g(r, 50_000, "repulsion") * 1e10) in (3, 4)
+        for s in range(50_000, 100_000, 10_000):
+            assert round(g(r, s, "beta") / g(r, s + 10_000, "beta")) in (20, 21)
+            prod = lambda t: g(r, t, "beta") * g(r, t, "repulsion")
+            assert 380 < prod(s) / prod(s + 10_000) < 400
+    ret = lambda e, s: round(float(e[s]["return_mean"]), 2)
+    assert all(ret(em, s) > ret(es, s) for s in (70_000, 80_000, 90_000))
+    assert ret(em, 60_000) < ret(es, 60_000)
+    assert (ret(em, 90_000), ret(es, 90_000)) == (801.78, 673.31)
+    chunks = lambda r: [g(r, s, "time_s") - g(r, s - 10_000, "time_s")
+                        for s in sorted(r) if s - 10_000 in r]
+    assert [round(statistics.median(chunks(r)), 2) for r in (ts, tm)] == [5.8, 7.7]
+    assert [round(g(r, 10_000, "time_s"), 1) for r in (ts, tm)] == [70.5, 63.1]
+    per_step = lambda r: (g(r, 190_000, "time_s") - g(r, 10_000, "time_s")) / 180_000 * 1e3
+    assert [round(per_step(r), 2) for r in (ts, tm)] == [0.61, 0.77]
+    exp = ROOT / "docs" / "runs" / "h200-2026-12-20" / "table1"
+    summary = json.loads((exp / "sac" / "summary.json").read_text())
+    assert (round(g(ts, 1_000_000, "time_s"), 1), round(summary["wall_time_s"], 1)) == (
+        648.8, 726.5)
+    assert "[table1] sac: 769 s" in (exp / "call2.log").read_text()
