@@ -14,7 +14,9 @@ eval_obs/<env_steps>.npy where states were saved). Written into DIR:
 A table whose methods were trained in different sessions (so in different experiment
 directories, e.g. docs/runs/<card>-<date>/table1/) is reported from one of them with
 ``--join OTHER_DIR``: the other directories' methods join its table, and joined.json records
-them there, so that ``python -m experiments.report DIR`` alone rebuilds the joined table.
+them there, so that ``python -m experiments.report DIR`` alone rebuilds the joined table. A
+method found in several of the directories with disjoint seeds (seed blocks trained in
+different sessions) is one row of all its seeds.
 
 The numbers come from experiments.metrics; see its docstring for the conventions.
 """
@@ -46,6 +48,7 @@ class Run:
     summary: dict | None  # None while the run is not finished
     state_files: dict  # env_steps -> path of eval_obs/<env_steps>.npy (a list: seed blocks)
     blocks: list = dataclasses.field(default_factory=list)  # seed-block dirs joined, if any
+    parts: list = dataclasses.field(default_factory=list)  # the single runs joined, if any
 
     @property
     def finished(self) -> bool:
@@ -104,52 +107,64 @@ def _join_rows(rows: Sequence[Mapping], seeds: Sequence[int]) -> dict:
 
 
 def join_blocks(method: str, method_dir: pathlib.Path) -> Run:
-    """The seed blocks ``method_dir/seeds-<a>-<b>/`` of one method as one Run.
-
-    The blocks must be one protocol's runs (configs equal but for seed, seeds and run_dir)
-    with disjoint seeds; the joined rows are the env steps that every block has logged, so a
-    block still training makes the joined run unfinished at its own progress."""
-    blocks = []
-    for p in sorted(method_dir.iterdir()):
-        if protocols.parse_block_dir(p.name) is not None and (p / "config.json").exists():
-            blocks.append(load_run(p, method))
+    """The seed blocks ``method_dir/seeds-<a>-<b>/`` of one method as one Run (join_runs)."""
+    blocks = [load_run(p, method) for p in sorted(method_dir.iterdir())
+              if protocols.parse_block_dir(p.name) is not None and (p / "config.json").exists()]
     if not blocks:
         raise ValueError(f"{method_dir} holds no run (config.json) and no seed blocks")
-    blocks.sort(key=lambda r: r.config["seed"])
+    return join_runs(method, blocks, method_dir)
+
+
+def _seed_range(run: Run) -> set[int]:
+    return set(range(run.config["seed"], run.config["seed"] + run.config["seeds"]))
+
+
+def join_runs(method: str, runs: Sequence[Run], method_dir: pathlib.Path) -> Run:
+    """Runs of one method with disjoint seeds as one Run at method_dir: the seed blocks of one
+    method directory, or one method's seeds trained in several experiment directories
+    (sessions). A run that is itself joined joins by its parts.
+
+    The runs must be one protocol's (configs equal but for seed, seeds and run_dir) with
+    disjoint seeds; the joined rows are the env steps that every run has logged, so a run
+    still training makes the joined run unfinished at its own progress."""
+    parts = sorted((p for r in runs for p in (r.parts or [r])), key=lambda r: r.config["seed"])
+    one_dir = len({p.dir.parent.resolve() for p in parts}) == 1
+    label = (lambda r: r.dir.name) if one_dir else (lambda r: str(r.dir))
     free = ("seed", "seeds", "run_dir")
-    ref = {k: v for k, v in blocks[0].config.items() if k not in free}
+    ref = {k: v for k, v in parts[0].config.items() if k not in free}
     seen: set[int] = set()
-    for b in blocks:
+    for b in parts:
         other = {k: v for k, v in b.config.items() if k not in free}
         diff = sorted(k for k in set(ref) | set(other) if ref.get(k) != other.get(k))
         if diff:
-            raise ValueError(f"seed blocks of {method} differ in {diff} ({blocks[0].dir.name} "
-                             f"and {b.dir.name}): they are not one protocol's runs")
-        mine = set(range(b.config["seed"], b.config["seed"] + b.config["seeds"]))
+            raise ValueError(f"seed blocks of {method} differ in {diff} ({label(parts[0])} "
+                             f"and {label(b)}): they are not one protocol's runs")
+        mine = _seed_range(b)
         if mine & seen:
             raise ValueError(f"seed blocks of {method} overlap at seeds {sorted(mine & seen)} "
                              f"({b.dir}): move one away")
         seen |= mine
-    seeds = [b.config["seeds"] for b in blocks]
+    seeds = [b.config["seeds"] for b in parts]
 
     def joined(stream: str) -> list:
-        by_step = [{r["env_steps"]: r for r in getattr(b, stream)} for b in blocks]
+        by_step = [{r["env_steps"]: r for r in getattr(b, stream)} for b in parts]
         common = sorted(set.intersection(*(set(d) for d in by_step)))
         return [_join_rows([d[s] for d in by_step], seeds) for s in common]
 
-    config = dict(blocks[0].config, seeds=sum(seeds), run_dir=str(method_dir))
-    summaries = [b.summary for b in blocks]
+    config = dict(parts[0].config, seeds=sum(seeds), run_dir=str(method_dir))
+    summaries = [b.summary for b in parts]
     summary = None
     if all(s is not None for s in summaries):
         summary = {"env_steps": min(s.get("env_steps", 0) for s in summaries),
                    "wall_time_s": sum(s.get("wall_time_s", 0.0) for s in summaries),
                    "device": ", ".join(sorted({str(s.get("device", "-")) for s in summaries})),
-                   "blocks": [b.dir.name for b in blocks]}
+                   "blocks": [label(b) for b in parts]}
     states = {}
-    for step in set.intersection(*(set(b.state_files) for b in blocks)):
-        states[step] = [b.state_files[step] for b in blocks]
-    return Run(method, method_dir, config, joined("train_rows"), joined("eval_rows"),
-               summary, states, [b.dir.name for b in blocks])
+    for step in set.intersection(*(set(b.state_files) for b in parts)):
+        states[step] = [b.state_files[step] for b in parts]
+    return Run(method, pathlib.Path(method_dir), config, joined("train_rows"),
+               joined("eval_rows"), summary, states,
+               [b.dir.name for b in parts] if one_dir else [], parts)
 
 
 JOINED = "joined.json"  # in an experiment directory: the others whose methods it joins
@@ -162,8 +177,10 @@ def load_experiment(exp_dir, joined: Sequence | None = None) -> tuple[dict, dict
     ``joined``: other experiment directories of the same protocol and layout whose methods
     join this one's (methods trained in another session, on another machine); None reads
     them from ``exp_dir/joined.json`` (paths relative to exp_dir), where ``write_report``
-    records them. A method found in two directories is an error. Joins are not followed
-    further: a joined directory's own joined.json is not read."""
+    records them. A method found in two directories is one run of both its seed ranges
+    (join_runs: seed blocks trained in different sessions) where those are disjoint, and an
+    error where they overlap. Joins are not followed further: a joined directory's own
+    joined.json is not read."""
     exp_dir = pathlib.Path(exp_dir)
     if joined is None:
         joined = [exp_dir / p for p in read_joined(exp_dir)]
@@ -173,17 +190,25 @@ def load_experiment(exp_dir, joined: Sequence | None = None) -> tuple[dict, dict
         if other.resolve() == exp_dir.resolve():
             raise ValueError(f"{other} is the experiment directory itself: join other ones")
         meta_o, runs_o = _load_one(other)
+        blocks = "seed_blocks" in meta or "seed_blocks" in meta_o  # seeds: per block there
         for key in ("protocol", "seeds", "steps", "layout", "overrides"):
+            if key == "seeds" and blocks:
+                continue
             if key in meta and key in meta_o and meta[key] != meta_o[key]:
                 raise ValueError(
                     f"{other} is not {exp_dir}'s experiment: its protocol.json has {key} "
                     f"{meta_o[key]!r} against {meta[key]!r}; join only runs of one protocol, "
                     f"layout and overrides")
         for m, r in runs_o.items():
-            if m in runs:
-                raise ValueError(f"method {m} is in both {where[m]} and {other}: keep one of "
-                                 f"them (or train the other's seeds as a seed block)")
-            runs[m], where[m] = r, other
+            if m not in runs:
+                runs[m], where[m] = r, other
+                continue
+            both = sorted(set(seed_ids(runs[m])) & set(seed_ids(r)))
+            if both:
+                raise ValueError(f"method {m} is in both {where[m]} and {other}, both with "
+                                 f"seeds {_ranges(both)}: keep one of them (or train the "
+                                 f"other's seeds as a seed block)")
+            runs[m] = join_runs(m, [runs[m], r], runs[m].dir)  # one method's seeds, 2 sessions
     order = _method_order(meta, runs)
     return meta, {m: runs[m] for m in order}
 
@@ -314,14 +339,10 @@ def protocol_deviations(runs: Mapping[str, Run], proto=None) -> list[str]:
 
 
 def seed_ids(run: Run) -> list[int]:
-    """The PRNG seeds of a run: its config's range, or the union of its seed blocks'."""
-    if run.blocks:
-        out = []
-        for name in run.blocks:
-            first, n = protocols.parse_block_dir(name)
-            out += range(first, first + n)
-        return sorted(out)
-    return list(range(run.config["seed"], run.config["seed"] + run.config["seeds"]))
+    """The PRNG seeds of a run: its config's range, or the union of its joined parts'."""
+    if run.parts:
+        return sorted(set().union(*(_seed_range(p) for p in run.parts)))
+    return sorted(_seed_range(run))
 
 
 def _ranges(ids: Sequence[int]) -> str:
@@ -354,6 +375,15 @@ def _eff_cell(e: metrics.Efficiency | None) -> str:
 def _joined(run: Run, exp_dir: pathlib.Path | None) -> bool:
     """Whether a run lies in a joined experiment directory rather than in exp_dir."""
     return exp_dir is not None and run.dir.parent.resolve() != exp_dir.resolve()
+
+
+def _outside(run: Run, exp_dir: pathlib.Path | None) -> list[Run]:
+    """The parts of a joined run that lie outside exp_dir (seeds joined from another
+    experiment directory)."""
+    if exp_dir is None:
+        return []
+    top = exp_dir.resolve()
+    return [p for p in run.parts if top not in p.dir.resolve().parents]
 
 
 def _where(run: Run, exp_dir: pathlib.Path | None) -> str:
@@ -425,10 +455,13 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         f"return)" + (f" = {eff0.target / f:,.2f}; f·R* = {eff0.target:,.2f}"
                       if eff0 else ""),
         "- σ: standard deviation across seeds (ddof = 0)"]
-    joined = [r for r in runs.values() if _joined(r, exp_dir)]
+    joined = [f"{_name(r.method)} (`{_where(r, exp_dir)}`)" for r in runs.values()
+              if _joined(r, exp_dir)]
+    joined += [f"{_name(r.method)} seeds {_ranges(seed_ids(p))} "
+               f"(`{os.path.relpath(p.dir, exp_dir)}/`)"
+               for r in runs.values() if not _joined(r, exp_dir) for p in _outside(r, exp_dir)]
     if joined:
-        lines.append("- joined from other experiment directories: " + ", ".join(
-            f"{_name(r.method)} (`{_where(r, exp_dir)}`)" for r in joined))
+        lines.append("- joined from other experiment directories: " + ", ".join(joined))
     lines.append("")
     off = protocol_deviations(runs, proto)
     if off:
@@ -479,6 +512,9 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         wall = f"{s['wall_time_s']:.0f}" if "wall_time_s" in s else "-"
         where = f"`{_where(r, exp_dir)}`" + (f" (seed blocks {', '.join(r.blocks)})" if r.blocks
                                       else "")
+        if r.parts and not r.blocks:  # seeds from several directories: each part
+            where = ", ".join(f"`{_where(p, exp_dir)}` (seeds {_ranges(seed_ids(p))})"
+                              for p in r.parts)
         lines.append(f"| {_name(r.method)} | {where} | {r.env_steps:,} | "
                      f"{'yes' if r.finished else 'no'} | {wall} | {s.get('device', '-')} |")
     lines.append("")

@@ -317,6 +317,51 @@ def test_report_joins_methods_of_other_experiment_directories(tmp_path):
         report.load_experiment(first)
 
 
+
+def test_report_joins_one_methods_seeds_from_other_experiment_directories(tmp_path):
+    """SAC's seeds 0-1 trained in one session's directory and seed 2 as a seed block in
+    another's give the rows of the three seeds trained whole; the report names where each
+    part lies. Overlapping seeds, or parts of different settings, are refused."""
+    per_seed = [[x - 1, x, x + 1] for x in SAC]
+    msd = [[9] * 3, [95, 96, 97], [99] * 3, [99] * 3, [101, 99, 100]]
+    whole = tmp_path / "whole" / "table1"
+    first, second = tmp_path / "day1" / "table1", tmp_path / "day2" / "table1"
+    _fake_run(whole, "sac", "walker_walk", per_seed, [10, 20, 30])
+    _fake_run(whole, "saac-msd", "walker_walk", msd, [4, 6, 8])
+    _fake_run(first, "sac", "walker_walk", [r[:2] for r in per_seed], [10, 20], seeds=2)
+    _fake_run(first, "saac-msd", "walker_walk", msd, [4, 6, 8])
+    _block(second, "sac", 2, [r[2:] for r in per_seed], [30])
+    layout = {"num_envs_per_seed": 1}
+    for exp, meta in ((whole, {"seeds": 3}), (first, {"seeds": 2}),
+                      (second, {"seeds": None, "seed_blocks": [[2, 1]]})):
+        (exp / "protocol.json").write_text(json.dumps(
+            {"protocol": "table1", "layout": layout, **meta}))
+    ours = lambda text: [l for l in text.splitlines() if l.startswith("| SA")][:2]
+    want = ours(report.write_report(whole).read_text())
+    assert want[0] == "| SAC | ×1.00 (T=4,000) | 20.00 ± 8.16 | 90.00 ± 0.82 | -2.7σ **> 2σ** |"
+    text = report.write_report(first, join=[second]).read_text()
+    assert ours(text) == want
+    assert "- seeds used: 3 per method (PRNG seeds 0..2)" in text
+    assert ("- joined from other experiment directories: SAC seeds 2 "
+            "(`../../day2/table1/sac/seeds-2-2/`)") in text
+    assert ("| SAC | `sac/` (seeds 0..1), `../../day2/table1/sac/seeds-2-2/` (seeds 2) | "
+            "5,000 | yes | 24 |") in text
+    sac = report.load_experiment(first)[1]["sac"]  # joined.json: joined again
+    assert sac.config["seeds"] == 3 and report.seed_ids(sac) == [0, 1, 2]
+    assert sac.train_rows[-1]["failures_per_seed"] == [10.0, 20.0, 30.0]
+    # refused: seeds in both directories; parts that differ but for their seeds
+    third = tmp_path / "day3" / "table1"
+    _block(third, "sac", 1, [r[1:] for r in per_seed], [20, 30])
+    (third / "protocol.json").write_text(second.joinpath("protocol.json").read_text())
+    with pytest.raises(ValueError, match=r"method sac is in both .*day1/table1 and "
+                                         r".*day3/table1, both with seeds 1: keep one"):
+        report.load_experiment(first, [third])
+    cfg = Config.from_json((second / "sac" / "seeds-2-2" / "config.json").read_text())
+    (second / "sac" / "seeds-2-2" / "config.json").write_text(cfg.replace(gamma=0.9).to_json())
+    with pytest.raises(ValueError, match=r"seed blocks of sac differ in \['gamma'\] \(\S*day1"
+                                         r"/table1/sac and \S*day2/table1/sac/seeds-2-2\)"):
+        report.load_experiment(first)
+
 def test_report_tables_the_failures_counted_at_other_bounds(tmp_path):
     """Runs that also counted failures at c = 1 (train rows' failures_per_seed_at/c=1) get a
     second table of them, mean ± σ of the last row (hand-computed); runs without get none."""
