@@ -440,3 +440,59 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
     assert (round(g(ts, 1_000_000, "time_s"), 1), round(summary["wall_time_s"], 1)) == (
         648.8, 726.5)
     assert "[table1] sac: 769 s" in (exp / "call2.log").read_text()
+
+
+def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
+    """docs/results.md's "Nine seeds a side": seeds 5-8 of both methods (1 env per seed, this
+    CPU, one program) joined by the report with seeds 0-4 of the two earlier directories.
+    SAC's seeds 5-8: 392 to 581 failures at 100k, 459.75 against 180.60 for 0-4 (t 3.8);
+    SAAC-MSD's 174 to 327, 285.75 against 291.80. Over 9 seeds: SAC 304.67 ± 172.00 (91 to
+    581), SAAC-MSD 289.11 ± 83.46 (146 to 419), 0.95 (t 0.2); 0.74, 0.71 and 0.78 of the
+    100-env SAC runs' 413.00, 429.00 and 390.00 (t 1.3, 1.6, 1.0); 1.08 and 1.26 of the
+    100-env SAAC-MSD runs'; 5.22 joint-angle violations per seed (SAC), none (SAAC-MSD); c = 1:
+    8 failures (seeds 2, 6, 7, 8) and 2 (2, 3); returns 684.58 ± 175.49 (SAC's best, f·R* =
+    650.35) and 621.28 ± 153.47, not reached."""
+    import statistics
+
+    exp = ROOT / "docs" / "runs" / "cpu-2026-12-20" / "table1-1env-seeds-5-8"
+    _, runs = report.load_experiment(exp)
+    assert [report.seed_ids(r) for r in runs.values()] == [list(range(9))] * 2
+    assert [len(r.parts) for r in runs.values()] == [2, 2]
+    for r in runs.values():  # the seeds-5-8 block: the earlier runs' config but the seeds
+        early, block = r.parts
+        assert (early.config["seeds"], block.config["seed"], block.config["seeds"]) == (5, 5, 4)
+        assert {k for k in block.config if block.config[k] != early.config.get(k)} == {
+            "seed", "seeds", "run_dir"}
+    by_step = lambda rows: {x["env_steps"]: x for x in rows}
+    (ts, es), (tm, em) = ((by_step(r.train_rows), by_step(r.eval_rows))
+                          for r in (runs["sac"], runs["saac-msd"]))
+    w, v = ts[100_000]["failures_per_seed"], tm[100_000]["failures_per_seed"]
+    assert [(min(x[5:]), max(x[5:]), statistics.mean(x[5:])) for x in (w, v)] == [
+        (392, 581, 459.75), (174, 327, 285.75)]
+    assert [round(statistics.mean(x[:5]), 2) for x in (w, v)] == [180.6, 291.8]
+    assert round(_welch(w[:5], w[5:]), 1) == 3.8
+    stats = lambda x: (round(statistics.mean(x), 2), round(statistics.pstdev(x), 2),
+                       min(x), max(x))
+    assert [stats(x) for x in (w, v)] == [(304.67, 172.0, 91, 581), (289.11, 83.46, 146, 419)]
+    assert round(statistics.mean(v) / statistics.mean(w), 2) == 0.95
+    assert round(_welch(v, w), 1) == 0.2 and min(v + w) > 65.88
+    hundred = [_run(f"h200-{d}/table1/sac")[1][100_000]["failures_per_seed"]
+               for d in ("2026-12-19", "2026-12-17", "2026-12-20")]
+    assert [round(statistics.mean(x), 2) for x in hundred] == [413.0, 429.0, 390.0]
+    assert [round(statistics.mean(w) / statistics.mean(x), 2) for x in hundred] == [
+        0.74, 0.71, 0.78]
+    assert [round(_welch(w, x), 1) for x in hundred] == [1.3, 1.6, 1.0]
+    msd = [_run(f"h200-{d}/table1/saac-msd")[1][100_000]["failures_per_seed"]
+           for d in ("2026-12-17", "2026-12-20")]
+    assert [round(statistics.mean(v) / statistics.mean(x), 2) for x in msd] == [1.08, 1.26]
+    angle = [round(float(t[100_000]["violations/joint_angle_constraint"]), 2) for t in (ts, tm)]
+    assert angle == [5.22, 0.0]
+    at1 = [t[100_000]["failures_per_seed_at/c=1"] for t in (ts, tm)]
+    assert [sum(x) for x in at1] == [8, 2]
+    assert [[i for i, x in enumerate(a) if x] for a in at1] == [[2, 6, 7, 8], [2, 3]]
+    ret = lambda e: (round(float(e[100_000]["return_mean"]), 2),
+                     round(float(e[100_000]["return_std"]), 2))
+    assert [ret(e) for e in (es, em)] == [(684.58, 175.49), (621.28, 153.47)]
+    best = [max(float(x["return_mean"]) for x in e.values()) for e in (es, em)]
+    assert best[0] == float(es[100_000]["return_mean"])
+    assert round(0.95 * best[0], 2) == 650.35 > best[1]
