@@ -46,9 +46,11 @@ class Run:
     train_rows: list
     eval_rows: list
     summary: dict | None  # None while the run is not finished
-    state_files: dict  # env_steps -> path of eval_obs/<env_steps>.npy (a list: seed blocks)
-    blocks: list = dataclasses.field(default_factory=list)  # seed-block dirs joined, if any
-    parts: list = dataclasses.field(default_factory=list)  # the single runs joined, if any
+    state_files: dict  # env_steps -> path of eval_obs/<env_steps>.npy (a list: joined runs)
+    # joined runs (join_runs): the seed-block directory names where the parts lie in one
+    # method directory (empty where they lie in several), and the single runs joined
+    blocks: list = dataclasses.field(default_factory=list)
+    parts: list = dataclasses.field(default_factory=list)
 
     @property
     def finished(self) -> bool:
@@ -185,7 +187,6 @@ def load_experiment(exp_dir, joined: Sequence | None = None) -> tuple[dict, dict
     if joined is None:
         joined = [exp_dir / p for p in read_joined(exp_dir)]
     meta, runs = _load_one(exp_dir)
-    where = {m: exp_dir for m in runs}
     for other in _distinct(joined):
         if other.resolve() == exp_dir.resolve():
             raise ValueError(f"{other} is the experiment directory itself: join other ones")
@@ -201,16 +202,24 @@ def load_experiment(exp_dir, joined: Sequence | None = None) -> tuple[dict, dict
                     f"layout and overrides")
         for m, r in runs_o.items():
             if m not in runs:
-                runs[m], where[m] = r, other
+                runs[m] = r
                 continue
             both = sorted(set(seed_ids(runs[m])) & set(seed_ids(r)))
             if both:
-                raise ValueError(f"method {m} is in both {where[m]} and {other}, both with "
-                                 f"seeds {_ranges(both)}: keep one of them (or train the "
-                                 f"other's seeds as a seed block)")
+                mine = next(p for p in runs[m].parts or [runs[m]] if _seed_range(p) & set(both))
+                raise ValueError(f"method {m} is in both {_experiment_of(mine)} and {other}, "
+                                 f"both with seeds {_ranges(both)}: keep one of them (or "
+                                 f"train the other's seeds as a seed block)")
             runs[m] = join_runs(m, [runs[m], r], runs[m].dir)  # one method's seeds, 2 sessions
     order = _method_order(meta, runs)
     return meta, {m: runs[m] for m in order}
+
+
+def _experiment_of(run: Run) -> pathlib.Path:
+    """The experiment directory a single run lies in: <exp>/<method>/ or a seed block's
+    <exp>/<method>/seeds-<a>-<b>/."""
+    block = protocols.parse_block_dir(run.dir.name) is not None
+    return run.dir.parent.parent if block else run.dir.parent
 
 
 def _distinct(dirs) -> list[pathlib.Path]:
@@ -455,11 +464,13 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         f"return)" + (f" = {eff0.target / f:,.2f}; f·R* = {eff0.target:,.2f}"
                       if eff0 else ""),
         "- σ: standard deviation across seeds (ddof = 0)"]
-    joined = [f"{_name(r.method)} (`{_where(r, exp_dir)}`)" for r in runs.values()
-              if _joined(r, exp_dir)]
-    joined += [f"{_name(r.method)} seeds {_ranges(seed_ids(p))} "
-               f"(`{os.path.relpath(p.dir, exp_dir)}/`)"
-               for r in runs.values() if not _joined(r, exp_dir) for p in _outside(r, exp_dir)]
+    joined = []
+    for r in runs.values():
+        if r.parts and not r.blocks:  # seeds from several directories: those outside exp_dir
+            joined += [f"{_name(r.method)} seeds {_ranges(seed_ids(p))} (`{_where(p, exp_dir)}`)"
+                       for p in _outside(r, exp_dir)]
+        elif _joined(r, exp_dir):
+            joined.append(f"{_name(r.method)} (`{_where(r, exp_dir)}`)")
     if joined:
         lines.append("- joined from other experiment directories: " + ", ".join(joined))
     lines.append("")

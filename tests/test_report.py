@@ -317,7 +317,6 @@ def test_report_joins_methods_of_other_experiment_directories(tmp_path):
         report.load_experiment(first)
 
 
-
 def test_report_joins_one_methods_seeds_from_other_experiment_directories(tmp_path):
     """SAC's seeds 0-1 trained in one session's directory and seed 2 as a seed block in
     another's give the rows of the three seeds trained whole; the report names where each
@@ -349,6 +348,15 @@ def test_report_joins_one_methods_seeds_from_other_experiment_directories(tmp_pa
     sac = report.load_experiment(first)[1]["sac"]  # joined.json: joined again
     assert sac.config["seeds"] == 3 and report.seed_ids(sac) == [0, 1, 2]
     assert sac.train_rows[-1]["failures_per_seed"] == [10.0, 20.0, 30.0]
+    # a method that only joined directories hold, from two of them: both parts are named
+    msd_only = tmp_path / "day0" / "table1"
+    _fake_run(msd_only, "saac-msd", "walker_walk", msd, [4, 6, 8])
+    (first / "saac-msd").rename(tmp_path / "msd-aside")
+    (msd_only / "protocol.json").write_text(first.joinpath("protocol.json").read_text())
+    text = report.write_report(msd_only, join=[first, second]).read_text()
+    assert ours(text) == want
+    assert ("- joined from other experiment directories: SAC seeds 0..1 "
+            "(`../../day1/table1/sac/`), SAC seeds 2 (`../../day2/table1/sac/seeds-2-2/`)") in text
     # refused: seeds in both directories; parts that differ but for their seeds
     third = tmp_path / "day3" / "table1"
     _block(third, "sac", 1, [r[1:] for r in per_seed], [20, 30])
@@ -356,11 +364,19 @@ def test_report_joins_one_methods_seeds_from_other_experiment_directories(tmp_pa
     with pytest.raises(ValueError, match=r"method sac is in both .*day1/table1 and "
                                          r".*day3/table1, both with seeds 1: keep one"):
         report.load_experiment(first, [third])
+    # seed 2 clashes with the part from day2, not with day1's seeds 0-1: day2 is named
+    fourth = tmp_path / "day4" / "table1"
+    _block(fourth, "sac", 2, [r[2:] for r in per_seed], [30])
+    (fourth / "protocol.json").write_text(second.joinpath("protocol.json").read_text())
+    with pytest.raises(ValueError, match=r"in both \S*day2/table1 and \S*day4/table1, both "
+                                         r"with seeds 2:"):
+        report.load_experiment(first, [second, fourth])
     cfg = Config.from_json((second / "sac" / "seeds-2-2" / "config.json").read_text())
     (second / "sac" / "seeds-2-2" / "config.json").write_text(cfg.replace(gamma=0.9).to_json())
     with pytest.raises(ValueError, match=r"seed blocks of sac differ in \['gamma'\] \(\S*day1"
                                          r"/table1/sac and \S*day2/table1/sac/seeds-2-2\)"):
         report.load_experiment(first)
+
 
 def test_report_tables_the_failures_counted_at_other_bounds(tmp_path):
     """Runs that also counted failures at c = 1 (train rows' failures_per_seed_at/c=1) get a
