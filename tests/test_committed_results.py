@@ -288,7 +288,6 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     (100-env 4.0e-5) and repulsion 0.004 (0.003), from 0.19 at 10k; at 50k beta 1.9e-6 and
     beta x repulsion 3e-10; evaluation return 703.74 ± 127.48 against 784.40 ± 161.32, never
     reaching f·R* = 745.18 (0.95 of SAC's best seed mean); 2 and 1 failures at c = 1."""
-    import math
     import statistics
 
     (cm, tm, em), (cs, ts, es) = (_run(r) for r in ("cpu-2026-12-20/table1-1env/saac-msd",
@@ -301,9 +300,7 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     assert (min(v), max(v)) == (146, 419)
     assert statistics.mean(v) == float(tm[100_000]["violations/joint_velocity_constraint"])
     assert round(statistics.mean(v) / statistics.mean(w), 2) == 1.62
-    t = (statistics.mean(v) - statistics.mean(w)) / math.sqrt(
-        statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
-    assert round(t, 1) == 1.4
+    assert round(_welch(w, v), 1) == 1.4
     theirs = [statistics.mean(r[100_000]["failures_per_seed"]) for r in (tp, tps)]
     assert [round(x, 2) for x in theirs] == [268.78, 429.0]
     assert round(theirs[0] / theirs[1], 2) == 0.63
@@ -357,6 +354,9 @@ def test_sac_to_1m_rebuilds_from_the_committed_logs():
     assert (min(v), max(v)) == (338, 1313) and sum(v) == 7000
     assert [round(float(last[f"violations/joint_{k}_constraint"]), 2)
             for k in ("velocity", "angle")] == [772.22, 5.56]
+    msd620 = _run("h200-2026-12-17/table1/saac-msd")[1][620_000]["failures_per_seed"]
+    assert [round(statistics.mean(x) / paper) for x, paper in ((v, 65.88), (msd620, 19.31))
+            ] == [12, 25]  # "ours are 12x (SAC) and 25x (SAAC-MSD) the paper's"
     mean = lambda s: round(statistics.mean(train[s]["failures_per_seed"]), 2)
     assert [mean(s) for s in (100_000, 200_000, 300_000)] == [390.0, 590.22, 614.0]
     assert round(mean(1_000_000) - mean(300_000), 2) == 163.78
@@ -418,23 +418,37 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
     assert [f"{g(tm, s, 'beta'):.1e}" for s in (10_000, 40_000, 50_000, 100_000)] == [
         "1.0e-02", "4.2e-05", "2.0e-06", "6.2e-13"]
     assert [round(g(tm, s, "repulsion"), 3) for s in (20_000, 40_000)] == [0.187, 0.003]
-    for r in (tm, tp):  # at 50k: beta about 2e-6, beta x repulsion about 4e-10; then / 20, / 390
+    # at 50k: beta about 2e-6, beta x repulsion about 3.5e-10 (3.7 and 3.5); then / 20, / 390
+    assert [round(g(r, 50_000, "beta") * g(r, 50_000, "repulsion") * 1e10, 1)
+            for r in (tm, tp)] == [3.7, 3.5]
+    for r in (tm, tp):
         assert round(g(r, 50_000, "beta") * 1e6) == 2
-        assert round(g(r, 50_000, "beta") * g(r, 50_000, "repulsion") * 1e10) in (3, 4)
         for s in range(50_000, 100_000, 10_000):
             assert round(g(r, s, "beta") / g(r, s + 10_000, "beta")) in (20, 21)
             prod = lambda t: g(r, t, "beta") * g(r, t, "repulsion")
             assert 380 < prod(s) / prod(s + 10_000) < 400
     ret = lambda e, s: round(float(e[s]["return_mean"]), 2)
-    assert all(ret(em, s) > ret(es, s) for s in (70_000, 80_000, 90_000))
-    assert ret(em, 60_000) < ret(es, 60_000)
+    ahead = [ret(em, s) - ret(es, s) for s in (70_000, 80_000, 90_000)]  # its last three
+    assert min(ahead) > 0 and [round(min(ahead)), round(max(ahead))] == [110, 201]
+    assert all(ret(em, s) < ret(es, s) for s in (50_000, 60_000))
     assert (ret(em, 90_000), ret(es, 90_000)) == (801.78, 673.31)
-    chunks = lambda r: [g(r, s, "time_s") - g(r, s - 10_000, "time_s")
-                        for s in sorted(r) if s - 10_000 in r]
-    assert [round(statistics.median(chunks(r)), 2) for r in (ts, tm)] == [5.8, 7.7]
+    chunks = lambda r, keep=lambda s: True: [g(r, s, "time_s") - g(r, s - 10_000, "time_s")
+                                             for s in sorted(r) if s - 10_000 in r and keep(s)]
+    # docs/benchmarks.md's table: median (min, max; count) of the 10k-step chunks
+    assert [(round(statistics.median(chunks(r)), 2), round(min(chunks(r)), 2),
+             round(max(chunks(r)), 2), len(chunks(r))) for r in (ts, tm)] == [
+        (5.8, 5.73, 7.05, 99), (7.7, 7.62, 8.68, 18)]
+    stage = lambda s: any(a + 10_000 <= s <= a + 100_000 for a in (200_000, 400_000, 600_000))
+    assert [round(statistics.median(chunks(ts, k)), 2)
+            for k in (stage, lambda s: not stage(s))] == [5.79, 5.81]
+    med = [statistics.median(chunks(r)) for r in (ts, tm)]
+    assert round(med[1] / med[0], 2) == 1.33
+    assert round(g(tm, 10_000, "time_s") + 99 * round(med[1], 2)) == 825
+    assert round((0.58 + 0.77) / 1.10 - 1, 2) == 0.23  # one method a session: 23 % more
     assert [round(g(r, 10_000, "time_s"), 1) for r in (ts, tm)] == [70.5, 63.1]
     per_step = lambda r: (g(r, 190_000, "time_s") - g(r, 10_000, "time_s")) / 180_000 * 1e3
     assert [round(per_step(r), 2) for r in (ts, tm)] == [0.61, 0.77]
+    assert round(per_step(tm) / per_step(ts), 2) == 1.28
     exp = ROOT / "docs" / "runs" / "h200-2026-12-20" / "table1"
     summary = json.loads((exp / "sac" / "summary.json").read_text())
     assert (round(g(ts, 1_000_000, "time_s"), 1), round(summary["wall_time_s"], 1)) == (
@@ -496,3 +510,6 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
     best = [max(float(x["return_mean"]) for x in e.values()) for e in (es, em)]
     assert best[0] == float(es[100_000]["return_mean"])
     assert round(0.95 * best[0], 2) == 650.35 > best[1]
+    theirs = [round(float(_run(f"h200-{d}/table1/sac")[2][100_000]["return_mean"]), 2)
+              for d in ("2026-12-19", "2026-12-17", "2026-12-20")]
+    assert theirs == [760.65, 754.55, 722.03] and ret(es)[0] < min(theirs)
