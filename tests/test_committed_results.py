@@ -360,6 +360,10 @@ def test_sac_to_1m_rebuilds_from_the_committed_logs():
     mean = lambda s: round(statistics.mean(train[s]["failures_per_seed"]), 2)
     assert [mean(s) for s in (100_000, 200_000, 300_000)] == [390.0, 590.22, 614.0]
     assert round(mean(1_000_000) - mean(300_000), 2) == 163.78
+    early12 = _run("h200-2026-12-17/table1/sac")[1]  # the late rates per 1,000 steps
+    rate12 = (statistics.mean(early12[620_000]["failures_per_seed"])
+              - statistics.mean(early12[250_000]["failures_per_seed"])) / 370
+    assert [round((mean(1_000_000) - mean(300_000)) / 700, 2), round(rate12, 2)] == [0.23, 0.27]
     chunk = {s: statistics.mean(train[s]["failures_per_seed"])
              - statistics.mean(train[s - 10_000]["failures_per_seed"])
              for s in range(310_000, 1_000_001, 10_000)}
