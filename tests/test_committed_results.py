@@ -396,8 +396,8 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
     import json
     import statistics
 
-    (cm, tm, em), (cs, ts, es) = (_run(f"h200-2026-12-20/table1/{m}")
-                                  for m in ("saac-msd", "sac"))
+    (cm, tm, em), (cs, ts, es) = (_run(f"h200-2026-12-20/{d}")
+                                  for d in ("table1-partial/saac-msd", "table1/sac"))
     assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
     assert max(tm) == 190_000 and max(em) == 90_000
     f = lambda r, s: r[s]["failures_per_seed"]
@@ -500,8 +500,8 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
     assert [round(statistics.mean(w) / statistics.mean(x), 2) for x in hundred] == [
         0.74, 0.71, 0.78]
     assert [round(_welch(w, x), 1) for x in hundred] == [1.3, 1.6, 1.0]
-    msd = [_run(f"h200-{d}/table1/saac-msd")[1][100_000]["failures_per_seed"]
-           for d in ("2026-12-17", "2026-12-20")]
+    msd = [_run(f"h200-{d}/saac-msd")[1][100_000]["failures_per_seed"]
+           for d in ("2026-12-17/table1", "2026-12-20/table1-partial")]
     assert [round(statistics.mean(v) / statistics.mean(x), 2) for x in msd] == [1.08, 1.26]
     angle = [round(float(t[100_000]["violations/joint_angle_constraint"]), 2) for t in (ts, tm)]
     assert angle == [5.22, 0.0]
