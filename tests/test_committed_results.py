@@ -458,6 +458,11 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
     assert (round(g(ts, 1_000_000, "time_s"), 1), round(summary["wall_time_s"], 1)) == (
         648.8, 726.5)
     assert "[table1] sac: 769 s" in (exp / "call2.log").read_text()
+    # the next SAAC-MSD part joins session 32's SAC directory as this partial one does
+    _, joined = report.load_experiment(exp, [exp.parent / "table1-partial"])
+    assert list(joined) == ["sac", "saac-msd"]
+    assert joined["saac-msd"].train_rows[-1]["failures_per_seed"] == tm[190_000][
+        "failures_per_seed"]
 
 
 def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
