@@ -47,10 +47,13 @@ class Run:
     eval_rows: list
     summary: dict | None  # None while the run is not finished
     state_files: dict  # env_steps -> path of eval_obs/<env_steps>.npy (a list: joined runs)
-    # joined runs (join_runs): the seed-block directory names where the parts lie in one
-    # method directory (empty where they lie in several), and the single runs joined
-    blocks: list = dataclasses.field(default_factory=list)
-    parts: list = dataclasses.field(default_factory=list)
+    parts: list = dataclasses.field(default_factory=list)  # the single runs joined (join_runs)
+
+    @property
+    def blocks(self) -> list[str]:
+        """The seed-block directory names of a run joined from one method directory's
+        blocks; empty for a single run and for one joined from several directories."""
+        return [p.dir.name for p in self.parts] if _one_dir(self.parts) else []
 
     @property
     def finished(self) -> bool:
@@ -121,6 +124,11 @@ def _seed_range(run: Run) -> set[int]:
     return set(range(run.config["seed"], run.config["seed"] + run.config["seeds"]))
 
 
+def _one_dir(parts: Sequence[Run]) -> bool:
+    """Whether joined runs all lie in one directory (the seed blocks of one method dir)."""
+    return len({p.dir.parent.resolve() for p in parts}) == 1
+
+
 def join_runs(method: str, runs: Sequence[Run], method_dir: pathlib.Path) -> Run:
     """Runs of one method with disjoint seeds as one Run at method_dir: the seed blocks of one
     method directory, or one method's seeds trained in several experiment directories
@@ -130,8 +138,7 @@ def join_runs(method: str, runs: Sequence[Run], method_dir: pathlib.Path) -> Run
     disjoint seeds; the joined rows are the env steps that every run has logged, so a run
     still training makes the joined run unfinished at its own progress."""
     parts = sorted((p for r in runs for p in (r.parts or [r])), key=lambda r: r.config["seed"])
-    one_dir = len({p.dir.parent.resolve() for p in parts}) == 1
-    label = (lambda r: r.dir.name) if one_dir else (lambda r: str(r.dir))
+    label = (lambda r: r.dir.name) if _one_dir(parts) else (lambda r: str(r.dir))
     free = ("seed", "seeds", "run_dir")
     ref = {k: v for k, v in parts[0].config.items() if k not in free}
     seen: set[int] = set()
@@ -165,8 +172,7 @@ def join_runs(method: str, runs: Sequence[Run], method_dir: pathlib.Path) -> Run
     for step in set.intersection(*(set(b.state_files) for b in parts)):
         states[step] = [b.state_files[step] for b in parts]
     return Run(method, pathlib.Path(method_dir), config, joined("train_rows"),
-               joined("eval_rows"), summary, states,
-               [b.dir.name for b in parts] if one_dir else [], parts)
+               joined("eval_rows"), summary, states, parts)
 
 
 JOINED = "joined.json"  # in an experiment directory: the others whose methods it joins
@@ -349,9 +355,7 @@ def protocol_deviations(runs: Mapping[str, Run], proto=None) -> list[str]:
 
 def seed_ids(run: Run) -> list[int]:
     """The PRNG seeds of a run: its config's range, or the union of its joined parts'."""
-    if run.parts:
-        return sorted(set().union(*(_seed_range(p) for p in run.parts)))
-    return sorted(_seed_range(run))
+    return sorted(set().union(*map(_seed_range, run.parts or [run])))
 
 
 def _ranges(ids: Sequence[int]) -> str:
