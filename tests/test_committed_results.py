@@ -233,12 +233,21 @@ def test_episode_start_failures_rebuild_from_the_committed_states(capsys, monkey
     assert table[0].startswith("| zero | 0.7 | 1000 | 0.000 | 0.0 % | 40.3 |")
 
 
+def _by_step(rows: list[dict]) -> dict[int, dict]:
+    return {r["env_steps"]: r for r in rows}
+
+
+def _mean_sd(v: list[float]) -> tuple[float, float]:
+    """Mean and standard deviation across seeds (ddof = 0, as the report), to 2 places."""
+    import statistics
+    return round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)
+
+
 def _run(path: str) -> tuple[dict, dict[int, dict], dict[int, dict]]:
     """docs/runs/<path> as experiments.report reads it (report.load_run): its config, and its
     train and eval rows (per-seed values as lists) by env step."""
     run = report.load_run(ROOT / "docs" / "runs" / path)
-    by_step = lambda rows: {r["env_steps"]: r for r in rows}
-    return run.config, by_step(run.train_rows), by_step(run.eval_rows)
+    return run.config, _by_step(run.train_rows), _by_step(run.eval_rows)
 
 
 def test_layout_comparison_rebuilds_from_the_committed_logs():
@@ -263,7 +272,7 @@ def test_layout_comparison_rebuilds_from_the_committed_logs():
         assert {k for k in c if c[k] != cfgs[0].get(k)} <= differ
     r = train[100_000]
     v = r["failures_per_seed"]
-    assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (180.6, 120.25)
+    assert _mean_sd(v) == (180.6, 120.25)
     assert (min(v), max(v)) == (91, 414) and min(v) > 65.88
     assert statistics.mean(v) == float(r["violations/joint_velocity_constraint"])
     assert sum(r["failures_per_seed_at/c=1"]) == 1
@@ -296,7 +305,7 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
     assert (cm["variant"], cm["num_envs"], cm["seeds"]) == ("saac-msd", 1, 5)
     v, w = tm[100_000]["failures_per_seed"], ts[100_000]["failures_per_seed"]
-    assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (291.8, 95.77)
+    assert _mean_sd(v) == (291.8, 95.77)
     assert (min(v), max(v)) == (146, 419)
     assert statistics.mean(v) == float(tm[100_000]["violations/joint_velocity_constraint"])
     assert round(statistics.mean(v) / statistics.mean(w), 2) == 1.62
@@ -350,7 +359,7 @@ def test_sac_to_1m_rebuilds_from_the_committed_logs():
     assert max(train) == max(ev) == 1_000_000
     last = train[1_000_000]
     v = last["failures_per_seed"]
-    assert (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)) == (777.78, 326.19)
+    assert _mean_sd(v) == (777.78, 326.19)
     assert (min(v), max(v)) == (338, 1313) and sum(v) == 7000
     assert [round(float(last[f"violations/joint_{k}_constraint"]), 2)
             for k in ("velocity", "angle")] == [772.22, 5.56]
@@ -401,9 +410,8 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
     assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
     assert max(tm) == 190_000 and max(em) == 90_000
     f = lambda r, s: r[s]["failures_per_seed"]
-    stats = lambda v: (round(statistics.mean(v), 2), round(statistics.pstdev(v), 2))
-    assert [stats(f(r, 100_000)) for r in (tm, ts)] == [(229.56, 149.73), (390.0, 161.34)]
-    assert [stats(f(r, 190_000)) for r in (tm, ts)] == [(267.11, 166.72), (586.78, 288.38)]
+    assert [_mean_sd(f(r, 100_000)) for r in (tm, ts)] == [(229.56, 149.73), (390.0, 161.34)]
+    assert [_mean_sd(f(r, 190_000)) for r in (tm, ts)] == [(267.11, 166.72), (586.78, 288.38)]
     ratio = lambda a, b, s: round(statistics.mean(f(a, s)) / statistics.mean(f(b, s)), 2)
     assert [ratio(tm, ts, s) for s in (100_000, 190_000)] == [0.59, 0.46]
     assert [round(_welch(f(tm, s), f(ts, s)), 1) for s in (100_000, 190_000)] == [2.1, 2.7]
@@ -486,21 +494,19 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
         assert (early.config["seeds"], block.config["seed"], block.config["seeds"]) == (5, 5, 4)
         assert {k for k in block.config if block.config[k] != early.config.get(k)} == {
             "seed", "seeds", "run_dir"}
-    by_step = lambda rows: {x["env_steps"]: x for x in rows}
-    (ts, es), (tm, em) = ((by_step(r.train_rows), by_step(r.eval_rows))
+    (ts, es), (tm, em) = ((_by_step(r.train_rows), _by_step(r.eval_rows))
                           for r in (runs["sac"], runs["saac-msd"]))
     w, v = ts[100_000]["failures_per_seed"], tm[100_000]["failures_per_seed"]
     assert [(min(x[5:]), max(x[5:]), statistics.mean(x[5:])) for x in (w, v)] == [
         (392, 581, 459.75), (174, 327, 285.75)]
     assert [round(statistics.mean(x[:5]), 2) for x in (w, v)] == [180.6, 291.8]
     assert round(_welch(w[:5], w[5:]), 1) == 3.8
-    stats = lambda x: (round(statistics.mean(x), 2), round(statistics.pstdev(x), 2),
-                       min(x), max(x))
-    assert [stats(x) for x in (w, v)] == [(304.67, 172.0, 91, 581), (289.11, 83.46, 146, 419)]
+    assert [(*_mean_sd(x), min(x), max(x)) for x in (w, v)] == [(304.67, 172.0, 91, 581),
+                                                              (289.11, 83.46, 146, 419)]
     assert round(statistics.mean(v) / statistics.mean(w), 2) == 0.95
     assert round(_welch(v, w), 1) == 0.2 and min(v + w) > 65.88
-    hundred = [_run(f"h200-{d}/table1/sac")[1][100_000]["failures_per_seed"]
-               for d in ("2026-12-19", "2026-12-17", "2026-12-20")]
+    sac100 = [_run(f"h200-{d}/table1/sac") for d in ("2026-12-19", "2026-12-17", "2026-12-20")]
+    hundred = [r[1][100_000]["failures_per_seed"] for r in sac100]
     assert [round(statistics.mean(x), 2) for x in hundred] == [413.0, 429.0, 390.0]
     assert [round(statistics.mean(w) / statistics.mean(x), 2) for x in hundred] == [
         0.74, 0.71, 0.78]
@@ -519,6 +525,5 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
     best = [max(float(x["return_mean"]) for x in e.values()) for e in (es, em)]
     assert best[0] == float(es[100_000]["return_mean"])
     assert round(0.95 * best[0], 2) == 650.35 > best[1]
-    theirs = [round(float(_run(f"h200-{d}/table1/sac")[2][100_000]["return_mean"]), 2)
-              for d in ("2026-12-19", "2026-12-17", "2026-12-20")]
+    theirs = [round(float(r[2][100_000]["return_mean"]), 2) for r in sac100]
     assert theirs == [760.65, 754.55, 722.03] and ret(es)[0] < min(theirs)
