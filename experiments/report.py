@@ -644,11 +644,20 @@ def write_report(exp_dir, f: float = 0.95, out: str = "report.md",
                  join: Sequence | None = None) -> pathlib.Path:
     """The report of exp_dir, written into it. ``join``: other experiment directories whose
     methods join exp_dir's (``load_experiment``); given, they are recorded in
-    exp_dir/joined.json, so that a later report of exp_dir joins them too; None reads that
-    file."""
+    exp_dir/joined.json, so that a later report of exp_dir joins them too, and must include
+    every directory already recorded there (a ValueError before anything is written
+    otherwise); None reads that file."""
     if not 0 < f <= 1:
         raise ValueError(f"f={f!r}: the threshold fraction must lie in (0, 1], e.g. 0.95")
     exp_dir = pathlib.Path(exp_dir)
+    if join is not None:  # a new record must not drop a recorded join unasked
+        named = {pathlib.Path(d).resolve() for d in join}
+        left_out = [d for d in read_joined(exp_dir) if (exp_dir / d).resolve() not in named]
+        if left_out:
+            raise ValueError(
+                f"{exp_dir / JOINED} already joins {', '.join(left_out)}, which this join "
+                f"leaves out: name it with --join as well to keep its methods in the table, "
+                f"or delete {JOINED} to report without it")
     meta, runs = load_experiment(exp_dir, join)
     rows, note = table(runs, f=f)
     eff0 = next((r.efficiency for r in rows if r.efficiency), None)
@@ -684,7 +693,9 @@ def main(argv=None) -> int:
                    help="another experiment directory of the same protocol and layout whose "
                         "methods join exp_dir's table, e.g. one trained in another session "
                         "(repeatable). Recorded in exp_dir/joined.json, which later reports "
-                        "of exp_dir read; without --join, that file names them")
+                        "of exp_dir read; without --join, that file names them. A new "
+                        "--join must name the recorded directories again: one it leaves out "
+                        "is refused, not dropped")
     args = p.parse_args(argv)
     try:
         path = write_report(args.exp_dir, f=args.f, out=args.out, join=args.join)

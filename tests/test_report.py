@@ -288,6 +288,21 @@ def test_report_joins_methods_of_other_experiment_directories(tmp_path):
         "joined": ["../../h200-day2/table1"]}
     assert report.write_report(first).read_text() == text  # joined.json: joined again
     assert report.main([str(first)]) == 0
+    # a later join adds a third session's method; one that leaves out the recorded join is
+    # refused before anything is written, instead of dropping SAAC-MSD from the table
+    third = tmp_path / "h200-day4" / "table1"
+    _fake_run(third, "saac-cons", "walker_walk", msd, [5, 7, 9])
+    (third / "protocol.json").write_text((first / "protocol.json").read_text())
+    with pytest.raises(ValueError, match=r"joined.json already joins \.\./\.\./h200-day2/"
+                                         r"table1, which this join leaves out"):
+        report.write_report(first, join=[third])
+    assert report.main([str(first), "--join", str(third)]) == 2
+    assert report.write_report(first).read_text() == text  # record and table unchanged
+    both = report.write_report(first, join=[second, third]).read_text()
+    assert [l.split(" |")[0] for l in table(both)] == ["| SAC", "| SAAC-Cons", "| SAAC-MSD"]
+    assert json.loads((first / "joined.json").read_text()) == {
+        "joined": ["../../h200-day2/table1", "../../h200-day4/table1"]}
+    (first / "joined.json").write_text(json.dumps({"joined": ["../../h200-day2/table1"]}))
     # refused: a method in both, another protocol's directory, itself, a bad record
     dup = tmp_path / "h200-day3" / "table1"
     _fake_run(dup, "sac", "walker_walk", per_seed, [1, 2, 3])
