@@ -479,10 +479,10 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
     SAC's seeds 5-8: 392 to 581 failures at 100k, 459.75 against 180.60 for 0-4 (t 3.8);
     SAAC-MSD's 174 to 327, 285.75 against 291.80. Over 9 seeds: SAC 304.67 ± 172.00 (91 to
     581), SAAC-MSD 289.11 ± 83.46 (146 to 419), 0.95 (t 0.2); 0.74, 0.71 and 0.78 of the
-    100-env SAC runs' 413.00, 429.00 and 390.00 (t 1.3, 1.6, 1.0); 1.08 and 1.26 of the
-    100-env SAAC-MSD runs'; 5.22 joint-angle violations per seed (SAC), none (SAAC-MSD); c = 1:
-    8 failures (seeds 2, 6, 7, 8) and 2 (2, 3); returns 684.58 ± 175.49 (SAC's best, f·R* =
-    650.35) and 621.28 ± 153.47, not reached."""
+    100-env SAC runs' 413.00, 429.00 and 390.00 (t 1.3, 1.6, 1.0); 1.08, 1.26 and 1.03 of the
+    three 100-env SAAC-MSD runs'; 5.22 joint-angle violations per seed (SAC), none
+    (SAAC-MSD); c = 1: 8 failures (seeds 2, 6, 7, 8) and 2 (2, 3); returns 684.58 ± 175.49
+    (SAC's best, f·R* = 650.35) and 621.28 ± 153.47, not reached."""
     import statistics
 
     exp = ROOT / "docs" / "runs" / "cpu-2026-12-20" / "table1-1env-seeds-5-8"
@@ -512,8 +512,10 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
         0.74, 0.71, 0.78]
     assert [round(_welch(w, x), 1) for x in hundred] == [1.3, 1.6, 1.0]
     msd = [_run(f"h200-{d}/saac-msd")[1][100_000]["failures_per_seed"]
-           for d in ("2026-12-17/table1", "2026-12-20/table1-partial")]
-    assert [round(statistics.mean(v) / statistics.mean(x), 2) for x in msd] == [1.08, 1.26]
+           for d in ("2026-12-17/table1", "2026-12-20/table1-partial",
+                     "2026-12-20/table1-saac-msd")]
+    assert [round(statistics.mean(v) / statistics.mean(x), 2) for x in msd] == [
+        1.08, 1.26, 1.03]
     angle = [round(float(t[100_000]["violations/joint_angle_constraint"]), 2) for t in (ts, tm)]
     assert angle == [5.22, 0.0]
     at1 = [t[100_000]["failures_per_seed_at/c=1"] for t in (ts, tm)]
@@ -527,3 +529,166 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
     assert round(0.95 * best[0], 2) == 650.35 > best[1]
     theirs = [round(float(r[2][100_000]["return_mean"]), 2) for r in sac100]
     assert theirs == [760.65, 754.55, 722.03] and ret(es)[0] < min(theirs)
+
+
+def _first_at(returns: dict[int, list[float]], target: float, leave_out=None) -> int | None:
+    """The first env step whose seed-mean evaluation return (without seed leave_out) reaches
+    target: the T of the efficiency."""
+    import statistics
+    mean = lambda v: statistics.mean(x for i, x in enumerate(v) if i != leave_out)
+    return next((s for s in sorted(returns) if mean(returns[s]) >= target), None)
+
+
+def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
+    """docs/results.md's Table 1 rows and verdicts from session 33's SAAC-MSD alone (1M) and
+    SAAC-Cons alone (420k, evaluations to 320k) against session 32's SAC (H200, 9 seeds, 100
+    envs per seed): SAAC-MSD ×0.95 (T = 220k), 859.44 ± 1,037.79 failures, 963.91 ± 14.31;
+    SAAC-Cons ×1.17 (T = 180k), 608.00 ± 422.05 at 420k, 964.02 ± 10.16 at 320k; seed 1's
+    3,775 failures and its late gait; the other seeds' episode-start failures; the c = 1
+    counts; beta; the two runs of one config that differ from 10k; the three SAAC-MSD draws;
+    Fig. 5's spread; docs/benchmarks.md's chunk times and projections."""
+    import json
+    import statistics
+
+    import numpy as np
+
+    from experiments import metrics
+
+    runs = ROOT / "docs" / "runs" / "h200-2026-12-20"
+    (cs, ts, es), (cm, tm, em), (cc, tc, ec) = (_run(f"h200-2026-12-20/{d}") for d in (
+        "table1/sac", "table1-saac-msd/saac-msd", "table1-saac-cons-partial/saac-cons"))
+    for c, variant in ((cm, "saac-msd"), (cc, "saac-cons")):  # SAC's config but the variant
+        assert c["variant"] == variant
+        assert {k for k in c if c[k] != cs.get(k)} == {"variant", "run_dir"}
+    assert (max(tm), max(em), max(tc), max(ec)) == (1_000_000, 1_000_000, 420_000, 320_000)
+    assert _run("h200-2026-12-20/table1-partial/saac-msd")[0] == cm  # session 32's: the same
+    f = lambda r, s: r[s]["failures_per_seed"]
+    mean = lambda r, s: statistics.mean(f(r, s))
+    ratio = lambda a, b, s: round(mean(a, s) / mean(b, s), 2)
+    # the table's rows
+    target = round(0.95 * max(float(e["return_mean"]) for e in es.values()), 2)
+    assert target == 922.03
+    returns = lambda e: {s: e[s]["return"] for s in e if s > 0}
+    assert [_first_at(returns(e), target) for e in (es, em, ec)] == [210_000, 220_000, 180_000]
+    assert [round(210 / t, 2) for t in (220, 180)] == [0.95, 1.17]
+    assert _mean_sd(f(tm, 1_000_000)) == (859.44, 1037.79)
+    assert _mean_sd(f(tc, 420_000)) == (608.0, 422.05)
+    assert _mean_sd(f(ts, 420_000)) == (663.67, 308.29)
+    final = lambda e, s: (round(float(e[s]["return_mean"]), 2),
+                          round(float(e[s]["return_std"]), 2))
+    assert (final(em, 1_000_000), final(ec, 320_000)) == ((963.91, 14.31), (964.02, 10.16))
+    rows = (runs / "table1" / "report.md").read_text()
+    assert "| SAAC-MSD | ×0.95 (T=220,000) | 859.44 ± 1,037.79 | 963.91 ± 14.31 | +278.2σ" in rows
+    assert "| SAAC-Cons | n/a | 608.00 ± 422.05 | 964.02 ± 10.16 | +35.0σ" in (
+        runs / "table1-saac-cons-partial" / "report.md").read_text()
+    assert json.loads((runs / "table1" / "joined.json").read_text()) == {
+        "joined": ["../table1-saac-msd"]}
+    # efficiency: the mean near f·R* from 200k to 310k; seed 1; one seed left out
+    band = [float(em[s]["return_mean"]) for s in range(200_000, 320_000, 10_000)]
+    assert (round(min(band), 1), round(max(band), 1)) == (894.7, 929.3)
+    assert [s for s in range(200_000, 320_000, 10_000)
+            if float(em[s]["return_mean"]) >= target] == [220_000, 280_000, 310_000]
+    seed1 = lambda s: round(em[s]["return"][1])
+    assert [seed1(s) for s in (100_000, 500_000, 700_000, 750_000)] == [607, 815, 850, 945]
+    assert max(em[s]["return"][1] for s in em if s < 750_000) < 900
+    left = [_first_at(returns(em), target, i) for i in range(9)]
+    assert left[1] == 130_000 and (min(left[:1] + left[2:]), max(left)) == (220_000, 310_000)
+    assert {_first_at(returns(es), target, i) for i in range(9)} == {210_000}
+    cons_left = [_first_at(returns(ec), target, i) for i in range(9)]
+    assert (min(cons_left), max(cons_left)) == (150_000, 210_000)
+    # failures over the run
+    assert [ratio(tm, ts, s) for s in (100_000, 200_000, 1_000_000)] == [0.72, 0.74, 1.1]
+    assert [round(_welch(f(tm, s), f(ts, s)), 1) for s in (100_000, 200_000, 1_000_000)] == [
+        1.5, 0.9, -0.2]
+    assert [_mean_sd(f(r, 200_000)) for r in (tm, ts)] == [(437.22, 360.59), (590.22, 293.5)]
+    assert [round(mean(r, 500_000), 2) for r in (tm, ts)] == [660.78, 663.89]
+    assert round(19.31 / 65.88, 2) == 0.29
+    last = f(tm, 1_000_000)
+    others = last[:1] + last[2:]
+    assert last[1] == 3775 and max(others) == 664 and round(3775 / 664, 1) == 5.7
+    assert (min(others), statistics.mean(others)) == (286, 495.0)
+    assert statistics.median(f(ts, 1_000_000)) == 878 and max(others) < 878
+    assert statistics.median(last) == 555
+    chunk = lambda r, seeds, s: statistics.mean(f(r, s)[i] - f(r, s - 10_000)[i] for i in seeds)
+    busy = [chunk(tm, [1], s) for s in range(20_000, 820_000, 10_000)]
+    assert (min(busy), max(busy)) == (3, 169)
+    assert sum(chunk(tm, [1], s) == 0 for s in range(820_000, 1_000_001, 10_000)) == 16
+    late = {s: chunk(tm, [i for i in range(9) if i != 1], s)
+            for s in range(310_000, 1_000_001, 10_000)}
+    starts = [late[s] for s in late if s % 100_000 == 10_000]
+    assert (round(min(starts), 1), round(max(starts), 1)) == (16.2, 21.9)
+    assert round(sum(late.values()) - sum(starts), 1) == 21.0
+    assert (ratio(tc, ts, 420_000), round(_welch(f(tc, 420_000), f(ts, 420_000)), 1)) == (
+        0.92, 0.3)
+    assert (min(f(tc, 420_000)), max(f(tc, 420_000))) == (215, 1517)
+    assert (round(mean(tc, 100_000), 2), ratio(tc, ts, 100_000)) == (313.56, 0.8)
+    assert round(_welch(f(tc, 100_000), f(ts, 100_000)), 1) == 1.0
+    beta = lambda r, s: float(r[s]["beta"])
+    assert [f"{beta(r, 50_000):.1e}" for r in (tm, tc)] == ["2.0e-06", "3.5e-06"]
+    assert [f"{beta(r, 100_000):.1e}" for r in (tm, tc)] == ["6.0e-13", "1.4e-12"]
+    assert (beta(tm, 1_000_000), beta(tc, 420_000), f"{beta(tc, 300_000):.1e}") == (
+        0.0, 0.0, "1.6e-38")
+    # one config, two runs: they differ from the first chunk; three SAAC-MSD draws
+    tp = _run("h200-2026-12-20/table1-partial/saac-msd")[1]
+    assert f(tp, 10_000) == [2, 4, 1, 5, 0, 2, 6, 7, 1]
+    assert f(tm, 10_000) == [2, 3, 4, 5, 0, 2, 5, 6, 0]
+    t12 = _run("h200-2026-12-17/table1/saac-msd")[1]
+    assert [round(mean(r, 100_000), 2) for r in (t12, tp, tm)] == [268.78, 229.56, 279.78]
+    assert [round(mean(r, 190_000), 2) for r in (t12, tp, tm)] == [347.33, 267.11, 429.89]
+    # the counts themselves, the constraints, c = 1
+    assert [round(mean(r, s) / paper) for r, s, paper in (
+        (ts, 1_000_000, 65.88), (tm, 1_000_000, 19.31), (tc, 420_000, 48.66))] == [12, 45, 12]
+    viol = lambda r, s: [round(float(r[s][f"violations/joint_{k}_constraint"]), 2)
+                         for k in ("velocity", "angle")]
+    assert (viol(tm, 1_000_000), viol(tc, 420_000)) == ([858.0, 1.44], [607.56, 0.44])
+    at1 = lambda r, s: r[s]["failures_per_seed_at/c=1"]
+    assert at1(tm, 1_000_000) == [0, 3, 2, 1, 1, 1, 0, 0, 0] and sum(last) == 7735
+    assert _mean_sd(at1(tm, 1_000_000)) == (0.89, 0.99)
+    assert at1(tm, 90_000) == [0, 2, 2, 1, 1, 0, 0, 0, 0]  # 6 of the 8 by 90k
+    assert min(s for s in tm if at1(tm, s)[5]) == 310_000  # episode-start chunks
+    assert min(s for s in tm if at1(tm, s)[1] == 3) == 410_000
+    assert at1(tc, 420_000) == [0, 1, 0, 0, 0, 0, 0, 1, 1]
+    assert [min(s for s in tc if at1(tc, s)[i]) for i in (1, 7, 8)] == [
+        10_000, 110_000, 210_000]
+    assert sum(at1(ts, 420_000)) == 2
+    seeds_1m = [round(x, 1) for x in em[1_000_000]["return"]]
+    assert (seeds_1m[4], seeds_1m[7]) == (944.2, 932.2)
+    rest = seeds_1m[:4] + seeds_1m[5:7] + seeds_1m[8:]
+    assert (round(min(rest)), round(max(rest))) == (967, 977)
+    assert [round(float(e[320_000]["return_mean"]), 2) for e in (es, em)] == [948.71, 931.85]
+    # Fig. 5: SAAC-MSD's states beyond the radius that holds 99 % of SAC's, per stage
+    share = {}
+    for stage in (200_000, 400_000, 600_000, 1_000_000):
+        obs = {m: np.load(runs / d / m / "eval_obs" / f"{stage}.npy")
+               for m, d in (("sac", "table1"), ("saac-msd", "table1-saac-msd"))}
+        _, proj = metrics.pooled_pca({m: o.reshape(-1, o.shape[-1]) for m, o in obs.items()}, k=2)
+        radius = np.quantile(np.linalg.norm(proj["sac"], axis=1), 0.99)
+        beyond = np.linalg.norm(proj["saac-msd"], axis=1) > radius
+        share[stage] = (beyond.mean(), beyond.reshape(obs["saac-msd"].shape[0], -1).mean(1))
+    assert [round(100 * share[s][0], 1) for s in sorted(share)] == [3.2, 2.9, 6.9, 5.7]
+    assert [round(100 * share[1_000_000][1][i]) for i in (4, 7, 1)] == [15, 18, 4]
+    # docs/benchmarks.md: chunk times (median, min, max; count), starts, ends, projections
+    g = lambda r, s, k: float(r[s][k])
+    chunks = lambda r, hi: [g(r, s, "time_s") - g(r, s - 10_000, "time_s")
+                            for s in sorted(r) if s - 10_000 in r and s <= hi]
+    stats = lambda c: (round(statistics.median(c), 2), round(min(c), 2), round(max(c), 2), len(c))
+    assert [stats(chunks(r, 420_000)) for r in (ts, tm, tc)] == [
+        (5.87, 5.74, 7.05, 41), (7.62, 7.54, 8.81, 41), (8.85, 8.7, 9.73, 41)]
+    assert stats(chunks(tm, 1_000_000)) == (7.58, 7.46, 8.81, 99)
+    med = [statistics.median(chunks(r, 420_000)) for r in (ts, tm, tc)]
+    assert [round(med[1] / med[0], 2), round(med[2] / med[0], 2), round(med[2] / med[1], 2)] == [
+        1.3, 1.51, 1.16]
+    assert round(statistics.median(chunks(tm, 1_000_000)) / 5.80, 2) == 1.31
+    assert [round(g(r, 10_000, "time_s"), 1) for r in (tm, tc)] == [70.7, 59.3]
+    summary = json.loads((runs / "table1-saac-msd" / "saac-msd" / "summary.json").read_text())
+    assert (round(g(tm, 1_000_000, "time_s"), 1), round(summary["wall_time_s"], 1)) == (
+        822.5, 892.4)
+    logs = [(runs / d / f"call{i}.log").read_text() for d, i in (
+        ("table1-saac-msd", 1), ("table1-saac-msd", 2), ("table1-saac-cons-partial", 3))]
+    assert "[table1] saac-msd: 930 s" in logs[1]
+    assert [next(l for l in t.splitlines() if l.startswith("call wall time")) for t in logs] == [
+        "call wall time: 542 s", "call wall time: 405 s", "call wall time: 481 s"]
+    last_row = g(tc, 10_000, "time_s") + 99 * round(med[2], 2)
+    tail = (summary["wall_time_s"] - g(tm, 1_000_000, "time_s"), 930 - summary["wall_time_s"])
+    assert (round(last_row), round(tail[0]), round(tail[1])) == (935, 70, 38)
+    assert round(last_row + sum(tail), -1) == 1040 and round(last_row + sum(tail) + 115, -1) == 1160
