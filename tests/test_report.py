@@ -293,11 +293,15 @@ def test_report_joins_methods_of_other_experiment_directories(tmp_path):
     third = tmp_path / "h200-day4" / "table1"
     _fake_run(third, "saac-cons", "walker_walk", msd, [5, 7, 9])
     (third / "protocol.json").write_text((first / "protocol.json").read_text())
+    files = lambda: {p.name: (p.read_bytes(), p.stat().st_mtime_ns) for p in first.iterdir()
+                     if p.is_file()}
+    before = files()
     with pytest.raises(ValueError, match=r"joined.json already joins \.\./\.\./h200-day2/"
                                          r"table1, which this join leaves out"):
         report.write_report(first, join=[third])
     assert report.main([str(first), "--join", str(third)]) == 2
-    assert report.write_report(first).read_text() == text  # record and table unchanged
+    assert files() == before  # nothing written: report, figures and joined.json untouched
+    assert report.write_report(first).read_text() == text
     both = report.write_report(first, join=[second, third]).read_text()
     assert [l.split(" |")[0] for l in table(both)] == ["| SAC", "| SAAC-Cons", "| SAAC-MSD"]
     assert json.loads((first / "joined.json").read_text()) == {
