@@ -598,6 +598,7 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
     assert (min(cons_left), max(cons_left)) == (150_000, 210_000)
     # failures over the run
     assert [ratio(tm, ts, s) for s in (100_000, 200_000, 1_000_000)] == [0.72, 0.74, 1.1]
+    assert _mean_sd(f(tm, 100_000)) == (279.78, 136.48)
     assert [round(_welch(f(tm, s), f(ts, s)), 1) for s in (100_000, 200_000, 1_000_000)] == [
         1.5, 0.9, -0.2]
     assert [_mean_sd(f(r, 200_000)) for r in (tm, ts)] == [(437.22, 360.59), (590.22, 293.5)]
@@ -629,7 +630,9 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
     assert (beta(tm, 1_000_000), beta(tc, 420_000), f"{beta(tc, 300_000):.1e}") == (
         0.0, 0.0, "1.6e-38")
     # one config, two runs: they differ from the first chunk; three SAAC-MSD draws
-    tp = _run("h200-2026-12-20/table1-partial/saac-msd")[1]
+    tp, ep = _run("h200-2026-12-20/table1-partial/saac-msd")[1:]
+    zero = lambda e: (round(float(e[0]["return_mean"]), 2), round(e[0]["return"][0], 2))
+    assert (zero(ep), zero(em)) == ((34.02, 31.18), (33.97, 30.36))  # before any update
     assert f(tp, 10_000) == [2, 4, 1, 5, 0, 2, 6, 7, 1]
     assert f(tm, 10_000) == [2, 3, 4, 5, 0, 2, 5, 6, 0]
     t12 = _run("h200-2026-12-17/table1/saac-msd")[1]
@@ -656,17 +659,27 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
     rest = seeds_1m[:4] + seeds_1m[5:7] + seeds_1m[8:]
     assert (round(min(rest)), round(max(rest))) == (967, 977)
     assert [round(float(e[320_000]["return_mean"]), 2) for e in (es, em)] == [948.71, 931.85]
-    # Fig. 5: SAAC-MSD's states beyond the radius that holds 99 % of SAC's, per stage
-    share = {}
-    for stage in (200_000, 400_000, 600_000, 1_000_000):
-        obs = {m: np.load(runs / d / m / "eval_obs" / f"{stage}.npy")
-               for m, d in (("sac", "table1"), ("saac-msd", "table1-saac-msd"))}
-        _, proj = metrics.pooled_pca({m: o.reshape(-1, o.shape[-1]) for m, o in obs.items()}, k=2)
+    # Fig. 5: SAAC-MSD's states beyond the radius that holds 99 % of SAC's, per stage; the
+    # share each seed has, and what share of those beyond it the named seeds hold
+    def beyond(sac_dir, msd_dir, stage):
+        obs = {m: np.load(ROOT / "docs" / "runs" / d / "eval_obs" / f"{stage}.npy")
+               for m, d in (("sac", sac_dir), ("saac-msd", msd_dir))}
+        _, proj = metrics.pooled_pca({m: o.reshape(-1, o.shape[-1]) for m, o in obs.items()},
+                                     k=2)
         radius = np.quantile(np.linalg.norm(proj["sac"], axis=1), 0.99)
-        beyond = np.linalg.norm(proj["saac-msd"], axis=1) > radius
-        share[stage] = (beyond.mean(), beyond.reshape(obs["saac-msd"].shape[0], -1).mean(1))
-    assert [round(100 * share[s][0], 1) for s in sorted(share)] == [3.2, 2.9, 6.9, 5.7]
-    assert [round(100 * share[1_000_000][1][i]) for i in (4, 7, 1)] == [15, 18, 4]
+        out = np.linalg.norm(proj["saac-msd"], axis=1) > radius
+        return out.reshape(obs["saac-msd"].shape[0], -1)  # [seeds, states]
+
+    pair33 = ("h200-2026-12-20/table1/sac", "h200-2026-12-20/table1-saac-msd/saac-msd")
+    share = {s: beyond(*pair33, s) for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
+    assert [round(100 * share[s].mean(), 1) for s in sorted(share)] == [1.6, 3.2, 2.9, 6.9, 5.7]
+    held = lambda s, seeds: round(100 * share[s][seeds].sum() / share[s].sum())
+    assert [round(100 * share[1_000_000][i].mean()) for i in (4, 7, 1)] == [15, 18, 4]
+    assert (held(1_000_000, [4, 7]), held(600_000, [2, 4, 7])) == (65, 80)
+    assert [round(100 * share[600_000][i].mean()) for i in (2, 4, 7)] == [13, 19, 18]
+    pair12 = ("h200-2026-12-17/table1/sac", "h200-2026-12-17/table1/saac-msd")
+    assert [round(100 * beyond(*pair12, s).mean(), 1) for s in (200_000, 400_000, 600_000)] == [
+        0.5, 5.6, 3.1]
     # docs/benchmarks.md: chunk times (median, min, max; count), starts, ends, projections
     g = lambda r, s, k: float(r[s][k])
     chunks = lambda r, hi: [g(r, s, "time_s") - g(r, s - 10_000, "time_s")
@@ -679,16 +692,25 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
     assert [round(med[1] / med[0], 2), round(med[2] / med[0], 2), round(med[2] / med[1], 2)] == [
         1.3, 1.51, 1.16]
     assert round(statistics.median(chunks(tm, 1_000_000)) / 5.80, 2) == 1.31
+    assert [round(m / 10, 2) for m in (statistics.median(chunks(tm, 1_000_000)), med[2])] == [
+        0.76, 0.88]  # ms per env step: a chunk is 10k env steps of 9 seeds together
+    probe = {r["what"]: r["ms_per_step"] for r in map(json.loads, (
+        ROOT / "docs/runs/h200-2026-12-16/issue11/learner.jsonl").read_text().splitlines())}
+    assert [round(probe[m], 3) for m in ("sac", "saac-cons", "saac-cvar", "saac-msd")] == [
+        0.259, 0.541, 0.52, 0.426]
+    assert [round(probe["saac-cons"] / probe[m], 2) for m in ("saac-msd", "sac")] == [1.27, 2.09]
+    assert abs(probe["saac-cvar"] / probe["saac-cons"] - 1) < 0.04
     assert [round(g(r, 10_000, "time_s"), 1) for r in (tm, tc)] == [70.7, 59.3]
     summary = json.loads((runs / "table1-saac-msd" / "saac-msd" / "summary.json").read_text())
     assert (round(g(tm, 1_000_000, "time_s"), 1), round(summary["wall_time_s"], 1)) == (
         822.5, 892.4)
     logs = [(runs / d / f"call{i}.log").read_text() for d, i in (
         ("table1-saac-msd", 1), ("table1-saac-msd", 2), ("table1-saac-cons-partial", 3))]
-    assert "[table1] saac-msd: 930 s" in logs[1]
+    assert "[table1] saac-msd: 930 s" in logs[1] and round(930 / 60, 1) == 15.5
     assert [next(l for l in t.splitlines() if l.startswith("call wall time")) for t in logs] == [
         "call wall time: 542 s", "call wall time: 405 s", "call wall time: 481 s"]
-    last_row = g(tc, 10_000, "time_s") + 99 * round(med[2], 2)
+    cold = max(g(r, 10_000, "time_s") for r in (ts, tm))  # a cold start's first row
+    last_row = round(cold) + 99 * round(med[2], 2)
     tail = (summary["wall_time_s"] - g(tm, 1_000_000, "time_s"), 930 - summary["wall_time_s"])
-    assert (round(last_row), round(tail[0]), round(tail[1])) == (935, 70, 38)
-    assert round(last_row + sum(tail), -1) == 1040 and round(last_row + sum(tail) + 115, -1) == 1160
+    assert (round(last_row), round(tail[0]), round(tail[1])) == (947, 70, 38)
+    assert round(last_row + sum(tail)) == 1055 and round(last_row + sum(tail) + 115, -1) == 1170
