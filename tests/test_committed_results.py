@@ -700,6 +700,7 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
         0.259, 0.541, 0.52, 0.426]
     assert [round(probe["saac-cons"] / probe[m], 2) for m in ("saac-msd", "sac")] == [1.27, 2.09]
     assert abs(probe["saac-cvar"] / probe["saac-cons"] - 1) < 0.04
+    assert round(100 * probe["saac-cvar"] / probe["saac-cons"]) == 96  # CVaR: no cost critic
     assert [round(g(r, 10_000, "time_s"), 1) for r in (tm, tc)] == [70.7, 59.3]
     summary = json.loads((runs / "table1-saac-msd" / "saac-msd" / "summary.json").read_text())
     assert (round(g(tm, 1_000_000, "time_s"), 1), round(summary["wall_time_s"], 1)) == (
