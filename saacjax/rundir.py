@@ -1,7 +1,8 @@
 """Run directories: create, check, resume, set aside, summarise, load.
 
 A run directory holds ``config.json``, the logs (``train.*``, ``eval.*``), ``checkpoints/``,
-``eval_obs/`` when asked and, once finished, ``summary.json``. Nothing in one is overwritten
+``eval_obs/`` when asked, ``environment.jsonl`` (one row per program that trained it: the
+software and devices it ran on) and, once finished, ``summary.json``. Nothing in one is overwritten
 or deleted: a second run into it is refused, and on resume what was logged after the
 checkpoint is moved aside.
 
@@ -15,10 +16,13 @@ import dataclasses
 import json
 import os
 import pathlib
+import platform
 import sys
 import time
+from importlib import metadata
 from typing import Any
 
+import jax
 import numpy as np
 
 from saacjax import checkpoint as ckpt_lib
@@ -155,6 +159,39 @@ def resume_tidy(run_dir: pathlib.Path, cfg: Config, env_steps: int) -> None:
         print(f"resume: checkpoint newer than step {env_steps} moved to {path}")
     trim_logs(run_dir, env_steps)
     (run_dir / "config.json").write_text(cfg.replace(run_dir=str(run_dir)).to_json())
+
+
+ENVIRONMENT = "environment.jsonl"  # in a run directory: one row per program that trained it
+PACKAGES = ("jax", "jaxlib", "jax-cuda12-plugin", "jax-cuda12-pjrt", "mujoco", "mujoco-mjx",
+            "flax", "optax", "distrax", "orbax-checkpoint", "numpy")
+
+
+def environment_row(env_steps: int) -> dict:
+    """What this program trains on, from ``env_steps`` on: the software versions (a package
+    that is not installed is None) and the devices. A run's numbers depend on them: on a
+    GPU, two programs of one config and seeds need not agree (docs/results.md, Table 1)."""
+    def version(name):
+        try:
+            return metadata.version(name)
+        except metadata.PackageNotFoundError:
+            return None
+    dev = jax.devices()[0]
+    client = getattr(dev, "client", None)
+    return {"env_steps": env_steps,
+            "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+            "python": platform.python_version(),
+            "packages": {name: version(name) for name in PACKAGES},
+            "backend": jax.default_backend(), "device_kind": dev.device_kind,
+            "platform_version": getattr(client, "platform_version", None),
+            "devices": jax.device_count(), "processes": jax.process_count(),
+            "xla_flags": os.environ.get("XLA_FLAGS", "")}
+
+
+def record_environment(run_dir: pathlib.Path, env_steps: int) -> None:
+    """Append this program's ``environment_row`` to the run's environment.jsonl (a new run
+    starts the file; a resumed one adds a row at the step it resumes from)."""
+    with open(pathlib.Path(run_dir) / ENVIRONMENT, "a") as f:
+        f.write(json.dumps(environment_row(env_steps)) + "\n")
 
 
 # ---------------------------------------------------------------------- log rows

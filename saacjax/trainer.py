@@ -23,8 +23,8 @@ from saacjax.config import Config
 from saacjax.logger import Logger, Progress, read_jsonl
 from saacjax.loop import Program, Trainer, TrainState, make_env, same_schedule, seed_keys  # noqa: F401
 from saacjax.rundir import (RESUMABLE_CHANGES, Result, check_run_dir, eval_row,  # noqa: F401
-                            load_run, pick_resume_step, prepare_run_dir, resume_tidy,
-                            train_row)
+                            load_run, pick_resume_step, prepare_run_dir,
+                            record_environment, resume_tidy, train_row)
 from saacjax.sharding import check_replay_memory, device_mesh  # noqa: F401
 
 
@@ -50,6 +50,8 @@ class _Run:
         return self.run_dir / "checkpoints"
 
     def open_logs(self, main: bool) -> None:
+        if main:  # which software and devices train it from here (one row per program)
+            record_environment(self.run_dir, self.env_steps)
         # A resumed run: TensorBoard drops earlier files' points after the resumed step.
         self.logger = (Logger(self.run_dir, self.cfg.log_backends,
                               purge_step=self.env_steps + 1 if self.resume else None)

@@ -4,6 +4,7 @@ compiles in seconds (the walker's own time limit is checked in tests/test_envs.p
 trainer runs on the real walker in tests/test_experiments.py)."""
 import csv
 import json
+import os
 import pathlib
 
 import jax
@@ -147,6 +148,17 @@ def test_resume_is_exact_and_corruption_is_detected(tmp_path, env):
     assert [r["env_steps"] for r in rows_b] == [40, 80, 120, 160]
     times = [r["time_s"] for r in rows_b]
     assert times == sorted(times)  # the clock continues across the resume
+    # one environment row per program that trained the run, at the step it started from
+    import mujoco
+    envs_b = read_jsonl(tmp_path / "b" / "environment.jsonl")
+    assert [r["env_steps"] for r in envs_b] == [0, 80]
+    assert len(read_jsonl(tmp_path / "a" / "environment.jsonl")) == 1
+    for r in envs_b:
+        assert (r["packages"]["jax"], r["packages"]["mujoco"]) == (jax.__version__,
+                                                                   mujoco.__version__)
+        assert (r["backend"], r["device_kind"], r["devices"], r["processes"]) == (
+            jax.default_backend(), jax.devices()[0].device_kind, jax.device_count(), 1)
+        assert r["xla_flags"] == os.environ.get("XLA_FLAGS", "")
 
     # Corrupt the newest checkpoint: a clear error naming the previous good step.
     ck = tmp_path / "b" / "checkpoints"
@@ -163,6 +175,8 @@ def test_resume_is_exact_and_corruption_is_detected(tmp_path, env):
     aside = tmp_path / "b" / "train.after-80.jsonl"
     assert aside.exists()  # rows after the restored checkpoint are kept aside, not lost
     assert (ck / "set-aside" / "160").is_dir()  # so is the corrupt checkpoint
+    assert [r["env_steps"] for r in read_jsonl(tmp_path / "b" / "environment.jsonl")] == [
+        0, 80, 80]  # the environment rows are history: none is set aside on resume
     assert ckpt_lib.steps(ck) == [160, 200]
 
 
