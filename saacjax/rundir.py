@@ -170,19 +170,18 @@ def environment_row(env_steps: int) -> dict:
     """What this program trains on, from ``env_steps`` on: the software versions (a package
     that is not installed is None) and the devices. A run's numbers depend on them: on a
     GPU, two programs of one config and seeds need not agree (docs/results.md, Table 1)."""
-    def version(name):
+    def probe(get):  # a record, never a reason to stop a training: None where unknown
         try:
-            return metadata.version(name)
-        except metadata.PackageNotFoundError:
+            return get()
+        except Exception:  # noqa: BLE001 (a missing package, an older jax's device API)
             return None
     dev = jax.devices()[0]
-    client = getattr(dev, "client", None)
     return {"env_steps": env_steps,
             "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
             "python": platform.python_version(),
-            "packages": {name: version(name) for name in PACKAGES},
-            "backend": jax.default_backend(), "device_kind": dev.device_kind,
-            "platform_version": getattr(client, "platform_version", None),
+            "packages": {name: probe(lambda: metadata.version(name)) for name in PACKAGES},
+            "backend": jax.default_backend(), "device_kind": probe(lambda: dev.device_kind),
+            "platform_version": probe(lambda: dev.client.platform_version),
             "devices": jax.device_count(), "processes": jax.process_count(),
             "xla_flags": os.environ.get("XLA_FLAGS", "")}
 

@@ -244,3 +244,27 @@ def test_checkpoint_of_another_state_layout_is_refused(tmp_path):
     with pytest.raises(ckpt_lib.CheckpointError, match=r"leaf00001: saved \['z'\], wanted -; "
                        r"leaf00002: saved -, wanted \['z'\]"):
         ckpt_lib.restore(tmp_path / "ck", 5, empty)
+
+
+def test_environment_row_records_what_it_cannot_read_as_none(monkeypatch, tmp_path):
+    """A package or device property that cannot be read is None in the record; it never
+    stops a training (the row is written as every program starts)."""
+    from importlib import metadata
+
+    from saacjax import rundir
+
+    real = metadata.version
+
+    def version(name):
+        if name == "flax":
+            raise OSError("a broken dist-info")
+        return real(name)
+    monkeypatch.setattr(metadata, "version", version)
+    monkeypatch.setattr(rundir, "PACKAGES", rundir.PACKAGES + ("no-such-package-here",))
+    rundir.record_environment(tmp_path, 40)
+    rundir.record_environment(tmp_path, 80)
+    rows = read_jsonl(tmp_path / "environment.jsonl")
+    assert [r["env_steps"] for r in rows] == [40, 80]
+    packages = rows[0]["packages"]
+    assert packages["flax"] is None and packages["no-such-package-here"] is None
+    assert (packages["jax"], packages["numpy"]) == (jax.__version__, np.__version__)
