@@ -2,9 +2,9 @@
 
 A run directory holds ``config.json``, the logs (``train.*``, ``eval.*``), ``checkpoints/``,
 ``eval_obs/`` when asked, ``environment.jsonl`` (one row per program that trained it: the
-software and devices it ran on) and, once finished, ``summary.json``. Nothing in one is overwritten
-or deleted: a second run into it is refused, and on resume what was logged after the
-checkpoint is moved aside.
+software and devices it ran on) and, once finished, ``summary.json``. Nothing in one is
+overwritten or deleted: a second run into it is refused, and on resume what was logged
+after the checkpoint is moved aside.
 
 ``RESUMABLE_CHANGES`` is the one list of Config fields that may differ between a saved run
 and the config that continues it; ``saacjax.train`` and ``experiments.run`` both use it.
