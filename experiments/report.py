@@ -56,6 +56,11 @@ class Run:
         return [p.dir.name for p in self.parts] if _one_dir(self.parts) else []
 
     @property
+    def across_dirs(self) -> bool:
+        """Whether the run is one method's seeds joined from several directories."""
+        return bool(self.parts) and not _one_dir(self.parts)
+
+    @property
     def finished(self) -> bool:
         return self.summary is not None
 
@@ -470,7 +475,7 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         "- σ: standard deviation across seeds (ddof = 0)"]
     joined = []
     for r in runs.values():
-        if r.parts and not r.blocks:  # seeds from several directories: those outside exp_dir
+        if r.across_dirs:  # those of its seeds that lie outside exp_dir
             joined += [f"{_name(r.method)} seeds {_ranges(seed_ids(p))} (`{_where(p, exp_dir)}`)"
                        for p in _outside(r, exp_dir)]
         elif _joined(r, exp_dir):
@@ -527,7 +532,7 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         wall = f"{s['wall_time_s']:.0f}" if "wall_time_s" in s else "-"
         where = f"`{_where(r, exp_dir)}`" + (f" (seed blocks {', '.join(r.blocks)})" if r.blocks
                                       else "")
-        if r.parts and not r.blocks:  # seeds from several directories: each part
+        if r.across_dirs:  # each part, with its seeds
             where = ", ".join(f"`{_where(p, exp_dir)}` (seeds {_ranges(seed_ids(p))})"
                               for p in r.parts)
         lines.append(f"| {_name(r.method)} | {where} | {r.env_steps:,} | "
