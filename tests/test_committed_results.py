@@ -343,6 +343,24 @@ def _welch(v: list[float], w: list[float]) -> float:
         statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
 
 
+def _fails(rows: dict[int, dict], step: int) -> list:
+    """Each seed's cumulative training failures at ``step``."""
+    return rows[step]["failures_per_seed"]
+
+
+def _ratio(a: dict[int, dict], b: dict[int, dict], step: int) -> float:
+    """a's seed-mean failures at ``step`` over b's, to 2 places."""
+    import statistics
+    return round(statistics.mean(_fails(a, step)) / statistics.mean(_fails(b, step)), 2)
+
+
+def _chunk_times(rows: dict[int, dict], keep=lambda s: True) -> list[float]:
+    """The wall time of each logged 10k-step chunk ending at a kept step (time_s
+    differences of consecutive rows)."""
+    return [float(rows[s]["time_s"]) - float(rows[s - 10_000]["time_s"])
+            for s in sorted(rows) if s - 10_000 in rows and keep(s)]
+
+
 def test_sac_to_1m_rebuilds_from_the_committed_logs():
     """docs/results.md's Table 1 SAC row and its verdicts, from session 32's run (9 seeds x
     1M env steps, 100 envs per seed, H200): 777.78 ± 326.19 failures at c = 0.7 (338 to
@@ -409,10 +427,10 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
                                   for d in ("table1-partial/saac-msd", "table1/sac"))
     assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
     assert max(tm) == 190_000 and max(em) == 90_000
-    f = lambda r, s: r[s]["failures_per_seed"]
+    f = _fails
     assert [_mean_sd(f(r, 100_000)) for r in (tm, ts)] == [(229.56, 149.73), (390.0, 161.34)]
     assert [_mean_sd(f(r, 190_000)) for r in (tm, ts)] == [(267.11, 166.72), (586.78, 288.38)]
-    ratio = lambda a, b, s: round(statistics.mean(f(a, s)) / statistics.mean(f(b, s)), 2)
+    ratio = _ratio
     assert [ratio(tm, ts, s) for s in (100_000, 190_000)] == [0.59, 0.46]
     assert [round(_welch(f(tm, s), f(ts, s)), 1) for s in (100_000, 190_000)] == [2.1, 2.7]
     tp, tps = (_run(f"h200-2026-12-17/table1/{m}")[1] for m in ("saac-msd", "sac"))
@@ -444,8 +462,7 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
     assert min(ahead) > 0 and [round(min(ahead)), round(max(ahead))] == [110, 201]
     assert all(ret(em, s) < ret(es, s) for s in (50_000, 60_000))
     assert (ret(em, 90_000), ret(es, 90_000)) == (801.78, 673.31)
-    chunks = lambda r, keep=lambda s: True: [g(r, s, "time_s") - g(r, s - 10_000, "time_s")
-                                             for s in sorted(r) if s - 10_000 in r and keep(s)]
+    chunks = _chunk_times
     # docs/benchmarks.md's table: median (min, max; count) of the 10k-step chunks
     assert [(round(statistics.median(chunks(r)), 2), round(min(chunks(r)), 2),
              round(max(chunks(r)), 2), len(chunks(r))) for r in (ts, tm)] == [
@@ -539,41 +556,41 @@ def _first_at(returns: dict[int, list[float]], target: float, leave_out=None) ->
     return next((s for s in sorted(returns) if mean(returns[s]) >= target), None)
 
 
-def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
-    """docs/results.md's Table 1 rows and verdicts from session 33's SAAC-MSD alone (1M) and
-    SAAC-Cons alone (420k, evaluations to 320k) against session 32's SAC (H200, 9 seeds, 100
-    envs per seed): SAAC-MSD ×0.95 (T = 220k), 859.44 ± 1,037.79 failures, 963.91 ± 14.31;
-    SAAC-Cons ×1.17 (T = 180k), 608.00 ± 422.05 at 420k, 964.02 ± 10.16 at 320k; seed 1's
-    3,775 failures and its late gait; the other seeds' episode-start failures; the c = 1
-    counts; beta; the two runs of one config that differ from 10k; the three SAAC-MSD draws;
-    Fig. 5's spread; docs/benchmarks.md's chunk times and projections."""
-    import json
-    import statistics
+S33 = "h200-2026-12-20"  # session 32's SAC and session 33's SAAC-MSD and SAAC-Cons
 
-    import numpy as np
 
-    from experiments import metrics
-
-    runs = ROOT / "docs" / "runs" / "h200-2026-12-20"
-    (cs, ts, es), (cm, tm, em), (cc, tc, ec) = (_run(f"h200-2026-12-20/{d}") for d in (
+@functools.cache
+def _session33() -> tuple:
+    """((config, train, eval) of session 32's SAC, of session 33's SAAC-MSD to 1M, of its
+    SAAC-Cons to 420k), read once for the tests below."""
+    return tuple(_run(f"{S33}/{d}") for d in (
         "table1/sac", "table1-saac-msd/saac-msd", "table1-saac-cons-partial/saac-cons"))
+
+
+def test_session33_table1_rows_and_efficiency_rebuild_from_the_committed_logs():
+    """docs/results.md's Table 1 rows from session 33's SAAC-MSD alone (1M) and SAAC-Cons
+    alone (420k, evaluations to 320k) against session 32's SAC (H200, 9 seeds, 100 envs per
+    seed): SAAC-MSD ×0.95 (T = 220k), 859.44 ± 1,037.79 failures, 963.91 ± 14.31; SAAC-Cons
+    ×1.17 (T = 180k), 608.00 ± 422.05 at 420k, 964.02 ± 10.16 at 320k; the efficiency
+    verdict (the mean near f·R* from 200k to 310k, seed 1's late gait, one seed left out);
+    the final returns."""
+    import json
+
+    (cs, ts, es), (cm, tm, em), (cc, tc, ec) = _session33()
+    runs = ROOT / "docs" / "runs" / S33
     for c, variant in ((cm, "saac-msd"), (cc, "saac-cons")):  # SAC's config but the variant
         assert c["variant"] == variant
         assert {k for k in c if c[k] != cs.get(k)} == {"variant", "run_dir"}
     assert (max(tm), max(em), max(tc), max(ec)) == (1_000_000, 1_000_000, 420_000, 320_000)
-    assert _run("h200-2026-12-20/table1-partial/saac-msd")[0] == cm  # session 32's: the same
-    f = lambda r, s: r[s]["failures_per_seed"]
-    mean = lambda r, s: statistics.mean(f(r, s))
-    ratio = lambda a, b, s: round(mean(a, s) / mean(b, s), 2)
-    # the table's rows
+    assert _run(f"{S33}/table1-partial/saac-msd")[0] == cm  # session 32's: the same
     target = round(0.95 * max(float(e["return_mean"]) for e in es.values()), 2)
     assert target == 922.03
     returns = lambda e: {s: e[s]["return"] for s in e if s > 0}
     assert [_first_at(returns(e), target) for e in (es, em, ec)] == [210_000, 220_000, 180_000]
     assert [round(210 / t, 2) for t in (220, 180)] == [0.95, 1.17]
-    assert _mean_sd(f(tm, 1_000_000)) == (859.44, 1037.79)
-    assert _mean_sd(f(tc, 420_000)) == (608.0, 422.05)
-    assert _mean_sd(f(ts, 420_000)) == (663.67, 308.29)
+    assert _mean_sd(_fails(tm, 1_000_000)) == (859.44, 1037.79)
+    assert _mean_sd(_fails(tc, 420_000)) == (608.0, 422.05)
+    assert _mean_sd(_fails(ts, 420_000)) == (663.67, 308.29)
     final = lambda e, s: (round(float(e[s]["return_mean"]), 2),
                           round(float(e[s]["return_std"]), 2))
     assert (final(em, 1_000_000), final(ec, 320_000)) == ((963.91, 14.31), (964.02, 10.16))
@@ -596,8 +613,24 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
     assert {_first_at(returns(es), target, i) for i in range(9)} == {210_000}
     cons_left = [_first_at(returns(ec), target, i) for i in range(9)]
     assert (min(cons_left), max(cons_left)) == (150_000, 210_000)
-    # failures over the run
-    assert [ratio(tm, ts, s) for s in (100_000, 200_000, 1_000_000)] == [0.72, 0.74, 1.1]
+    seeds_1m = [round(x, 1) for x in em[1_000_000]["return"]]
+    assert (seeds_1m[4], seeds_1m[7]) == (944.2, 932.2)
+    rest = seeds_1m[:4] + seeds_1m[5:7] + seeds_1m[8:]
+    assert (round(min(rest)), round(max(rest))) == (967, 977)
+    assert [round(float(e[320_000]["return_mean"]), 2) for e in (es, em)] == [948.71, 931.85]
+
+
+def test_session33_failures_rebuild_from_the_committed_logs():
+    """docs/results.md's failure verdicts for session 33's SAAC-MSD and SAAC-Cons against
+    session 32's SAC: the ratios and Welch's t over the run, seed 1's 3,775 failures, the
+    other seeds' episode-start failures, SAAC-Cons so far, beta, the counts against the
+    paper's, the constraints, and the c = 1 counts."""
+    import statistics
+
+    (_, ts, _), (_, tm, _), (_, tc, _) = _session33()
+    f = _fails
+    mean = lambda r, s: statistics.mean(f(r, s))
+    assert [_ratio(tm, ts, s) for s in (100_000, 200_000, 1_000_000)] == [0.72, 0.74, 1.1]
     assert _mean_sd(f(tm, 100_000)) == (279.78, 136.48)
     assert [round(_welch(f(tm, s), f(ts, s)), 1) for s in (100_000, 200_000, 1_000_000)] == [
         1.5, 0.9, -0.2]
@@ -619,25 +652,16 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
     starts = [late[s] for s in late if s % 100_000 == 10_000]
     assert (round(min(starts), 1), round(max(starts), 1)) == (16.2, 21.9)
     assert round(sum(late.values()) - sum(starts), 1) == 21.0
-    assert (ratio(tc, ts, 420_000), round(_welch(f(tc, 420_000), f(ts, 420_000)), 1)) == (
+    assert (_ratio(tc, ts, 420_000), round(_welch(f(tc, 420_000), f(ts, 420_000)), 1)) == (
         0.92, 0.3)
     assert (min(f(tc, 420_000)), max(f(tc, 420_000))) == (215, 1517)
-    assert (round(mean(tc, 100_000), 2), ratio(tc, ts, 100_000)) == (313.56, 0.8)
+    assert (round(mean(tc, 100_000), 2), _ratio(tc, ts, 100_000)) == (313.56, 0.8)
     assert round(_welch(f(tc, 100_000), f(ts, 100_000)), 1) == 1.0
     beta = lambda r, s: float(r[s]["beta"])
     assert [f"{beta(r, 50_000):.1e}" for r in (tm, tc)] == ["2.0e-06", "3.5e-06"]
     assert [f"{beta(r, 100_000):.1e}" for r in (tm, tc)] == ["6.0e-13", "1.4e-12"]
     assert (beta(tm, 1_000_000), beta(tc, 420_000), f"{beta(tc, 300_000):.1e}") == (
         0.0, 0.0, "1.6e-38")
-    # one config, two runs: they differ from the first chunk; three SAAC-MSD draws
-    tp, ep = _run("h200-2026-12-20/table1-partial/saac-msd")[1:]
-    zero = lambda e: (round(float(e[0]["return_mean"]), 2), round(e[0]["return"][0], 2))
-    assert (zero(ep), zero(em)) == ((34.02, 31.18), (33.97, 30.36))  # before any update
-    assert f(tp, 10_000) == [2, 4, 1, 5, 0, 2, 6, 7, 1]
-    assert f(tm, 10_000) == [2, 3, 4, 5, 0, 2, 5, 6, 0]
-    t12 = _run("h200-2026-12-17/table1/saac-msd")[1]
-    assert [round(mean(r, 100_000), 2) for r in (t12, tp, tm)] == [268.78, 229.56, 279.78]
-    assert [round(mean(r, 190_000), 2) for r in (t12, tp, tm)] == [347.33, 267.11, 429.89]
     # the counts themselves, the constraints, c = 1
     assert [round(mean(r, s) / paper) for r, s, paper in (
         (ts, 1_000_000, 65.88), (tm, 1_000_000, 19.31), (tc, 420_000, 48.66))] == [12, 45, 12]
@@ -654,13 +678,35 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
     assert [min(s for s in tc if at1(tc, s)[i]) for i in (1, 7, 8)] == [
         10_000, 110_000, 210_000]
     assert sum(at1(ts, 420_000)) == 2
-    seeds_1m = [round(x, 1) for x in em[1_000_000]["return"]]
-    assert (seeds_1m[4], seeds_1m[7]) == (944.2, 932.2)
-    rest = seeds_1m[:4] + seeds_1m[5:7] + seeds_1m[8:]
-    assert (round(min(rest)), round(max(rest))) == (967, 977)
-    assert [round(float(e[320_000]["return_mean"]), 2) for e in (es, em)] == [948.71, 931.85]
-    # Fig. 5: SAAC-MSD's states beyond the radius that holds 99 % of SAC's, per stage; the
-    # share each seed has, and what share of those beyond it the named seeds hold
+
+
+def test_gpu_runs_of_one_config_differ_in_the_committed_logs():
+    """docs/results.md's "A GPU run does not repeat": session 32's SAAC-MSD (to 190k) and
+    session 33's, of one config and seeds, differ at the step-0 evaluation and from the
+    first 10k; the three 100-env SAAC-MSD runs' failures by 100k and 190k."""
+    import statistics
+
+    (_, _, _), (_, tm, em), _ = _session33()
+    tp, ep = _run(f"{S33}/table1-partial/saac-msd")[1:]
+    zero = lambda e: (round(float(e[0]["return_mean"]), 2), round(e[0]["return"][0], 2))
+    assert (zero(ep), zero(em)) == ((34.02, 31.18), (33.97, 30.36))  # before any update
+    assert _fails(tp, 10_000) == [2, 4, 1, 5, 0, 2, 6, 7, 1]
+    assert _fails(tm, 10_000) == [2, 3, 4, 5, 0, 2, 5, 6, 0]
+    t12 = _run("h200-2026-12-17/table1/saac-msd")[1]
+    mean = lambda r, s: round(statistics.mean(_fails(r, s)), 2)
+    assert [mean(r, 100_000) for r in (t12, tp, tm)] == [268.78, 229.56, 279.78]
+    assert [mean(r, 190_000) for r in (t12, tp, tm)] == [347.33, 267.11, 429.89]
+
+
+def test_fig5_spread_rebuilds_from_the_committed_states():
+    """docs/results.md's "Fig. 5's states, 200k to 1M": the share of SAAC-MSD's states beyond
+    the radius that holds 99 % of SAC's (PCA fit per stage on both pooled, as the figure), per
+    stage and per seed, and what share of those beyond it the named seeds hold; session 12's
+    pair on the same measure."""
+    import numpy as np
+
+    from experiments import metrics
+
     def beyond(sac_dir, msd_dir, stage):
         obs = {m: np.load(ROOT / "docs" / "runs" / d / "eval_obs" / f"{stage}.npy")
                for m, d in (("sac", sac_dir), ("saac-msd", msd_dir))}
@@ -670,7 +716,7 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
         out = np.linalg.norm(proj["saac-msd"], axis=1) > radius
         return out.reshape(obs["saac-msd"].shape[0], -1)  # [seeds, states]
 
-    pair33 = ("h200-2026-12-20/table1/sac", "h200-2026-12-20/table1-saac-msd/saac-msd")
+    pair33 = (f"{S33}/table1/sac", f"{S33}/table1-saac-msd/saac-msd")
     share = {s: beyond(*pair33, s) for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
     assert [round(100 * share[s].mean(), 1) for s in sorted(share)] == [1.6, 3.2, 2.9, 6.9, 5.7]
     held = lambda s, seeds: round(100 * share[s][seeds].sum() / share[s].sum())
@@ -680,19 +726,28 @@ def test_saac_msd_to_1m_and_saac_cons_to_420k_rebuild_from_the_committed_logs():
     pair12 = ("h200-2026-12-17/table1/sac", "h200-2026-12-17/table1/saac-msd")
     assert [round(100 * beyond(*pair12, s).mean(), 1) for s in (200_000, 400_000, 600_000)] == [
         0.5, 5.6, 3.1]
-    # docs/benchmarks.md: chunk times (median, min, max; count), starts, ends, projections
+
+
+def test_session33_chunk_times_and_projections_rebuild_from_the_committed_logs():
+    """docs/benchmarks.md's "table1, SAAC-MSD alone to 1M and SAAC-Cons alone": chunk times
+    (median, min, max; count), ms per env step, the learner-step probe's ratios, starts, ends,
+    the calls' logs and SAAC-Cons's projection from a cold start."""
+    import json
+    import statistics
+
+    (_, ts, _), (_, tm, _), (_, tc, _) = _session33()
+    runs = ROOT / "docs" / "runs" / S33
     g = lambda r, s, k: float(r[s][k])
-    chunks = lambda r, hi: [g(r, s, "time_s") - g(r, s - 10_000, "time_s")
-                            for s in sorted(r) if s - 10_000 in r and s <= hi]
+    upto = lambda r, hi: _chunk_times(r, lambda s: s <= hi)
     stats = lambda c: (round(statistics.median(c), 2), round(min(c), 2), round(max(c), 2), len(c))
-    assert [stats(chunks(r, 420_000)) for r in (ts, tm, tc)] == [
+    assert [stats(upto(r, 420_000)) for r in (ts, tm, tc)] == [
         (5.87, 5.74, 7.05, 41), (7.62, 7.54, 8.81, 41), (8.85, 8.7, 9.73, 41)]
-    assert stats(chunks(tm, 1_000_000)) == (7.58, 7.46, 8.81, 99)
-    med = [statistics.median(chunks(r, 420_000)) for r in (ts, tm, tc)]
+    assert stats(_chunk_times(tm)) == (7.58, 7.46, 8.81, 99)
+    med = [statistics.median(upto(r, 420_000)) for r in (ts, tm, tc)]
     assert [round(med[1] / med[0], 2), round(med[2] / med[0], 2), round(med[2] / med[1], 2)] == [
         1.3, 1.51, 1.16]
-    assert round(statistics.median(chunks(tm, 1_000_000)) / 5.80, 2) == 1.31
-    assert [round(m / 10, 2) for m in (statistics.median(chunks(tm, 1_000_000)), med[2])] == [
+    assert round(statistics.median(_chunk_times(tm)) / 5.80, 2) == 1.31
+    assert [round(m / 10, 2) for m in (statistics.median(_chunk_times(tm)), med[2])] == [
         0.76, 0.88]  # ms per env step: a chunk is 10k env steps of 9 seeds together
     probe = {r["what"]: r["ms_per_step"] for r in map(json.loads, (
         ROOT / "docs/runs/h200-2026-12-16/issue11/learner.jsonl").read_text().splitlines())}
