@@ -698,6 +698,36 @@ def test_gpu_runs_of_one_config_differ_in_the_committed_logs():
     assert [mean(r, 190_000) for r in (t12, tp, tm)] == [347.33, 267.11, 429.89]
 
 
+def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
+    """tools/compare_runs.py, which tools/gpu_repeat.sh runs on the GPU, on the committed pair
+    above: it must find the step-0 evaluation (no update yet) and the first train row (the
+    failures 1 against 4 of seed 2: a gap of 3) as where they part, and a run against itself
+    or an exact copy as identical. One cell changed in a copy is found at its row."""
+    import shutil
+
+    compare = _tool("compare_runs").compare
+    early = ROOT / "docs/runs" / S33 / "table1-partial/saac-msd"
+    late = ROOT / "docs/runs" / S33 / "table1-saac-msd/saac-msd"
+    parted = compare(early, late)
+    assert parted["identical"] is False
+    assert (parted["train"]["rows"], parted["train"]["rows_differing"]) == (19, 19)
+    assert parted["train"]["first_differing_step"] == 10_000
+    assert parted["train"]["largest_gap_there"] == 3.0
+    assert (parted["eval"]["rows"], parted["eval"]["first_differing_step"]) == (10, 0)
+    copy = tmp_path / "copy"
+    shutil.copytree(early, copy)
+    assert compare(early, copy)["identical"] is True
+    rows = (copy / "train.csv").read_text().splitlines()
+    cells = rows[3].split(",")  # the 30k row; its time_s is a clock and is not compared
+    assert cells[0] == "30000"
+    cells[1], cells[7] = "0.5", str(float(cells[7]) + 0.25)  # time_s, then seed 0's failures
+    (copy / "train.csv").write_text("\n".join(rows[:3] + [",".join(cells)] + rows[4:]) + "\n")
+    changed = compare(early, copy)
+    assert changed["eval"]["rows_differing"] == 0
+    assert (changed["train"]["rows_differing"], changed["train"]["first_differing_step"],
+            changed["train"]["largest_gap_there"]) == (1, 30_000, 0.25)
+
+
 def test_fig5_spread_rebuilds_from_the_committed_states():
     """docs/results.md's "Fig. 5's states, 200k to 1M": the share of SAAC-MSD's states beyond
     the radius that holds 99 % of SAC's (PCA fit per stage on both pooled, as the figure), per
