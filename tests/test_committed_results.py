@@ -698,6 +698,22 @@ def test_gpu_runs_of_one_config_differ_in_the_committed_logs():
     assert [mean(r, 190_000) for r in (t12, tp, tm)] == [347.33, 267.11, 429.89]
 
 
+def test_session34_cut_off_repeat_run_from_the_committed_log():
+    """docs/results.md's session 34: the one call ran on an H200, and the first of
+    gpu_repeat.sh's runs (SAC, 9 seeds, replay capacity 100k) logged only its 10k row, at
+    84.3 s of its clock, against 70.5 s for session 32's SAC at full length."""
+    import csv
+
+    cut = ROOT / "docs/runs" / S33 / "repeat-partial"
+    assert (cut / "card.txt").read_text().strip() == "NVIDIA H200"
+    rows = list(csv.DictReader(open(cut / "repeat-a.csv", newline="")))
+    assert [r["env_steps"] for r in rows] == ["10000"]
+    assert round(float(rows[0]["time_s"]), 1) == 84.3
+    sac = list(csv.DictReader(open(ROOT / "docs/runs" / S33 / "table1/sac/train.csv")))
+    assert (sac[0]["env_steps"], round(float(sac[0]["time_s"]), 1)) == ("10000", 70.5)
+    assert "limit_s 234" in (cut / "call.log").read_text()
+
+
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
     """tools/compare_runs.py, which tools/gpu_repeat.sh runs on the GPU, on the committed pair
     above: it must find the step-0 evaluation (no update yet) and the first train row (the
