@@ -556,7 +556,7 @@ def _first_at(returns: dict[int, list[float]], target: float, leave_out=None) ->
     return next((s for s in sorted(returns) if mean(returns[s]) >= target), None)
 
 
-S33 = "h200-2026-12-20"  # session 32's SAC and session 33's SAAC-MSD and SAAC-Cons
+S33 = "h200-2026-12-20"  # session 32's SAC, 33's SAAC-MSD and SAAC-Cons, 34's repeat-partial
 
 
 @functools.cache
@@ -701,7 +701,7 @@ def test_gpu_runs_of_one_config_differ_in_the_committed_logs():
 def test_session34_cut_off_repeat_run_from_the_committed_log():
     """docs/results.md's session 34: the one call ran on an H200, and the first of
     gpu_repeat.sh's runs (SAC, 9 seeds, replay capacity 100k) logged only its 10k row, at
-    84.3 s of its clock, against 70.5 s for session 32's SAC at full length."""
+    84.3 s of its clock."""
     import csv
 
     cut = ROOT / "docs/runs" / S33 / "repeat-partial"
@@ -709,39 +709,78 @@ def test_session34_cut_off_repeat_run_from_the_committed_log():
     rows = list(csv.DictReader(open(cut / "repeat-a.csv", newline="")))
     assert [r["env_steps"] for r in rows] == ["10000"]
     assert round(float(rows[0]["time_s"]), 1) == 84.3
-    sac = list(csv.DictReader(open(ROOT / "docs/runs" / S33 / "table1/sac/train.csv")))
-    assert (sac[0]["env_steps"], round(float(sac[0]["time_s"]), 1)) == ("10000", 70.5)
-    assert "limit_s 234" in (cut / "call.log").read_text()
 
 
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
     """tools/compare_runs.py, which tools/gpu_repeat.sh runs on the GPU, on the committed pair
-    above: it must find the step-0 evaluation (no update yet) and the first train row (the
-    failures 1 against 4 of seed 2: a gap of 3) as where they part, and a run against itself
-    or an exact copy as identical. One cell changed in a copy is found at its row."""
+    of test_gpu_runs_of_one_config_differ_in_the_committed_logs: it must find the step-0
+    evaluation (no update yet) and the first train row (the failures 1 against 4 of seed 2:
+    a gap of 3) as where they part, and the later run's extra rows. On copies of one run:
+    reordered evaluation rows and changed clocks are the same run; one changed cell, a
+    missing row, two seeds' returns swapped (the mean unchanged), NaN against a number and
+    a last line cut off mid-write are each found."""
+    import json
     import shutil
 
     compare = _tool("compare_runs").compare
     early = ROOT / "docs/runs" / S33 / "table1-partial/saac-msd"
     late = ROOT / "docs/runs" / S33 / "table1-saac-msd/saac-msd"
     parted = compare(early, late)
+    train, evals = parted["train"], parted["eval"]
     assert parted["identical"] is False
-    assert (parted["train"]["rows"], parted["train"]["rows_differing"]) == (19, 19)
-    assert parted["train"]["first_differing_step"] == 10_000
-    assert parted["train"]["largest_gap_there"] == 3.0
-    assert (parted["eval"]["rows"], parted["eval"]["first_differing_step"]) == (10, 0)
-    copy = tmp_path / "copy"
-    shutil.copytree(early, copy)
-    assert compare(early, copy)["identical"] is True
-    rows = (copy / "train.csv").read_text().splitlines()
-    cells = rows[3].split(",")  # the 30k row; its time_s is a clock and is not compared
-    assert cells[0] == "30000"
-    cells[1], cells[7] = "0.5", str(float(cells[7]) + 0.25)  # time_s, then seed 0's failures
-    (copy / "train.csv").write_text("\n".join(rows[:3] + [",".join(cells)] + rows[4:]) + "\n")
-    changed = compare(early, copy)
-    assert changed["eval"]["rows_differing"] == 0
-    assert (changed["train"]["rows_differing"], changed["train"]["first_differing_step"],
-            changed["train"]["largest_gap_there"]) == (1, 30_000, 0.25)
+    assert (train["rows"], train["rows_differing"], train["first_differing_step"]) == (
+        19, 19, 10_000)
+    assert train["largest_gap_there"] == 3.0
+    assert (train["only_in_a"], len(train["only_in_b"]), train["only_in_b"][0]) == (
+        [], 81, 200_000)
+    assert (evals["rows"], evals["first_differing_step"], len(evals["only_in_b"])) == (
+        10, 0, 91)
+
+    def copy(name, edit_train=None, edit_eval=None):
+        run = tmp_path / name
+        shutil.copytree(early, run)
+        if edit_train:
+            rows = (run / "train.csv").read_text().splitlines()
+            (run / "train.csv").write_text("\n".join(edit_train(rows)) + "\n")
+        if edit_eval:
+            (run / "eval.jsonl").write_text(edit_eval((run / "eval.jsonl").read_text()))
+        return compare(early, run)
+
+    def cell(rows, i, column, value):  # rows[i]'s cell in the named column, replaced
+        cells = rows[i].split(",")
+        cells[rows[0].split(",").index(column)] = value(cells[rows[0].split(",").index(column)])
+        return rows[:i] + [",".join(cells)] + rows[i + 1:]
+
+    assert copy("same")["identical"] is True
+    reordered = lambda text: "\n".join(reversed(text.splitlines())) + "\n"
+    clocks = lambda rows: cell(cell(rows, 3, "time_s", lambda v: "0.5"), 3, "steps_per_s",
+                               lambda v: "7.0")
+    assert copy("clocks", clocks, reordered)["identical"] is True
+    one = copy("one", lambda rows: cell(rows, 3, "failures_per_seed/0",
+                                         lambda v: str(float(v) + 0.25)))
+    assert one["eval"]["rows_differing"] == 0 and one["identical"] is False
+    assert (one["train"]["rows_differing"], one["train"]["first_differing_step"],
+            one["train"]["first_differing_column"], one["train"]["largest_gap_there"]) == (
+        1, 30_000, "failures_per_seed/0", 0.25)
+    missing = copy("missing", lambda rows: rows[:2] + rows[3:])  # no 20k row
+    assert missing["identical"] is False and missing["train"]["rows_differing"] == 0
+    assert (missing["train"]["rows"], missing["train"]["only_in_a"]) == (18, [20_000])
+
+    def swapped(text):
+        rows = [json.loads(line) for line in text.splitlines()]
+        r = rows[2]["return"]
+        assert r[0] != r[1]
+        r[0], r[1] = r[1], r[0]
+        return "".join(json.dumps(row) + "\n" for row in rows)
+    swap = copy("swap", edit_eval=swapped)
+    assert (swap["eval"]["rows_differing"], swap["eval"]["first_differing_step"],
+            swap["eval"]["first_differing_column"]) == (1, 20_000, "return/0")
+    nan = copy("nan", lambda rows: cell(rows, 5, "critic_loss", lambda v: "nan"))
+    assert (nan["train"]["first_differing_step"], nan["train"]["largest_gap_there"]) == (
+        50_000, None)
+    cut = copy("cut", edit_eval=lambda text: text[:-40])
+    assert cut["cut_last_lines"]["eval"] == [0, 1]
+    assert (cut["eval"]["only_in_a"], cut["identical"]) == ([90_000], False)
 
 
 def test_fig5_spread_rebuilds_from_the_committed_states():

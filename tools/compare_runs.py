@@ -1,9 +1,13 @@
 """Do two runs of one config agree? Compares the logs of two method directories
-(``<results>/<protocol>/<method>/``) row by row: every numeric column of train.csv except the
-clocks (time_s, steps_per_s), and every evaluation row of eval.jsonl. Prints one JSON object:
-for each file, the rows compared, the rows that differ, the first env_steps at which one
-does, and the largest absolute difference there; ``identical`` is true only when nothing
-differs. tools/gpu_repeat.sh uses it to ask whether GPU runs repeat (docs/results.md).
+(``<results>/<protocol>/<method>/``) row by row, aligned on env_steps: every numeric column of
+train.csv except the clocks (time_s, steps_per_s), and every field of eval.jsonl, per-seed
+lists included. Prints one JSON object; for each file: the rows compared, the env_steps found
+in one run only, the rows that differ, the first env_steps at which one does, the first
+column that differs there and the largest absolute difference in that row (null where a value
+is missing on one side or is NaN against a number). ``identical`` is true only when both runs
+have the same rows and nothing in them differs. A last line cut off mid-write (a process
+killed while logging) is left out and counted. tools/gpu_repeat.sh uses it to ask whether GPU
+runs repeat (docs/results.md).
 
 usage: python tools/compare_runs.py RUN_A RUN_B [--tag TEXT]
 """
@@ -27,15 +31,26 @@ def _number(value):
         return None
 
 
-def _train_rows(run: pathlib.Path) -> list[dict]:
-    with open(run / "train.csv", newline="") as f:
-        return list(csv.DictReader(f))
+def _train_rows(run: pathlib.Path) -> tuple[list[dict], int]:
+    text = (run / "train.csv").read_text()
+    cut = int(bool(text) and not text.endswith("\n"))  # a row being appended
+    if cut:
+        text = text[: text.rfind("\n") + 1]
+    return list(csv.DictReader(text.splitlines())), cut
 
 
-def _eval_rows(run: pathlib.Path) -> list[dict]:
-    text = (run / "eval.jsonl").read_text()
-    return sorted((json.loads(line) for line in text.splitlines() if line.strip()),
-                  key=lambda r: r["env_steps"])
+def _eval_rows(run: pathlib.Path) -> tuple[list[dict], int]:
+    rows, cut = [], 0
+    lines = [line for line in (run / "eval.jsonl").read_text().splitlines() if line.strip()]
+    for i, line in enumerate(lines):
+        try:
+            rows.append(json.loads(line))
+        except json.JSONDecodeError:
+            if i != len(lines) - 1:
+                raise SystemExit(f"compare_runs: {run / 'eval.jsonl'} line {i + 1} is not "
+                                 "JSON, and it is not the last line: the log is corrupt")
+            cut = 1
+    return rows, cut
 
 
 def _flat(row: dict, prefix: str = "") -> dict:
@@ -50,38 +65,54 @@ def _flat(row: dict, prefix: str = "") -> dict:
     return out
 
 
+def _gap(x, y) -> float | None:
+    """0.0 for equal values (NaN equals NaN), |x - y| for two numbers, None otherwise."""
+    a, b = _number(x), _number(y)
+    if a is None or b is None:
+        return 0.0 if (a is None and b is None and x == y) else None
+    if a == b or (math.isnan(a) and math.isnan(b)):
+        return 0.0
+    if math.isnan(a) or math.isnan(b):
+        return None
+    return abs(a - b)
+
+
+def _by_step(rows: list[dict]) -> tuple[dict[int, dict], list[int]]:
+    out, duplicates = {}, []
+    for row in rows:
+        step = int(float(row["env_steps"]))
+        if step in out:
+            duplicates.append(step)
+        out[step] = row
+    return out, duplicates
+
+
 def _diff(rows_a: list[dict], rows_b: list[dict]) -> dict:
     """Row-by-row comparison of two logs, aligned on env_steps."""
-    by_step_b = {int(float(r["env_steps"])): r for r in rows_b}
-    compared = differ = 0
-    first = None
-    worst = 0.0
-    for row_a in rows_a:
-        step = int(float(row_a["env_steps"]))
-        if step not in by_step_b:
-            continue
-        compared += 1
-        a, b = _flat(row_a), _flat(by_step_b[step])
-        gaps = []
-        for key in sorted(set(a) | set(b)):
-            if key in CLOCKS or key == "env_steps":
-                continue
-            x, y = _number(a.get(key)), _number(b.get(key))
-            if x is None and y is None:
-                if a.get(key) != b.get(key):
-                    gaps.append(math.inf)
-                continue
-            if x is None or y is None:
-                gaps.append(math.inf)
-            elif not (x == y or (math.isnan(x) and math.isnan(y))):
-                gaps.append(abs(x - y))
+    (a_rows, dup_a), (b_rows, dup_b) = _by_step(rows_a), _by_step(rows_b)
+    shared = sorted(set(a_rows) & set(b_rows))
+    differ, first, column, worst = 0, None, None, 0.0
+    for step in shared:
+        a, b = _flat(a_rows[step]), _flat(b_rows[step])
+        gaps = {key: _gap(a.get(key), b.get(key)) for key in sorted(set(a) | set(b))
+                if key not in CLOCKS and key != "env_steps"}
+        gaps = {key: g for key, g in gaps.items() if g != 0.0}
         if gaps:
             differ += 1
             if first is None:
-                first = step
-                worst = max(gaps)
-    return {"rows": compared, "rows_differing": differ, "first_differing_step": first,
-            "largest_gap_there": worst}
+                first, column = step, next(iter(gaps))
+                worst = None if None in gaps.values() else max(gaps.values())
+    return {"rows": len(shared),
+            "only_in_a": sorted(set(a_rows) - set(b_rows)),
+            "only_in_b": sorted(set(b_rows) - set(a_rows)),
+            "duplicate_steps": {"a": dup_a, "b": dup_b},
+            "rows_differing": differ, "first_differing_step": first,
+            "first_differing_column": column, "largest_gap_there": worst}
+
+
+def _same(d: dict) -> bool:
+    return not (d["rows_differing"] or d["only_in_a"] or d["only_in_b"]
+                or d["duplicate_steps"]["a"] or d["duplicate_steps"]["b"])
 
 
 def compare(run_a: pathlib.Path, run_b: pathlib.Path) -> dict:
@@ -90,12 +121,14 @@ def compare(run_a: pathlib.Path, run_b: pathlib.Path) -> dict:
             if not (run / name).is_file():
                 raise SystemExit(f"compare_runs: {run / name} is missing: give two method "
                                  "directories that have trained (<results>/<protocol>/<method>)")
-    train = _diff(_train_rows(run_a), _train_rows(run_b))
-    evals = _diff(_eval_rows(run_a), _eval_rows(run_b))
-    if not train["rows"] or not evals["rows"]:
+    (train_a, cut_ta), (train_b, cut_tb) = _train_rows(run_a), _train_rows(run_b)
+    (eval_a, cut_ea), (eval_b, cut_eb) = _eval_rows(run_a), _eval_rows(run_b)
+    train, evals = _diff(train_a, train_b), _diff(eval_a, eval_b)
+    if not train["rows"] and not evals["rows"]:
         raise SystemExit(f"compare_runs: {run_a} and {run_b} share no env_steps rows")
+    cut = {"train": [cut_ta, cut_tb], "eval": [cut_ea, cut_eb]}
     return {"a": str(run_a), "b": str(run_b), "train": train, "eval": evals,
-            "identical": train["rows_differing"] == 0 and evals["rows_differing"] == 0}
+            "cut_last_lines": cut, "identical": _same(train) and _same(evals)}
 
 
 def main(argv=None) -> None:
@@ -107,7 +140,7 @@ def main(argv=None) -> None:
     result = compare(args.run_a, args.run_b)
     if args.tag:
         result = {"tag": args.tag, **result}
-    print(json.dumps(result))
+    print(json.dumps(result, allow_nan=False))
 
 
 if __name__ == "__main__":
