@@ -698,6 +698,35 @@ def test_gpu_runs_of_one_config_differ_in_the_committed_logs():
     assert [mean(r, 190_000) for r in (t12, tp, tm)] == [347.33, 267.11, 429.89]
 
 
+def test_saac_cons_in_the_paper_layout_to_80k_rebuilds_from_the_committed_logs():
+    """docs/results.md's "SAAC-Cons in the paper's layout (session 34), to 80k": its
+    failures, beta, return and c = 1 counts against the 1-env SAC and SAAC-MSD at 80k, and
+    the three methods' equal step-0 evaluations."""
+    cpu = "cpu-2026-12-20"
+    tc, ec = _run(f"{cpu}/table1-1env-saac-cons/saac-cons")[1:]
+    ts0, es0 = _run("cpu-2026-12-19/table1-1env/sac")[1:]
+    ts5 = _run(f"{cpu}/table1-1env-seeds-5-8/sac/seeds-5-8")[1]
+    tm0, em0 = _run(f"{cpu}/table1-1env/saac-msd")[1:]
+    assert max(tc) == max(ec) == 80_000
+    cons, sac0, sac9 = _fails(tc, 80_000), _fails(ts0, 80_000), _fails(ts0, 80_000) + _fails(
+        ts5, 80_000)
+    assert _mean_sd(cons) == (156.00, 56.50) and (min(cons), max(cons)) == (96, 225)
+    assert tc[80_000]["violations/joint_angle_constraint"] == 1.2
+    assert _mean_sd(sac0) == (133.20, 78.51) and _mean_sd(sac9) == (192.00, 97.05)
+    assert _ratio(tc, ts0, 80_000) == 1.17 and round(_welch(cons, sac0), 1) == -0.5
+    assert round(sum(cons) / 5 / (sum(sac9) / 9), 2) == 0.81 and round(_welch(cons, sac9), 1) == 0.8
+    assert _mean_sd(_fails(tm0, 80_000)) == (192.80, 62.71)
+    beta = lambda s: float(tc[s]["beta"])
+    assert [f"{beta(s):.2g}" for s in (10_000, 20_000, 30_000, 40_000, 80_000)] == [
+        "0.01", "0.01", "0.00099", "4.2e-05", "5.5e-10"]
+    ret = lambda e, s: _mean_sd(e[s]["return"])
+    assert ret(ec, 80_000) == (463.19, 108.15)
+    assert (ret(es0, 80_000), ret(em0, 80_000)) == ((532.90, 166.78), (530.16, 87.90))
+    at1 = lambda r: r[80_000]["failures_per_seed_at/c=1"]
+    assert (at1(tc), sum(at1(ts0)), sum(at1(tm0))) == ([0, 0, 0, 1, 0], 1, 2)
+    assert ret(ec, 0) == ret(es0, 0) == ret(em0, 0) == (26.83, 4.89)
+
+
 def test_session34_cut_off_repeat_run_from_the_committed_log():
     """docs/results.md's session 34: the one call ran on an H200, and the first of
     gpu_repeat.sh's runs (SAC, 9 seeds, replay capacity 100k) logged only its 10k row, at
