@@ -725,6 +725,22 @@ def test_saac_cons_in_the_paper_layout_to_80k_rebuilds_from_the_committed_logs()
     at1 = lambda r: r[80_000]["failures_per_seed_at/c=1"]
     assert (at1(tc), sum(at1(ts0)), sum(at1(tm0))) == ([0, 0, 0, 1, 0], 1, 2)
     assert ret(ec, 0) == ret(es0, 0) == ret(em0, 0) == (26.83, 4.89)
+    clock = [tc[s]["time_s"] for s in sorted(tc)]
+    chunks = [b - a for a, b in zip(clock, clock[1:])]
+    assert round(clock[-1]) == 3822 and "after 3480 s (max_wall_s)" in (
+        ROOT / "docs/runs" / cpu / "table1-1env-saac-cons/run.log").read_text()
+    assert (round(min(chunks)), round(max(chunks)), round(sum(chunks) / len(chunks))) == (
+        387, 675, 498)
+    import math
+    import statistics
+    from scipy import stats
+
+    def interval(v, w):  # 95 % Welch interval of mean(v) - mean(w)
+        a, b = statistics.variance(v) / len(v), statistics.variance(w) / len(w)
+        df = (a + b) ** 2 / (a * a / (len(v) - 1) + b * b / (len(w) - 1))
+        d, h = statistics.mean(v) - statistics.mean(w), stats.t.ppf(0.975, df) * math.sqrt(a + b)
+        return round(d - h), round(d + h)
+    assert (interval(cons, sac0), interval(cons, sac9)) == ((-91, 136), (-133, 61))
 
 
 def test_session34_cut_off_repeat_run_from_the_committed_log():
