@@ -24,7 +24,7 @@ case " $base " in *" $flags "*)
   echo "gpu_repeat: XLA_FLAGS already holds $flags, so pair a would test it too: unset it" >&2
   exit 2;;
 esac
-dir() { echo "/tmp/repeat/$1/$proto/$method"; }
+run_dir() { echo "/tmp/repeat/$1/$proto/$method"; }
 train() {  # train NAME XLA_FLAGS [--set ...]: a fresh root; says if RUN_TIMEOUT cut it off
   local name=$1 xla=$2 t0 rc
   shift 2
@@ -36,11 +36,11 @@ train() {  # train NAME XLA_FLAGS [--set ...]: a fresh root; says if RUN_TIMEOUT
   quiet < "/tmp/repeat-$name.out" | tail -n 2
   [ "$rc" = 124 ] && echo "== $name: cut off by RUN_TIMEOUT (${RUN_TIMEOUT:-240} s)"
   echo "== $name (XLA_FLAGS='$xla'): rc $rc, $(( $(date +%s) - t0 )) s for the process"
-  cp "$(dir "$name")/train.csv" "$OUT/repeat-$name.csv" 2>/dev/null
+  cp "$(run_dir "$name")/train.csv" "$OUT/repeat-$name.csv" 2>/dev/null
   return "$rc"
 }
 compare() {  # compare X Y: one line of repeat.jsonl
-  $py tools/compare_runs.py "$(dir "$1")" "$(dir "$2")" --tag "$1-$2" | tee -a "$OUT/repeat.jsonl"
+  $py tools/compare_runs.py "$(run_dir "$1")" "$(run_dir "$2")" --tag "$1-$2" | tee -a "$OUT/repeat.jsonl"
 }
 for pair in ${PAIRS:-a b}; do
   case $pair in
@@ -50,7 +50,6 @@ for pair in ${PAIRS:-a b}; do
   esac
   if [ -f "/tmp/repeat/$pair.done" ]; then echo "== pair $pair: trained in an earlier call"
   else
-    rm -f "/tmp/repeat/$pair.done"
     train "$pair" "$xla" "$@" && train "${pair}2" "$xla" "$@" && compare "$pair" "${pair}2" \
       && touch "/tmp/repeat/$pair.done"
   fi
