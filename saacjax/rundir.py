@@ -17,6 +17,7 @@ import json
 import os
 import pathlib
 import platform
+import re
 import sys
 import time
 from importlib import metadata
@@ -164,6 +165,25 @@ def resume_tidy(run_dir: pathlib.Path, cfg: Config, env_steps: int) -> None:
 ENVIRONMENT = "environment.jsonl"  # in a run directory: one row per program that trained it
 PACKAGES = ("jax", "jaxlib", "jax-cuda12-plugin", "jax-cuda12-pjrt", "mujoco", "mujoco-mjx",
             "flax", "optax", "distrax", "orbax-checkpoint", "numpy")
+CPUINFO = pathlib.Path("/proc/cpuinfo")
+# The host's vector extensions that XLA:CPU may compile for (it targets the host it runs on,
+# unless --xla_cpu_max_isa caps it): two CPUs that differ in them may round differently.
+_SIMD = re.compile(r"sse4_2|fma|f16c|avx\w*|amx\w*")
+
+
+def host_cpu(cpuinfo: pathlib.Path | None = None) -> dict:
+    """The host CPU's model name and vector extensions, from ``cpuinfo`` (Linux's
+    ``/proc/cpuinfo`` by default; its first processor's entry). Raises OSError where there is
+    no such file."""
+    fields = {}
+    for line in pathlib.Path(cpuinfo or CPUINFO).read_text().splitlines():
+        if not line.strip():
+            break  # the first processor's entry ends at its blank line
+        key, _, value = line.partition(":")
+        fields[key.strip()] = value.strip()
+    return {"model": fields.get("model name"), "logical_cpus": os.cpu_count(),
+            "simd": sorted(f for f in fields.get("flags", "").split() if _SIMD.fullmatch(f))}
+
 
 
 def environment_row(env_steps: int) -> dict:
@@ -182,6 +202,7 @@ def environment_row(env_steps: int) -> dict:
             "packages": {name: probe(lambda: metadata.version(name)) for name in PACKAGES},
             "backend": jax.default_backend(), "device_kind": probe(lambda: dev.device_kind),
             "platform_version": probe(lambda: dev.client.platform_version),
+            "host_cpu": probe(host_cpu),
             "devices": jax.device_count(), "processes": jax.process_count(),
             "xla_flags": os.environ.get("XLA_FLAGS", "")}
 

@@ -268,3 +268,23 @@ def test_environment_row_records_what_it_cannot_read_as_none(monkeypatch, tmp_pa
     packages = rows[0]["packages"]
     assert packages["flax"] is None and packages["no-such-package-here"] is None
     assert (packages["jax"], packages["numpy"]) == (jax.__version__, np.__version__)
+    assert rows[0]["host_cpu"] == rundir.host_cpu()  # this machine's, read (it is Linux)
+
+
+def test_environment_row_names_the_host_cpu_and_its_vector_extensions(monkeypatch, tmp_path):
+    """XLA:CPU compiles for the host's vector extensions, so two CPUs may round one config's
+    run differently: the record names the model and those extensions, from the first
+    processor's entry of /proc/cpuinfo, and is None where that file cannot be read."""
+    from saacjax import rundir
+
+    info = tmp_path / "cpuinfo"
+    info.write_text("processor\t: 0\nmodel name\t: Example CPU 9000\n"
+                    "flags\t\t: fpu sse2 sse4_1 sse4_2 fma avx2 avx avx512f avx512_fp16 "
+                    "amx_tile pni\n\n"
+                    "processor\t: 1\nmodel name\t: Another\nflags\t\t: avx512bw\n")
+    got = rundir.host_cpu(info)
+    assert got["model"] == "Example CPU 9000" and got["logical_cpus"] == os.cpu_count()
+    assert got["simd"] == ["amx_tile", "avx", "avx2", "avx512_fp16", "avx512f", "fma",
+                           "sse4_2"]  # not fpu, sse2, sse4_1, pni, nor the second entry's
+    monkeypatch.setattr(rundir, "CPUINFO", tmp_path / "no-such-file")
+    assert rundir.environment_row(10)["host_cpu"] is None
