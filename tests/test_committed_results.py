@@ -743,6 +743,35 @@ def test_saac_cons_in_the_paper_layout_to_80k_rebuilds_from_the_committed_logs()
     assert (interval(cons, sac0), interval(cons, sac9)) == ((-91, 136), (-133, 61))
 
 
+def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
+    """docs/results.md's session 35: on that session's CPU, two programs of table1's 1-env
+    SAAC-Cons (1,000 warmup steps, no update), one with XLA:CPU capped at AVX2, log the same
+    rows, and their step-0 evaluation is not session 34's, of the same seeds and settings;
+    only the later rows record the host CPU."""
+    import json
+
+    compare = _tool("compare_runs").compare
+    here = ROOT / "docs/runs/cpu-2026-12-20/step0-repeat"
+    same = compare(here / "none", here / "AVX2")
+    assert same["identical"] is True and (same["train"]["rows"], same["eval"]["rows"]) == (1, 2)
+    env = {cap: json.loads((here / cap / "environment.jsonl").read_text())
+           for cap in ("none", "AVX2")}
+    assert (env["none"]["xla_flags"], env["AVX2"]["xla_flags"]) == ("", "--xla_cpu_max_isa=AVX2")
+    assert env["none"]["host_cpu"] == env["AVX2"]["host_cpu"]
+    assert {"avx512f", "avx512_fp16", "amx_tile"} <= set(env["none"]["host_cpu"]["simd"])
+    s34 = "cpu-2026-12-20/table1-1env-saac-cons/saac-cons"
+    old = json.loads((ROOT / "docs/runs" / s34 / "environment.jsonl").read_text())
+    assert "host_cpu" not in old and old["packages"] == env["none"]["packages"]
+    c34, c35 = _run(s34)[0], _run("cpu-2026-12-20/step0-repeat/none")[0]
+    differ = {k for k in c34 if c34[k] != c35[k]}
+    assert differ == {"total_steps", "warmup_steps", "log_interval", "checkpoint_interval",
+                      "eval_obs_steps", "progress", "run_dir"}  # none acts before step 0
+    e34, e35 = _run(s34)[2][0], _run("cpu-2026-12-20/step0-repeat/none")[2][0]
+    assert _mean_sd(e34["return"]) == (26.83, 4.89) and _mean_sd(e35["return"]) == (26.93, 4.93)
+    gaps = [abs(a - b) for a, b in zip(e34["return"], e35["return"])]
+    assert [round(g, 3) for g in gaps] == [0.059, 1.039, 0.002, 0.132, 1.448]
+
+
 def test_session34_cut_off_repeat_run_from_the_committed_log():
     """docs/results.md's session 34: the one call ran on an H200, and the first of
     gpu_repeat.sh's runs (SAC, 9 seeds, replay capacity 100k) logged only its 10k row, at
