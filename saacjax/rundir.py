@@ -166,30 +166,38 @@ ENVIRONMENT = "environment.jsonl"  # in a run directory: one row per program tha
 PACKAGES = ("jax", "jaxlib", "jax-cuda12-plugin", "jax-cuda12-pjrt", "mujoco", "mujoco-mjx",
             "flax", "optax", "distrax", "orbax-checkpoint", "numpy")
 CPUINFO = pathlib.Path("/proc/cpuinfo")
-# The host's vector extensions that XLA:CPU may compile for (it targets the host it runs on,
-# unless --xla_cpu_max_isa caps it): two CPUs that differ in them may round differently.
-_SIMD = re.compile(r"sse4_2|fma|f16c|avx\w*|amx\w*")
+# The host's vector extensions, which XLA:CPU and the kernels it calls may use: where two CPU
+# machines give one config different numbers (docs/results.md, session 35), the record shows
+# whether their CPUs differed. They are listed as "flags" on x86, "Features" on Arm.
+_SIMD = {"flags": re.compile(r"sse4_2|fma|f16c|avx\w*|amx\w*"),
+         "Features": re.compile(r"asimd\w*|sve\w*|sme\w*")}
+_CPU_ID = ("model name", "cpu family", "model", "stepping", "CPU implementer", "CPU part")
 
 
 def host_cpu(cpuinfo: pathlib.Path | None = None) -> dict:
-    """The host CPU's model name and vector extensions, from ``cpuinfo`` (Linux's
-    ``/proc/cpuinfo`` by default; its first processor's entry). Raises OSError where there is
-    no such file."""
+    """The host CPU as ``cpuinfo`` (Linux's ``/proc/cpuinfo`` by default) gives its first
+    processor: the identifying fields it has (``_CPU_ID``), the vector extensions (None where
+    it lists no flags), and the logical CPUs this process may run on. Raises OSError where
+    there is no such file."""
     fields = {}
     for line in pathlib.Path(cpuinfo or CPUINFO).read_text().splitlines():
         if not line.strip():
             break  # the first processor's entry ends at its blank line
         key, _, value = line.partition(":")
         fields[key.strip()] = value.strip()
-    return {"model": fields.get("model name"), "logical_cpus": os.cpu_count(),
-            "simd": sorted(f for f in fields.get("flags", "").split() if _SIMD.fullmatch(f))}
-
+    key = next((k for k in _SIMD if k in fields), None)
+    return {"id": {k: fields[k] for k in _CPU_ID if k in fields},
+            "simd": None if key is None else sorted(
+                f for f in fields[key].split() if _SIMD[key].fullmatch(f)),
+            "logical_cpus": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
+            else os.cpu_count()}
 
 
 def environment_row(env_steps: int) -> dict:
     """What this program trains on, from ``env_steps`` on: the software versions (a package
-    that is not installed is None) and the devices. A run's numbers depend on them: on a
-    GPU, two programs of one config and seeds need not agree (docs/results.md, Table 1)."""
+    that is not installed is None), the devices and the host CPU. A run's numbers depend on
+    them: on a GPU, two programs of one config and seeds need not agree, nor on two CPU
+    machines (docs/results.md, Table 1 and session 35)."""
     def probe(get):  # a record, never a reason to stop a training: None where unknown
         try:
             return get()

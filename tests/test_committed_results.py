@@ -758,7 +758,9 @@ def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
            for cap in ("none", "AVX2")}
     assert (env["none"]["xla_flags"], env["AVX2"]["xla_flags"]) == ("", "--xla_cpu_max_isa=AVX2")
     assert env["none"]["host_cpu"] == env["AVX2"]["host_cpu"]
-    assert {"avx512f", "avx512_fp16", "amx_tile"} <= set(env["none"]["host_cpu"]["simd"])
+    host = env["none"]["host_cpu"]  # as rundir.host_cpu first wrote it (since then: "id")
+    assert (host["model"], host["logical_cpus"]) == ("Intel(R) Xeon(R) Processor", 2)
+    assert {"avx512f", "avx512_fp16", "amx_tile"} <= set(host["simd"])
     s34 = "cpu-2026-12-20/table1-1env-saac-cons/saac-cons"
     old = json.loads((ROOT / "docs/runs" / s34 / "environment.jsonl").read_text())
     assert "host_cpu" not in old and old["packages"] == env["none"]["packages"]

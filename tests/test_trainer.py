@@ -268,23 +268,36 @@ def test_environment_row_records_what_it_cannot_read_as_none(monkeypatch, tmp_pa
     packages = rows[0]["packages"]
     assert packages["flax"] is None and packages["no-such-package-here"] is None
     assert (packages["jax"], packages["numpy"]) == (jax.__version__, np.__version__)
-    assert rows[0]["host_cpu"] == rundir.host_cpu()  # this machine's, read (it is Linux)
+    assert rows[0]["host_cpu"] == (rundir.host_cpu() if rundir.CPUINFO.exists() else None)
 
 
 def test_environment_row_names_the_host_cpu_and_its_vector_extensions(monkeypatch, tmp_path):
-    """XLA:CPU compiles for the host's vector extensions, so two CPUs may round one config's
-    run differently: the record names the model and those extensions, from the first
-    processor's entry of /proc/cpuinfo, and is None where that file cannot be read."""
+    """Two CPU machines may give one config different numbers (docs/results.md, session 35):
+    the record names the host CPU from the first processor's entry of /proc/cpuinfo (its
+    identifying fields and vector extensions, x86 "flags" or Arm "Features"), and is None
+    where that file cannot be read."""
     from saacjax import rundir
 
-    info = tmp_path / "cpuinfo"
-    info.write_text("processor\t: 0\nmodel name\t: Example CPU 9000\n"
-                    "flags\t\t: fpu sse2 sse4_1 sse4_2 fma avx2 avx avx512f avx512_fp16 "
-                    "amx_tile pni\n\n"
-                    "processor\t: 1\nmodel name\t: Another\nflags\t\t: avx512bw\n")
-    got = rundir.host_cpu(info)
-    assert got["model"] == "Example CPU 9000" and got["logical_cpus"] == os.cpu_count()
+    x86, arm, bare = tmp_path / "x86", tmp_path / "arm", tmp_path / "bare"
+    x86.write_text("processor\t: 0\nvendor_id\t: GenuineIntel\ncpu family\t: 6\n"
+                   "model\t\t: 143\nmodel name\t: Example CPU 9000\nstepping\t: 8\n"
+                   "flags\t\t: fpu sse2 sse4_1 sse4_2 fma avx2 avx avx512f avx512_fp16 "
+                   "amx_tile smep smap smx fma4 pni\n\n"
+                   "processor\t: 1\nmodel name\t: Another\nflags\t\t: avx512bw\n")
+    arm.write_text("processor\t: 0\nBogoMIPS\t: 2000.00\n"
+                   "Features\t: fp asimd asimdhp sve sve2 sme aes pmull\n"
+                   "CPU implementer\t: 0x41\nCPU part\t: 0xd4f\n")
+    bare.write_text("processor\t: 0\n")
+    got = rundir.host_cpu(x86)
+    assert got["id"] == {"model name": "Example CPU 9000", "cpu family": "6", "model": "143",
+                         "stepping": "8"}
     assert got["simd"] == ["amx_tile", "avx", "avx2", "avx512_fp16", "avx512f", "fma",
-                           "sse4_2"]  # not fpu, sse2, sse4_1, pni, nor the second entry's
+                           "sse4_2"]  # not fpu, sse2, sse4_1, smep, smap, smx, fma4, pni,
+    #                                   nor the second processor's avx512bw
+    assert got["logical_cpus"] == len(os.sched_getaffinity(0))
+    got = rundir.host_cpu(arm)
+    assert got["id"] == {"CPU implementer": "0x41", "CPU part": "0xd4f"}
+    assert got["simd"] == ["asimd", "asimdhp", "sme", "sve", "sve2"]
+    assert (rundir.host_cpu(bare)["id"], rundir.host_cpu(bare)["simd"]) == ({}, None)
     monkeypatch.setattr(rundir, "CPUINFO", tmp_path / "no-such-file")
     assert rundir.environment_row(10)["host_cpu"] is None

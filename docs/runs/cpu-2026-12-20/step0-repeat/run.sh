@@ -1,8 +1,8 @@
 # Session 35, on this session's CPU: table1's SAAC-Cons, 1 env per seed, 5 seeds, 1,000 env
 # steps (warmup only: no update), once as it is and once with XLA:CPU capped at AVX2; each
-# run's step-0 evaluation is that of the 100k run begun the same day, and of neither
-# committed 1-env run of that config (docs/results.md, "SAAC-Cons in the paper's layout").
-# usage: bash docs/runs/cpu-2026-12-20/step0-repeat/run.sh   (from the project root; ~5 min a cap)
+# run's step-0 evaluation is that of session 35's 100k run of the config, not that of
+# session 34's committed one (docs/results.md, "SAAC-Cons in the paper's layout").
+# usage: bash docs/runs/cpu-2026-12-20/step0-repeat/run.sh   (project root; 5 min a cap here, beside a training)
 mkdir -p "${ROOT:-/tmp/isa}"
 for cap in ${CAPS:-none AVX2}; do
   if [ "$cap" = none ]; then flags=""; else flags="--xla_cpu_max_isa=$cap"; fi
