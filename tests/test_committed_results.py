@@ -774,6 +774,57 @@ def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
     assert [round(g, 3) for g in gaps] == [0.059, 1.039, 0.002, 0.132, 1.448]
 
 
+def test_saac_cons_in_the_paper_layout_on_another_cpu_to_60k_from_the_committed_logs():
+    """docs/results.md's "The same run to 60k on session 35's CPU": a second draw of session
+    34's 1-env SAAC-Cons, which differs from it by the machine only; where the two part,
+    their failures at 60k, and this draw against the 1-env SAC and SAAC-MSD there."""
+    import math
+    import statistics
+    from scipy import stats
+
+    cpu = "cpu-2026-12-20"
+    c35, t35, e35 = _run(f"{cpu}/table1-1env-saac-cons-60k/saac-cons")
+    c34, t34, e34 = _run(f"{cpu}/table1-1env-saac-cons/saac-cons")
+    assert {k for k in c34 if c34[k] != c35[k]} == {"progress"}  # both in /tmp/w/lay
+    assert max(t35) == max(e35) == 60_000 and _mean_sd(e35[0]["return"]) == (26.93, 4.93)
+    assert "SIGTERM" in (ROOT / "docs/runs" / cpu / "table1-1env-saac-cons-60k/run.log").read_text()
+    clock = [t35[s]["time_s"] for s in sorted(t35)]
+    chunks = [b - a for a, b in zip(clock, clock[1:])]
+    assert (round(clock[-1]), round(min(chunks)), round(max(chunks))) == (7085, 1108, 1609)
+    gap = lambda s: [a - b for a, b in zip(_fails(t35, s), _fails(t34, s))]
+    assert (min(gap(10_000)), max(gap(10_000))) == (-3, 1)
+    new, old = _fails(t35, 60_000), _fails(t34, 60_000)
+    assert _mean_sd(new) == (52.20, 30.44) and (min(new), max(new)) == (26, 108)
+    assert _mean_sd(old) == (83.00, 25.98) and (min(old), max(old)) == (37, 117)
+    assert (min(gap(60_000)), max(gap(60_000))) == (-58, 24)
+    assert round(_welch(new, old), 1) == 1.5  # positive: the first the lower
+
+    def interval(v, w):  # 95 % Welch interval of mean(v) - mean(w)
+        a, b = statistics.variance(v) / len(v), statistics.variance(w) / len(w)
+        df = (a + b) ** 2 / (a * a / (len(v) - 1) + b * b / (len(w) - 1))
+        d, h = statistics.mean(v) - statistics.mean(w), stats.t.ppf(0.975, df) * math.sqrt(a + b)
+        return round(d - h), round(d + h)
+    assert interval(new, old) == (-77, 16)
+    ts0, es0 = _run("cpu-2026-12-19/table1-1env/sac")[1:]
+    ts5 = _run(f"{cpu}/table1-1env-seeds-5-8/sac/seeds-5-8")[1]
+    tm0 = _run(f"{cpu}/table1-1env/saac-msd")[1]
+    tm5 = _run(f"{cpu}/table1-1env-seeds-5-8/saac-msd/seeds-5-8")[1]
+    sac0, sac9 = _fails(ts0, 60_000), _fails(ts0, 60_000) + _fails(ts5, 60_000)
+    assert _mean_sd(sac0) == (67.00, 50.58) and _mean_sd(sac9) == (88.78, 56.40)
+    assert _ratio(t35, ts0, 60_000) == 0.78 and round(_welch(new, sac0), 1) == 0.5
+    assert round(statistics.mean(new) / statistics.mean(sac9), 2) == 0.59
+    assert round(_welch(new, sac9), 1) == 1.5 and interval(new, sac9) == (-91, 18)
+    assert _mean_sd(_fails(tm0, 60_000) + _fails(tm5, 60_000)) == (77.56, 23.33)
+    assert (_ratio(t34, ts0, 60_000), round(statistics.mean(old) / statistics.mean(sac9), 2)) == (
+        1.24, 0.93)
+    beta = lambda t, s: f"{float(t[s]['beta']):.2g}"
+    assert [beta(t35, s) for s in (40_000, 50_000, 60_000)] == ["4.2e-05", "2.7e-06", "1.7e-07"]
+    assert beta(t34, 50_000) == "2.8e-06"
+    ret = lambda e: _mean_sd(e[60_000]["return"])
+    assert (ret(e35), ret(e34), ret(es0)) == ((222.42, 34.99), (225.10, 125.63), (278.98, 133.07))
+    assert sum(t35[60_000]["failures_per_seed_at/c=1"]) == 0
+
+
 def test_session34_cut_off_repeat_run_from_the_committed_log():
     """docs/results.md's session 34: the one call ran on an H200, and the first of
     gpu_repeat.sh's runs (SAC, 9 seeds, replay capacity 100k) logged only its 10k row, at
