@@ -17,7 +17,6 @@ import json
 import os
 import pathlib
 import platform
-import re
 import sys
 import time
 from importlib import metadata
@@ -166,29 +165,29 @@ ENVIRONMENT = "environment.jsonl"  # in a run directory: one row per program tha
 PACKAGES = ("jax", "jaxlib", "jax-cuda12-plugin", "jax-cuda12-pjrt", "mujoco", "mujoco-mjx",
             "flax", "optax", "distrax", "orbax-checkpoint", "numpy")
 CPUINFO = pathlib.Path("/proc/cpuinfo")
-# The host's vector extensions, which XLA:CPU and the kernels it calls may use: where two CPU
+# What identifies the host CPU in its /proc/cpuinfo entry (x86, then Arm). Where two CPU
 # machines give one config different numbers (docs/results.md, session 35), the record shows
-# whether their CPUs differed. They are listed as "flags" on x86, "Features" on Arm.
-_SIMD = {"flags": re.compile(r"sse4_2|fma|f16c|avx\w*|amx\w*"),
-         "Features": re.compile(r"asimd\w*|sve\w*|sme\w*")}
-_CPU_ID = ("model name", "cpu family", "model", "stepping", "CPU implementer", "CPU part")
+# whether their CPUs differed; its flags (x86 "flags", Arm "Features") are kept whole.
+_CPU_ID = ("vendor_id", "model name", "cpu family", "model", "stepping", "CPU implementer",
+           "CPU architecture", "CPU variant", "CPU part", "CPU revision")
 
 
 def host_cpu(cpuinfo: pathlib.Path | None = None) -> dict:
     """The host CPU as ``cpuinfo`` (Linux's ``/proc/cpuinfo`` by default) gives its first
-    processor: the identifying fields it has (``_CPU_ID``), the vector extensions (None where
-    it lists no flags), and the logical CPUs this process may run on. Raises OSError where
-    there is no such file."""
+    processor: the identifying fields it has (``_CPU_ID``), its sorted flags (None where it
+    lists none), and the logical CPUs this process may run on. Raises OSError where there is
+    no such file."""
     fields = {}
     for line in pathlib.Path(cpuinfo or CPUINFO).read_text().splitlines():
         if not line.strip():
-            break  # the first processor's entry ends at its blank line
+            if fields:
+                break  # the first processor's entry ends at its blank line
+            continue
         key, _, value = line.partition(":")
         fields[key.strip()] = value.strip()
-    key = next((k for k in _SIMD if k in fields), None)
+    flags = fields.get("flags", fields.get("Features"))
     return {"id": {k: fields[k] for k in _CPU_ID if k in fields},
-            "simd": None if key is None else sorted(
-                f for f in fields[key].split() if _SIMD[key].fullmatch(f)),
+            "flags": None if flags is None else sorted(flags.split()),
             "logical_cpus": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
             else os.cpu_count()}
 

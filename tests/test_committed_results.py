@@ -343,6 +343,17 @@ def _welch(v: list[float], w: list[float]) -> float:
         statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
 
 
+def _interval(v: list[float], w: list[float]) -> tuple[int, int]:
+    """The 95 % Welch interval of mean(v) - mean(w), rounded."""
+    import math
+    import statistics
+    from scipy import stats
+    a, b = statistics.variance(v) / len(v), statistics.variance(w) / len(w)
+    df = (a + b) ** 2 / (a * a / (len(v) - 1) + b * b / (len(w) - 1))
+    d, h = statistics.mean(v) - statistics.mean(w), stats.t.ppf(0.975, df) * math.sqrt(a + b)
+    return round(d - h), round(d + h)
+
+
 def _fails(rows: dict[int, dict], step: int) -> list:
     """Each seed's cumulative training failures at ``step``."""
     return rows[step]["failures_per_seed"]
@@ -731,16 +742,7 @@ def test_saac_cons_in_the_paper_layout_to_80k_rebuilds_from_the_committed_logs()
         ROOT / "docs/runs" / cpu / "table1-1env-saac-cons/run.log").read_text()
     assert (round(min(chunks)), round(max(chunks)), round(sum(chunks) / len(chunks))) == (
         387, 675, 498)
-    import math
-    import statistics
-    from scipy import stats
-
-    def interval(v, w):  # 95 % Welch interval of mean(v) - mean(w)
-        a, b = statistics.variance(v) / len(v), statistics.variance(w) / len(w)
-        df = (a + b) ** 2 / (a * a / (len(v) - 1) + b * b / (len(w) - 1))
-        d, h = statistics.mean(v) - statistics.mean(w), stats.t.ppf(0.975, df) * math.sqrt(a + b)
-        return round(d - h), round(d + h)
-    assert (interval(cons, sac0), interval(cons, sac9)) == ((-91, 136), (-133, 61))
+    assert (_interval(cons, sac0), _interval(cons, sac9)) == ((-91, 136), (-133, 61))
 
 
 def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
@@ -758,7 +760,7 @@ def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
            for cap in ("none", "AVX2")}
     assert (env["none"]["xla_flags"], env["AVX2"]["xla_flags"]) == ("", "--xla_cpu_max_isa=AVX2")
     assert env["none"]["host_cpu"] == env["AVX2"]["host_cpu"]
-    host = env["none"]["host_cpu"]  # as rundir.host_cpu first wrote it (since then: "id")
+    host = env["none"]["host_cpu"]  # as host_cpu first wrote it (since then "id", "flags")
     assert (host["model"], host["logical_cpus"]) == ("Intel(R) Xeon(R) Processor", 2)
     assert {"avx512f", "avx512_fp16", "amx_tile"} <= set(host["simd"])
     s34 = "cpu-2026-12-20/table1-1env-saac-cons/saac-cons"
@@ -776,21 +778,23 @@ def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
 
 def test_saac_cons_in_the_paper_layout_on_another_cpu_to_60k_from_the_committed_logs():
     """docs/results.md's "The same run to 60k on session 35's CPU": a second draw of session
-    34's 1-env SAAC-Cons, which differs from it by the machine only; where the two part,
-    their failures at 60k, and this draw against the 1-env SAC and SAAC-MSD there."""
+    34's 1-env SAAC-Cons (the same config, on another machine); its chunk times, where the
+    two part, their failures at 60k, and this draw against the 1-env SAC and SAAC-MSD."""
     import math
     import statistics
-    from scipy import stats
 
     cpu = "cpu-2026-12-20"
     c35, t35, e35 = _run(f"{cpu}/table1-1env-saac-cons-60k/saac-cons")
     c34, t34, e34 = _run(f"{cpu}/table1-1env-saac-cons/saac-cons")
-    assert {k for k in c34 if c34[k] != c35[k]} == {"progress"}  # both in /tmp/w/lay
+    assert set(c34) == set(c35) and {k for k in c34 if c34[k] != c35[k]} == {"progress"}
     assert max(t35) == max(e35) == 60_000 and _mean_sd(e35[0]["return"]) == (26.93, 4.93)
-    assert "SIGTERM" in (ROOT / "docs/runs" / cpu / "table1-1env-saac-cons-60k/run.log").read_text()
-    clock = [t35[s]["time_s"] for s in sorted(t35)]
-    chunks = [b - a for a, b in zip(clock, clock[1:])]
-    assert (round(clock[-1]), round(min(chunks)), round(max(chunks))) == (7085, 1108, 1609)
+
+    def chunks(t, last):  # the 10k chunks after the first, to last
+        clock = [t[s]["time_s"] for s in sorted(t) if s <= last]
+        return [round(b - a) for a, b in zip(clock, clock[1:])]
+    assert (round(t35[10_000]["time_s"]), round(t35[60_000]["time_s"])) == (662, 7085)
+    assert (min(chunks(t35, 60_000)), max(chunks(t35, 60_000))) == (1108, 1609)
+    assert (min(chunks(t34, 60_000)), max(chunks(t34, 60_000))) == (436, 675)
     gap = lambda s: [a - b for a, b in zip(_fails(t35, s), _fails(t34, s))]
     assert (min(gap(10_000)), max(gap(10_000))) == (-3, 1)
     new, old = _fails(t35, 60_000), _fails(t34, 60_000)
@@ -798,13 +802,9 @@ def test_saac_cons_in_the_paper_layout_on_another_cpu_to_60k_from_the_committed_
     assert _mean_sd(old) == (83.00, 25.98) and (min(old), max(old)) == (37, 117)
     assert (min(gap(60_000)), max(gap(60_000))) == (-58, 24)
     assert round(_welch(new, old), 1) == 1.5  # positive: the first the lower
-
-    def interval(v, w):  # 95 % Welch interval of mean(v) - mean(w)
-        a, b = statistics.variance(v) / len(v), statistics.variance(w) / len(w)
-        df = (a + b) ** 2 / (a * a / (len(v) - 1) + b * b / (len(w) - 1))
-        d, h = statistics.mean(v) - statistics.mean(w), stats.t.ppf(0.975, df) * math.sqrt(a + b)
-        return round(d - h), round(d + h)
-    assert interval(new, old) == (-77, 16)
+    assert _interval(new, old) == (-77, 16)
+    rms = math.sqrt(statistics.mean(g * g for g in gap(60_000)))
+    assert (round(rms), round(statistics.mean(old) - statistics.mean(new))) == (45, 31)
     ts0, es0 = _run("cpu-2026-12-19/table1-1env/sac")[1:]
     ts5 = _run(f"{cpu}/table1-1env-seeds-5-8/sac/seeds-5-8")[1]
     tm0 = _run(f"{cpu}/table1-1env/saac-msd")[1]
@@ -813,7 +813,7 @@ def test_saac_cons_in_the_paper_layout_on_another_cpu_to_60k_from_the_committed_
     assert _mean_sd(sac0) == (67.00, 50.58) and _mean_sd(sac9) == (88.78, 56.40)
     assert _ratio(t35, ts0, 60_000) == 0.78 and round(_welch(new, sac0), 1) == 0.5
     assert round(statistics.mean(new) / statistics.mean(sac9), 2) == 0.59
-    assert round(_welch(new, sac9), 1) == 1.5 and interval(new, sac9) == (-91, 18)
+    assert round(_welch(new, sac9), 1) == 1.5 and _interval(new, sac9) == (-91, 18)
     assert _mean_sd(_fails(tm0, 60_000) + _fails(tm5, 60_000)) == (77.56, 23.33)
     assert (_ratio(t34, ts0, 60_000), round(statistics.mean(old) / statistics.mean(sac9), 2)) == (
         1.24, 0.93)

@@ -271,33 +271,32 @@ def test_environment_row_records_what_it_cannot_read_as_none(monkeypatch, tmp_pa
     assert rows[0]["host_cpu"] == (rundir.host_cpu() if rundir.CPUINFO.exists() else None)
 
 
-def test_environment_row_names_the_host_cpu_and_its_vector_extensions(monkeypatch, tmp_path):
+def test_environment_row_names_the_host_cpu_and_its_flags(monkeypatch, tmp_path):
     """Two CPU machines may give one config different numbers (docs/results.md, session 35):
     the record names the host CPU from the first processor's entry of /proc/cpuinfo (its
-    identifying fields and vector extensions, x86 "flags" or Arm "Features"), and is None
-    where that file cannot be read."""
+    identifying fields and whole flags list, x86 "flags" or Arm "Features") and the CPUs this
+    process may use, and is None where that file cannot be read."""
     from saacjax import rundir
 
     x86, arm, bare = tmp_path / "x86", tmp_path / "arm", tmp_path / "bare"
-    x86.write_text("processor\t: 0\nvendor_id\t: GenuineIntel\ncpu family\t: 6\n"
+    x86.write_text("\nprocessor\t: 0\nvendor_id\t: GenuineIntel\ncpu family\t: 6\n"
                    "model\t\t: 143\nmodel name\t: Example CPU 9000\nstepping\t: 8\n"
-                   "flags\t\t: fpu sse2 sse4_1 sse4_2 fma avx2 avx avx512f avx512_fp16 "
-                   "amx_tile smep smap smx fma4 pni\n\n"
+                   "cache size\t: 107520 KB\nflags\t\t: sse2 fpu avx512f avx2\n\n"
                    "processor\t: 1\nmodel name\t: Another\nflags\t\t: avx512bw\n")
-    arm.write_text("processor\t: 0\nBogoMIPS\t: 2000.00\n"
-                   "Features\t: fp asimd asimdhp sve sve2 sme aes pmull\n"
-                   "CPU implementer\t: 0x41\nCPU part\t: 0xd4f\n")
+    arm.write_text("processor\t: 0\nBogoMIPS\t: 2000.00\nFeatures\t: fp asimd sve i8mm\n"
+                   "CPU implementer\t: 0x41\nCPU architecture: 8\nCPU variant\t: 0x0\n"
+                   "CPU part\t: 0xd4f\nCPU revision\t: 1\n")
     bare.write_text("processor\t: 0\n")
-    got = rundir.host_cpu(x86)
-    assert got["id"] == {"model name": "Example CPU 9000", "cpu family": "6", "model": "143",
-                         "stepping": "8"}
-    assert got["simd"] == ["amx_tile", "avx", "avx2", "avx512_fp16", "avx512f", "fma",
-                           "sse4_2"]  # not fpu, sse2, sse4_1, smep, smap, smx, fma4, pni,
-    #                                   nor the second processor's avx512bw
-    assert got["logical_cpus"] == len(os.sched_getaffinity(0))
+    got = rundir.host_cpu(x86)  # a leading blank line does not end the first entry
+    assert got["id"] == {"vendor_id": "GenuineIntel", "model name": "Example CPU 9000",
+                         "cpu family": "6", "model": "143", "stepping": "8"}
+    assert got["flags"] == ["avx2", "avx512f", "fpu", "sse2"]  # not the second entry's
+    affinity = getattr(os, "sched_getaffinity", None)
+    assert got["logical_cpus"] == (len(affinity(0)) if affinity else os.cpu_count())
     got = rundir.host_cpu(arm)
-    assert got["id"] == {"CPU implementer": "0x41", "CPU part": "0xd4f"}
-    assert got["simd"] == ["asimd", "asimdhp", "sme", "sve", "sve2"]
-    assert (rundir.host_cpu(bare)["id"], rundir.host_cpu(bare)["simd"]) == ({}, None)
+    assert got["id"] == {"CPU implementer": "0x41", "CPU architecture": "8",
+                         "CPU variant": "0x0", "CPU part": "0xd4f", "CPU revision": "1"}
+    assert got["flags"] == ["asimd", "fp", "i8mm", "sve"]
+    assert (rundir.host_cpu(bare)["id"], rundir.host_cpu(bare)["flags"]) == ({}, None)
     monkeypatch.setattr(rundir, "CPUINFO", tmp_path / "no-such-file")
     assert rundir.environment_row(10)["host_cpu"] is None

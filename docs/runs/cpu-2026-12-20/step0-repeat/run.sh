@@ -1,7 +1,7 @@
 # Session 35, on this session's CPU: table1's SAAC-Cons, 1 env per seed, 5 seeds, 1,000 env
 # steps (warmup only: no update), once as it is and once with XLA:CPU capped at AVX2; each
-# run's step-0 evaluation is that of session 35's 100k run of the config, not that of
-# session 34's committed one (docs/results.md, "SAAC-Cons in the paper's layout").
+# run's step-0 evaluation is that of session 35's run of the config (stopped at 60k), not
+# that of session 34's committed one (docs/results.md, "SAAC-Cons in the paper's layout").
 # usage: bash docs/runs/cpu-2026-12-20/step0-repeat/run.sh   (project root; 5 min a cap here, beside a training)
 mkdir -p "${ROOT:-/tmp/isa}"
 for cap in ${CAPS:-none AVX2}; do
