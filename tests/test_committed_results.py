@@ -766,11 +766,11 @@ def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
     s34 = "cpu-2026-12-20/table1-1env-saac-cons/saac-cons"
     old = json.loads((ROOT / "docs/runs" / s34 / "environment.jsonl").read_text())
     assert "host_cpu" not in old and old["packages"] == env["none"]["packages"]
-    c34, c35 = _run(s34)[0], _run("cpu-2026-12-20/step0-repeat/none")[0]
+    (c34, _, e34), (c35, _, e35) = _run(s34), _run("cpu-2026-12-20/step0-repeat/none")
     differ = {k for k in c34 if c34[k] != c35[k]}
     assert differ == {"total_steps", "warmup_steps", "log_interval", "checkpoint_interval",
                       "eval_obs_steps", "progress", "run_dir"}  # none acts before step 0
-    e34, e35 = _run(s34)[2][0], _run("cpu-2026-12-20/step0-repeat/none")[2][0]
+    e34, e35 = e34[0], e35[0]
     assert _mean_sd(e34["return"]) == (26.83, 4.89) and _mean_sd(e35["return"]) == (26.93, 4.93)
     gaps = [abs(a - b) for a, b in zip(e34["return"], e35["return"])]
     assert [round(g, 3) for g in gaps] == [0.059, 1.039, 0.002, 0.132, 1.448]
@@ -788,13 +788,10 @@ def test_saac_cons_in_the_paper_layout_on_another_cpu_to_60k_from_the_committed_
     c34, t34, e34 = _run(f"{cpu}/table1-1env-saac-cons/saac-cons")
     assert set(c34) == set(c35) and {k for k in c34 if c34[k] != c35[k]} == {"progress"}
     assert max(t35) == max(e35) == 60_000 and _mean_sd(e35[0]["return"]) == (26.93, 4.93)
-
-    def chunks(t, last):  # the 10k chunks after the first, to last
-        clock = [t[s]["time_s"] for s in sorted(t) if s <= last]
-        return [round(b - a) for a, b in zip(clock, clock[1:])]
     assert (round(t35[10_000]["time_s"]), round(t35[60_000]["time_s"])) == (662, 7085)
-    assert (min(chunks(t35, 60_000)), max(chunks(t35, 60_000))) == (1108, 1609)
-    assert (min(chunks(t34, 60_000)), max(chunks(t34, 60_000))) == (436, 675)
+    span = lambda t: [round(c) for c in _chunk_times(t, lambda s: s <= 60_000)]  # after the first
+    assert (min(span(t35)), max(span(t35))) == (1108, 1609)
+    assert (min(span(t34)), max(span(t34))) == (436, 675)
     gap = lambda s: [a - b for a, b in zip(_fails(t35, s), _fails(t34, s))]
     assert (min(gap(10_000)), max(gap(10_000))) == (-3, 1)
     new, old = _fails(t35, 60_000), _fails(t34, 60_000)
