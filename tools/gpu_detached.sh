@@ -6,10 +6,10 @@
 # $OUT/<protocol>.tgz (tools/gpu_pack.sh). So a call's end costs no checkpoint, and the next
 # call no restore and no compile (docs/benchmarks.md, "table1, SAC + SAAC-MSD: measured").
 # Make the calls back to back: the machine goes back after 30 s idle, and the run with it.
-# WAIT_S counts from this script's start: keep the command's install step out of later
-# calls (`test -d /tmp/site/flax || pip install ...`), which would also replace files
-# under the running process. A run that failed (exit status not 0) is started again by the
-# next call; experiments.run resumes it from its newest checkpoint, if it has one
+# WAIT_S counts from this script's start: keep the command's install step (pip, or the
+# unpack of .site/) out of later calls (`test -d /tmp/site/flax || ...`), which would also
+# replace files under the running process. A run that failed (exit status not 0) is started
+# again by the next call; experiments.run resumes it from its newest checkpoint, if it has one
 # (CKPT_INTERVAL, default 1000000: at the end only). A run whose process vanished without
 # an exit status was killed with its call: this machine does not keep such processes, so
 # the script says so and stops (use tools/gpu_protocol.sh; `rm -r` the job folder to
