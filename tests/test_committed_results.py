@@ -4,7 +4,9 @@
 cite. A report changed by hand, logs changed after the report, or report code that no
 longer reads old logs fails here.
 """
+import csv
 import functools
+import json
 import pathlib
 import shutil
 
@@ -979,3 +981,20 @@ def test_session33_chunk_times_and_projections_rebuild_from_the_committed_logs()
     tail = (summary["wall_time_s"] - g(tm, 1_000_000, "time_s"), 930 - summary["wall_time_s"])
     assert (round(last_row), round(tail[0]), round(tail[1])) == (947, 70, 38)
     assert round(last_row + sum(tail)) == 1055 and round(last_row + sum(tail) + 115, -1) == 1170
+
+
+def test_device_site_rehearsal_ran_python_3_12_and_jax_0_11_and_resumed():
+    """README's "On a GPU machine without network": session 36's CPU rehearsal of
+    .site/site.tar.xz (docs/runs/cpu-2026-12-20/site-rehearsal/run.sh) trained table1's
+    SAAC-CVaR under Python 3.12.1 and jax 0.11.2 to 200 steps, then resumed it to 300."""
+    d = ROOT / "docs" / "runs" / "cpu-2026-12-20" / "site-rehearsal"
+    rows = [json.loads(line) for line in (d / "environment.jsonl").read_text().splitlines()]
+    assert [r["env_steps"] for r in rows] == [0, 200]  # a fresh start, then the resume
+    assert {(r["python"], r["packages"]["jax"], r["backend"]) for r in rows} == {
+        ("3.12.1", "0.11.2", "cpu")}
+    assert {r["packages"]["flax"] for r in rows} == {"0.12.8"}  # from the archive's wheels
+    with open(d / "train.csv") as f:
+        assert [int(r["env_steps"]) for r in csv.DictReader(f)] == [100, 200, 300]
+    log = (d / "run.log").read_text()
+    assert log.count("training -> ") == 2 and log.count("resuming -> ") == 2
+    assert "tensorboard:" in log and "events.out.tfevents" in log
