@@ -1,18 +1,27 @@
-# Packs the device machine's Python packages into one xz archive, .site/site.tar.xz, for
-# when the tracked files and .whl/ together are over the 64 MiB that a device call carries.
-# It installs every wheel in .whl/ (from ../shared/tools/device-prep.sh) for CPython 3.12,
-# as the device machine's own `pip install --target /tmp/site .whl/*.whl` would, into a
-# folder here, and archives that folder: the wheels' 54 MB became 33.5 MB (session 36). A
-# call then carries [".site", ".assets"] and starts with
-#   test -d /tmp/site/flax || python3 -c "import tarfile; tarfile.open('.site/site.tar.xz').extractall('/tmp/site', filter='fully_trusted')" && export PYTHONPATH=/tmp/site:$PWD || exit;
-# (the unpack takes a few seconds). The archive is rebuilt from scratch every time, and
-# only an archive that unpacks to the installed folder replaces the old one.
-# usage: [WHL=.whl] [SITE=.site] [PYTHON=.venv/bin/python] bash tools/device_site.sh
-set -eu
-whl=${WHL:-.whl} site=${SITE:-.site}
-py=${PYTHON:-python3}
-[ -n "${PYTHON:-}" ] || [ ! -x .venv/bin/python ] || py=.venv/bin/python
-ls "$whl"/*.whl >/dev/null 2>&1 || {
+# Packs the device machine's Python packages into one xz archive, .site/site.tar.xz, which a
+# call carries instead of .whl/ when the files that travel would be over its 64 MiB. It
+# installs the wheels in .whl/ (from ../shared/tools/device-prep.sh) for CPython 3.12, as
+# the device machine's own `pip install --target /tmp/site .whl/*.whl` would, into a
+# temporary folder, and archives that folder. It leaves out the wheels named in SKIP, which
+# nothing the device runs imports: treescope (flax.nnx only), gast (tfp's auto_batching
+# only) and aiofiles (orbax's tests only). A call then carries [".site", ".assets"] and
+# starts with the prefix this script prints (a one-line unpack; a few seconds). The same
+# wheels and checkout give the same bytes; the old archive is replaced only by one that
+# unpacks to the installed folder.
+# usage: [WHL=.whl] [SITE=.site] [SKIP="treescope gast aiofiles"] [PYTHON=...] \
+#          bash tools/device_site.sh   (relative WHL and SITE: from the repository root)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+whl=${WHL:-.whl} site=${SITE:-.site} skip=${SKIP-treescope gast aiofiles}
+if [ -n "${PYTHON:-}" ]; then py=$PYTHON; elif [ -x .venv/bin/python ]; then py=.venv/bin/python
+else py=python3; fi
+wheels=()
+for w in "$whl"/*.whl; do
+  [ -e "$w" ] || continue
+  name=$(basename "$w"); name=${name%%-*}
+  case " $skip " in *" $name "*) echo "leaving out $(basename "$w")" ;; *) wheels+=("$w") ;; esac
+done
+[ ${#wheels[@]} -gt 0 ] || {
   echo "device_site: no wheels in $whl/: run bash ../shared/tools/device-prep.sh first" >&2
   exit 2; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -20,16 +29,21 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
   --target "$tmp/site" --python-version 3.12 --implementation cp --only-binary=:all: \
   --platform manylinux_2_28_x86_64 --platform manylinux_2_27_x86_64 \
   --platform manylinux_2_17_x86_64 --platform manylinux2014_x86_64 \
-  --platform manylinux1_x86_64 "$whl"/*.whl
-# the same bytes for the same wheels: sorted names, fixed owners and times
+  --platform manylinux1_x86_64 "${wheels[@]}"
+# sorted names, fixed owners and times
 tar -C "$tmp/site" --sort=name --owner=0 --group=0 --numeric-owner \
   --mtime=2026-01-01T00:00:00Z -cf - . | xz -6 -T2 > "$tmp/site.tar.xz"
+unpack="import tarfile; tarfile.open('$site/site.tar.xz')"
+unpack+=".extractall('/tmp/site', filter='fully_trusted')"
 mkdir "$tmp/check"
 "$py" -c "import sys, tarfile
 tarfile.open(sys.argv[1]).extractall(sys.argv[2], filter='fully_trusted')" \
   "$tmp/site.tar.xz" "$tmp/check"
 diff -r "$tmp/site" "$tmp/check" >/dev/null || {
   echo "device_site: the archive does not unpack to the installed packages" >&2; exit 1; }
-mkdir -p "$site" && mv "$tmp/site.tar.xz" "$site/site.tar.xz"
-n=$(ls "$whl"/*.whl | wc -l)
-echo "$site/site.tar.xz: $(stat -c %s "$site/site.tar.xz") bytes, from $n wheels"
+mkdir -p "$site"
+cp "$tmp/site.tar.xz" "$site/.site.tar.xz.new" && mv "$site/.site.tar.xz.new" "$site/site.tar.xz"
+echo "$site/site.tar.xz: $(stat -c %s "$site/site.tar.xz") bytes, from ${#wheels[@]} wheels"
+echo "carry [\"$site\", \".assets\"]; command prefix on the GPU machine:"
+echo "test -d /tmp/site/flax || python3 -c \"$unpack\" &&" \
+  "export PYTHONPATH=/tmp/site:\$PWD PYTHONUNBUFFERED=1 || exit;"
