@@ -13,6 +13,7 @@ import shutil
 import pytest
 
 from experiments import report
+from saacjax.logger import read_jsonl
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 COMMITTED = sorted(p.parent for p in (ROOT / "docs" / "runs").glob("*/*/protocol.json"))
@@ -160,7 +161,6 @@ def test_joint_velocity_tool_refuses_a_bad_training_before_it_trains(tmp_path):
 
 def _early_sac_rows() -> list[dict[str, str]]:
     """train.csv of docs/runs/cpu-2026-12-17/early_sac (it has no JSONL logs)."""
-    import csv
     with open(ROOT / "docs" / "runs" / "cpu-2026-12-17" / "early_sac" / "train.csv") as f:
         return list(csv.DictReader(f))
 
@@ -433,7 +433,6 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
     620k); level at 50k in both pairs; c = 1: 5 failures (seed 1 by 10k, 2 and 5 by 30k, 0
     by 70k) against SAC's 2; beta and the repulsion fading as stated; evaluation ahead of SAC
     from 70k to 90k (801.78 against 673.31); a 10k chunk 5.80 s (SAC) and 7.70 s (SAAC-MSD)."""
-    import json
     import statistics
 
     (cm, tm, em), (cs, ts, es) = (_run(f"h200-2026-12-20/{d}")
@@ -587,7 +586,6 @@ def test_session33_table1_rows_and_efficiency_rebuild_from_the_committed_logs():
     ×1.17 (T = 180k), 608.00 ± 422.05 at 420k, 964.02 ± 10.16 at 320k; the efficiency
     verdict (the mean near f·R* from 200k to 310k, seed 1's late gait, one seed left out);
     the final returns."""
-    import json
 
     (cs, ts, es), (cm, tm, em), (cc, tc, ec) = _session33()
     runs = ROOT / "docs" / "runs" / S33
@@ -752,7 +750,6 @@ def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
     SAAC-Cons (1,000 warmup steps, no update), one with XLA:CPU capped at AVX2, log the same
     rows, and their step-0 evaluation is not session 34's, of the same seeds and settings;
     only the later rows record the host CPU."""
-    import json
 
     compare = _tool("compare_runs").compare
     here = ROOT / "docs/runs/cpu-2026-12-20/step0-repeat"
@@ -828,7 +825,6 @@ def test_session34_cut_off_repeat_run_from_the_committed_log():
     """docs/results.md's session 34: the one call ran on an H200, and the first of
     gpu_repeat.sh's runs (SAC, 9 seeds, replay capacity 100k) logged only its 10k row, at
     84.3 s of its clock."""
-    import csv
 
     cut = ROOT / "docs/runs" / S33 / "repeat-partial"
     assert (cut / "card.txt").read_text().strip() == "NVIDIA H200"
@@ -845,7 +841,6 @@ def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
     reordered evaluation rows and changed clocks are the same run; one changed cell, a
     missing row, two seeds' returns swapped (the mean unchanged), NaN against a number and
     a last line cut off mid-write are each found."""
-    import json
     import shutil
 
     compare = _tool("compare_runs").compare
@@ -943,7 +938,6 @@ def test_session33_chunk_times_and_projections_rebuild_from_the_committed_logs()
     """docs/benchmarks.md's "table1, SAAC-MSD alone to 1M and SAAC-Cons alone": chunk times
     (median, min, max; count), ms per env step, the learner-step probe's ratios, starts, ends,
     the calls' logs and SAAC-Cons's projection from a cold start."""
-    import json
     import statistics
 
     (_, ts, _), (_, tm, _), (_, tc, _) = _session33()
@@ -988,13 +982,16 @@ def test_device_site_rehearsal_ran_python_3_12_and_jax_0_11_and_resumed():
     .site/site.tar.xz (docs/runs/cpu-2026-12-20/site-rehearsal/run.sh) trained table1's
     SAAC-CVaR under Python 3.12.1 and jax 0.11.2 to 200 steps, then resumed it to 300."""
     d = ROOT / "docs" / "runs" / "cpu-2026-12-20" / "site-rehearsal"
-    rows = [json.loads(line) for line in (d / "environment.jsonl").read_text().splitlines()]
+    rows = read_jsonl(d / "environment.jsonl")
     assert [r["env_steps"] for r in rows] == [0, 200]  # a fresh start, then the resume
     assert {(r["python"], r["packages"]["jax"], r["backend"]) for r in rows} == {
         ("3.12.1", "0.11.2", "cpu")}
-    assert {r["packages"]["flax"] for r in rows} == {"0.12.8"}  # from the archive's wheels
+    # the pins of the wheels that the archive was built from (device-prep.sh)
+    assert {r["packages"]["flax"] for r in rows} == {"0.12.8"}
     with open(d / "train.csv") as f:
         assert [int(r["env_steps"]) for r in csv.DictReader(f)] == [100, 200, 300]
     log = (d / "run.log").read_text()
     assert log.count("training -> ") == 2 and log.count("resuming -> ") == 2
     assert "tensorboard:" in log and "events.out.tfevents" in log
+    assert log.startswith("Python 3.12.1\n")
+    assert "brax.training.agents.sac.train: imported" in log  # tools/gpu_probe.sh learner
