@@ -4,7 +4,6 @@ import base64
 import hashlib
 import os
 import pathlib
-import re
 import subprocess
 import sys
 import zipfile
@@ -38,29 +37,47 @@ def _build(tmp_path, **env):
     return subprocess.run(["bash", str(SCRIPT)], env=env, capture_output=True, text=True)
 
 
+def _run_prefix(prefix: str, site: pathlib.Path, command: str):
+    """The printed prefix, then COMMAND, in bash as a call runs them, with a folder of the
+    test's instead of /tmp/site and this interpreter first in PATH as python3."""
+    bin_dir = site.parent / "bin"
+    bin_dir.mkdir(exist_ok=True)
+    if not (bin_dir / "python3").exists():
+        (bin_dir / "python3").symlink_to(sys.executable)
+    env = dict(os.environ, PATH=f"{bin_dir}:{os.environ['PATH']}")
+    env.pop("PYTHONPATH", None)
+    line = prefix.replace("/tmp/site", str(site)) + " " + command
+    return subprocess.run(["bash", "-c", line], env=env, capture_output=True, text=True)
+
+
 def test_the_printed_prefix_unpacks_the_archive_into_importable_packages(tmp_path):
     _wheel(tmp_path / "whl", "tinypkg_a", 7)
     _wheel(tmp_path / "whl", "tinypkg_b", 11)
     _wheel(tmp_path / "whl", "tinypkg_skipped", 0)
-    done = _build(tmp_path, SKIP="tinypkg_skipped other")
+    _wheel(tmp_path / "whl", "flax", 0)  # the folder that the prefix's guard tests
+    done = _build(tmp_path, SKIP="tinypkg-skipped other")  # either spelling of a name
     assert done.returncode == 0, done.stderr
     archive = tmp_path / ".site" / "site.tar.xz"
-    assert f"{archive}: {archive.stat().st_size} bytes, from 2 wheels" in done.stdout
+    assert f"{archive}: {archive.stat().st_size} bytes, from 3 wheels" in done.stdout
     assert "leaving out tinypkg_skipped-1.0-py3-none-any.whl" in done.stdout
     first = archive.read_bytes()
     # the printed prefix's unpack step, into a folder of the test's instead of /tmp/site
     prefix = done.stdout.strip().splitlines()[-1]
     assert prefix.startswith("test -d /tmp/site/flax || python3 -c ")
     assert prefix.endswith("export PYTHONPATH=/tmp/site:$PWD PYTHONUNBUFFERED=1 || exit;")
-    step = re.search(r'python3 -c "([^"]+)"', prefix).group(1)
     site = tmp_path / "unpacked"
-    subprocess.run([sys.executable, "-c", step.replace("/tmp/site", str(site))], check=True)
     product = "import tinypkg_a, tinypkg_b; print(tinypkg_a.VALUE * tinypkg_b.VALUE)"
-    env = dict(os.environ, PYTHONPATH=str(site))
-    out = subprocess.run([sys.executable, "-c", product], env=env, capture_output=True,
-                         text=True, check=True)
+    out = _run_prefix(prefix, site, f"python3 -c '{product}'")
+    assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "77"
     assert not (site / "tinypkg_skipped").exists()
+    # a later call skips the unpack (the archive is not read again); where nothing is
+    # unpacked yet, a corrupt archive stops the command before it runs
+    archive.write_bytes(b"not an archive")
+    assert _run_prefix(prefix, site, "echo ran").stdout.strip() == "ran"
+    failed = _run_prefix(prefix, tmp_path / "unpacked-2", "echo ran")
+    assert failed.returncode != 0 and "ran" not in failed.stdout
+    archive.write_bytes(first)
     # installed by pip (which writes INSTALLER), not merely unzipped
     assert (site / "tinypkg_a-1.0.dist-info" / "INSTALLER").read_text().strip() == "pip"
     # the same wheels give the same bytes
@@ -73,11 +90,20 @@ def test_a_failed_build_keeps_the_archive_it_would_have_replaced(tmp_path):
     assert _build(tmp_path).returncode == 0
     archive = tmp_path / ".site" / "site.tar.xz"
     before = archive.read_bytes()
-    (tmp_path / "whl" / "broken-1.0-py3-none-any.whl").write_bytes(b"not a zip file")
-    done = _build(tmp_path)
+    _wheel(tmp_path / "whl", "tinypkg_b", 11)
+    # an xz that writes junk and exits 0: only the unpack check can stop this build
+    fake = tmp_path / "fakebin"
+    fake.mkdir()
+    (fake / "xz").write_text("#!/bin/sh\ncat > /dev/null\necho junk\n")
+    (fake / "xz").chmod(0o755)
+    done = _build(tmp_path, PATH=f"{fake}:{os.environ['PATH']}")
     assert done.returncode != 0
     assert archive.read_bytes() == before
     assert sorted(p.name for p in archive.parent.iterdir()) == ["site.tar.xz"]
+    # a wheel pip cannot read fails too, and also keeps it
+    (tmp_path / "whl" / "broken-1.0-py3-none-any.whl").write_bytes(b"not a zip file")
+    assert _build(tmp_path).returncode != 0
+    assert archive.read_bytes() == before
 
 
 def test_without_wheels_it_names_device_prep_and_writes_nothing(tmp_path):

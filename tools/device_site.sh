@@ -13,6 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 whl=${WHL:-.whl} site=${SITE:-.site} skip=${SKIP-treescope gast aiofiles}
+skip=${skip//-/_}  # as wheel files spell the names
 if [ -n "${PYTHON:-}" ]; then py=$PYTHON; elif [ -x .venv/bin/python ]; then py=.venv/bin/python
 else py=python3; fi
 wheels=()
@@ -24,7 +25,7 @@ done
 [ ${#wheels[@]} -gt 0 ] || {
   echo "device_site: no wheels in $whl/: run bash ../shared/tools/device-prep.sh first" >&2
   exit 2; }
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+tmp=$(mktemp -d); trap 'rm -rf "$tmp" "$site/.site.tar.xz.new"' EXIT
 "$py" -m pip install -q --no-index --no-deps --no-compile --disable-pip-version-check \
   --target "$tmp/site" --python-version 3.12 --implementation cp --only-binary=:all: \
   --platform manylinux_2_28_x86_64 --platform manylinux_2_27_x86_64 \
