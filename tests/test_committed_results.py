@@ -586,7 +586,6 @@ def test_session33_table1_rows_and_efficiency_rebuild_from_the_committed_logs():
     ×1.17 (T = 180k), 608.00 ± 422.05 at 420k, 964.02 ± 10.16 at 320k; the efficiency
     verdict (the mean near f·R* from 200k to 310k, seed 1's late gait, one seed left out);
     the final returns."""
-
     (cs, ts, es), (cm, tm, em), (cc, tc, ec) = _session33()
     runs = ROOT / "docs" / "runs" / S33
     for c, variant in ((cm, "saac-msd"), (cc, "saac-cons")):  # SAC's config but the variant
@@ -750,7 +749,6 @@ def test_cpu_runs_of_one_config_repeat_on_one_machine_and_differ_from_another():
     SAAC-Cons (1,000 warmup steps, no update), one with XLA:CPU capped at AVX2, log the same
     rows, and their step-0 evaluation is not session 34's, of the same seeds and settings;
     only the later rows record the host CPU."""
-
     compare = _tool("compare_runs").compare
     here = ROOT / "docs/runs/cpu-2026-12-20/step0-repeat"
     same = compare(here / "none", here / "AVX2")
@@ -825,7 +823,6 @@ def test_session34_cut_off_repeat_run_from_the_committed_log():
     """docs/results.md's session 34: the one call ran on an H200, and the first of
     gpu_repeat.sh's runs (SAC, 9 seeds, replay capacity 100k) logged only its 10k row, at
     84.3 s of its clock."""
-
     cut = ROOT / "docs/runs" / S33 / "repeat-partial"
     assert (cut / "card.txt").read_text().strip() == "NVIDIA H200"
     rows = list(csv.DictReader(open(cut / "repeat-a.csv", newline="")))

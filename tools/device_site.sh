@@ -34,17 +34,14 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp" "$site/.site.tar.xz.new"' EXIT
 # sorted names, fixed owners and times
 tar -C "$tmp/site" --sort=name --owner=0 --group=0 --numeric-owner \
   --mtime=2026-01-01T00:00:00Z -cf - . | xz -6 -T2 > "$tmp/site.tar.xz"
-unpack="import tarfile; tarfile.open('$site/site.tar.xz')"
-unpack+=".extractall('/tmp/site', filter='fully_trusted')"
-mkdir "$tmp/check"
-"$py" -c "import sys, tarfile
-tarfile.open(sys.argv[1]).extractall(sys.argv[2], filter='fully_trusted')" \
-  "$tmp/site.tar.xz" "$tmp/check"
+# the unpack statement of the printed prefix, also the one that checks the archive here
+unpack() { echo "import tarfile; tarfile.open('$1').extractall('$2', filter='fully_trusted')"; }
+"$py" -c "$(unpack "$tmp/site.tar.xz" "$tmp/check")"
 diff -r "$tmp/site" "$tmp/check" >/dev/null || {
   echo "device_site: the archive does not unpack to the installed packages" >&2; exit 1; }
 mkdir -p "$site"
 cp "$tmp/site.tar.xz" "$site/.site.tar.xz.new" && mv "$site/.site.tar.xz.new" "$site/site.tar.xz"
 echo "$site/site.tar.xz: $(stat -c %s "$site/site.tar.xz") bytes, from ${#wheels[@]} wheels"
 echo "carry [\"$site\", \".assets\"]; command prefix on the GPU machine:"
-echo "test -d /tmp/site/flax || python3 -c \"$unpack\" &&" \
+echo "test -d /tmp/site/flax || python3 -c \"$(unpack "$site/site.tar.xz" /tmp/site)\" &&" \
   "export PYTHONPATH=/tmp/site:\$PWD PYTHONUNBUFFERED=1 || exit;"

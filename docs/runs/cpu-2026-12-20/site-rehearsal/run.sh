@@ -1,6 +1,6 @@
 # The device machine's packages from .site/site.tar.xz (tools/device_site.sh), rehearsed on
 # CPU: a Python 3.12 venv with jax 0.11.2 (CPU), pillow (which the device image has and the
-# wheels leave out) and nothing else; the archive unpacked with the call prefix's one-liner;
+# wheels leave out) and nothing else; the archive unpacked with the statement of the call prefix;
 # then table1's SAAC-CVaR and SAC at a tiny size, 200 steps, and again to 300 (a resume from
 # the orbax checkpoint at 200), with the default log backends (TensorBoard included) and
 # --no-report, as on the device; and the import of Brax's SAC trainer, which
@@ -10,6 +10,7 @@
 #   PY312=/root/.pyenv/versions/3.12.1/bin/python bash docs/runs/cpu-2026-12-20/site-rehearsal/run.sh
 set -euo pipefail
 here=$(dirname "$0")
+. tools/gpu_quiet.sh  # quiet: without the GLFW and mujoco_warp import notices
 venv=/tmp/rehearse-venv site=/tmp/rehearse-site res=/tmp/rehearse-results
 rm -rf "$venv" "$site" "$res"
 "${PY312:?a Python 3.12 interpreter}" -m venv "$venv"
@@ -25,10 +26,10 @@ args=(--methods saac-cvar,sac --seeds 2 --results "$res" --no-report --set "hidd
   "$venv/bin/pip" list 2>/dev/null | grep -i -E "^(jax|jaxlib|numpy|pillow|scipy) "
   for steps in 200 300; do
     PYTHONPATH="$site:$PWD" "$venv/bin/python" -m experiments.run table1 --steps "$steps" \
-      "${args[@]}" 2>&1 | grep -v -i "glfw\|mujoco_warp\|Failed to import warp"
+      "${args[@]}" 2>&1 | quiet
   done
   ls "$res/table1/saac-cvar" "$res/table1/saac-cvar/tensorboard"
   PYTHONPATH="$site:$PWD" "$venv/bin/python" -c "from brax.training.agents.sac import train
-print('brax.training.agents.sac.train: imported')" 2>&1 | grep -v -i "glfw\|mujoco_warp\|warp"
+print('brax.training.agents.sac.train: imported')" 2>&1 | quiet
 } | tee "$here/run.log"
 cp "$res/table1/saac-cvar/environment.jsonl" "$res/table1/saac-cvar/train.csv" "$here/"
