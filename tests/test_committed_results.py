@@ -8,6 +8,7 @@ import csv
 import functools
 import json
 import pathlib
+import re
 import shutil
 
 import pytest
@@ -992,3 +993,25 @@ def test_device_site_rehearsal_ran_python_3_12_and_jax_0_11_and_resumed():
     assert "tensorboard:" in log and "events.out.tfevents" in log
     assert log.startswith("Python 3.12.1\n")
     assert "brax.training.agents.sac.train: imported" in log  # tools/gpu_probe.sh learner
+
+
+def test_device_pool_counts_in_results_md_match_its_session_table():
+    """docs/results.md's "Which pool starts" counts, from its own table of sessions' device
+    time: the failed starts per pool are the table's "N H100" and "N H200" counts; the
+    starts are those its "what ran" column and bullets name (session 15's H100; 29, 30, 32,
+    33 and 34 named nvidia-h200). Session 30's row also names its taken-back call, "1 H200
+    call", which is a start, not a failure."""
+    text = (ROOT / "docs" / "results.md").read_text()
+    rows = [l for l in text.splitlines() if re.match(r"\| \d+ (and \d+ |to \d+ )?\(2026-", l)]
+    starts = {"H100": {15}, "H200": {29, 30, 32, 33, 34}}
+
+    def tries(pool, first):
+        failed = sum(int(n) for l in rows if int(l.split("|")[1].split()[0]) >= first
+                     for n in re.findall(rf"(\d+) {pool}(?! call)", l.split("|")[2]))
+        started = sum(1 for s in starts[pool] if s >= first)
+        return failed + started, started
+
+    assert tries("H100", 13) == (110, 1) and tries("H200", 13) == (184, 5)
+    assert tries("H100", 28) == (41, 0) and tries("H200", 28) == (54, 5)
+    para = " ".join(text.split("Which pool starts:")[1].split("\n\n")[0].split())
+    assert "1 of 110" in para and "5 of 184" in para and "0 of 41 against 5 of 54" in para
