@@ -996,22 +996,38 @@ def test_device_site_rehearsal_ran_python_3_12_and_jax_0_11_and_resumed():
 
 
 def test_device_pool_counts_in_results_md_match_its_session_table():
-    """docs/results.md's "Which pool starts" counts, from its own table of sessions' device
-    time: the failed starts per pool are the table's "N H100" and "N H200" counts; the
-    starts are those its "what ran" column and bullets name (session 15's H100; 29, 30, 32,
-    33 and 34 named nvidia-h200). Session 30's row also names its taken-back call, "1 H200
-    call", which is a start, not a failure."""
+    """docs/results.md's "Which pool starts" paragraph, from its own table of sessions'
+    device time. The failed starts per pool are the table's "N H100" and "N H200" counts
+    (session 30's row also names "1 H200 call", its machine taken back mid-call: a start).
+    The starts are listed here by hand from the table's "what ran" column and the bullets:
+    session 15's call named nvidia-h100-x1; 29, 30, 32, 33 and 34 named nvidia-h200. The
+    p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
+    from math import comb
     text = (ROOT / "docs" / "results.md").read_text()
-    rows = [l for l in text.splitlines() if re.match(r"\| \d+ (and \d+ |to \d+ )?\(2026-", l)]
+    cells = {int(c[1].split()[0]): c[2] for c in (
+        l.split("|") for l in text.splitlines()
+        if re.match(r"\| \d+ (and \d+ |to \d+ )?\(2026-", l))}
+    assert set(range(13, 38)) - set(cells) == {24}  # 23 and 24 share a row
     starts = {"H100": {15}, "H200": {29, 30, 32, 33, 34}}
 
     def tries(pool, first):
-        failed = sum(int(n) for l in rows if int(l.split("|")[1].split()[0]) >= first
-                     for n in re.findall(rf"(\d+) {pool}(?! call)", l.split("|")[2]))
-        started = sum(1 for s in starts[pool] if s >= first)
-        return failed + started, started
+        failed = sum(int(n) for k, c in cells.items() if k >= first
+                     for n in re.findall(rf"(\d+) {pool}(?! call)", c))
+        started = sum(1 for k in starts[pool] if k >= first)
+        return started, failed + started
 
-    assert tries("H100", 13) == (110, 1) and tries("H200", 13) == (184, 5)
-    assert tries("H100", 28) == (41, 0) and tries("H200", 28) == (54, 5)
-    para = " ".join(text.split("Which pool starts:")[1].split("\n\n")[0].split())
-    assert "1 of 110" in para and "5 of 184" in para and "0 of 41 against 5 of 54" in para
+    def fisher(a, n1, b, n2):  # started a of n1 against b of n2
+        p = lambda k: comb(n1, k) * comb(n2, a + b - k) / comb(n1 + n2, a + b)
+        ks = range(max(0, a + b - n2), min(n1, a + b) + 1)
+        return sum(p(k) for k in ks if p(k) <= p(a) * (1 + 1e-9))
+
+    para = " ".join(text.split("\nWhich pool starts.")[1].split("\n\n")[0].split())
+    ps = []
+    for first, want in ((13, "From session 13 on, {} of {} tries naming `nvidia-h100-x1`"
+                                   " started (session 15's) and {} of {} naming"),
+                        (28, "from session 28 on, {} of {} against {} of {}.")):
+        counts = (*tries("H100", first), *tries("H200", first))
+        assert want.format(*counts) in para
+        ps.append(fisher(*counts))
+    assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
+    assert tries("H100", 13) == (1, 110) and tries("H200", 28) == (5, 54)
