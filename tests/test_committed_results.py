@@ -10,6 +10,7 @@ import json
 import pathlib
 import re
 import shutil
+from math import comb
 
 import pytest
 
@@ -1002,7 +1003,6 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's call named nvidia-h100-x1; 29, 30, 32, 33 and 34 named nvidia-h200. The
     p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
-    from math import comb
     text = (ROOT / "docs" / "results.md").read_text()
     cells = {int(c[1].split()[0]): c[2] for c in (
         l.split("|") for l in text.splitlines()
