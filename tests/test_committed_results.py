@@ -7,9 +7,11 @@ longer reads old logs fails here.
 import csv
 import functools
 import json
+import math
 import pathlib
 import re
 import shutil
+import statistics
 from math import comb
 
 import pytest
@@ -172,7 +174,6 @@ def test_early_sac_failures_rebuild_from_the_committed_logs():
     this CPU): the run's own train.csv gives 309 failures at c = 0.7 in 100k steps, every one
     a joint-velocity violation, and 1 at c = 1; per window, the failures per 1000 that the
     tool's output (output.md, from the replay buffer) lists."""
-    import re
     exp = ROOT / "docs" / "runs" / "cpu-2026-12-17" / "early_sac"
     rows = _early_sac_rows()
     assert [int(r["env_steps"]) for r in rows] == list(range(10_000, 100_001, 10_000))
@@ -243,7 +244,6 @@ def _by_step(rows: list[dict]) -> dict[int, dict]:
 
 def _mean_sd(v: list[float]) -> tuple[float, float]:
     """Mean and standard deviation across seeds (ddof = 0, as the report), to 2 places."""
-    import statistics
     return round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)
 
 
@@ -262,8 +262,6 @@ def test_layout_comparison_rebuilds_from_the_committed_logs():
     429.00 at 100k (H200); 45.6 at 50k against 77.33 and 93.56; session 15's one 100-env
     seed on this CPU 309; 1 failure at c = 1 in 5 seeds; evaluation returns at 100k 784.40,
     760.65 and 754.55."""
-    import statistics
-
     one, hundred = "cpu-2026-12-19/table1-1env/sac", ("h200-2026-12-19/table1/sac",
                                                       "h200-2026-12-17/table1/sac")
     (cfg, train, ev), *others = [_run(r) for r in (one, *hundred)]
@@ -301,8 +299,6 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
     (100-env 4.0e-5) and repulsion 0.004 (0.003), from 0.19 at 10k; at 50k beta 1.9e-6 and
     beta x repulsion 3e-10; evaluation return 703.74 ± 127.48 against 784.40 ± 161.32, never
     reaching f·R* = 745.18 (0.95 of SAC's best seed mean); 2 and 1 failures at c = 1."""
-    import statistics
-
     (cm, tm, em), (cs, ts, es) = (_run(r) for r in ("cpu-2026-12-20/table1-1env/saac-msd",
                                                      "cpu-2026-12-19/table1-1env/sac"))
     tp, tps = (_run(f"h200-2026-12-17/table1/{m}")[1] for m in ("saac-msd", "sac"))
@@ -341,16 +337,12 @@ def test_saac_msd_layout_comparison_rebuilds_from_the_committed_logs():
 
 def _welch(v: list[float], w: list[float]) -> float:
     """Welch's t of mean(w) - mean(v), with the seeds' sample variances."""
-    import math
-    import statistics
     return (statistics.mean(w) - statistics.mean(v)) / math.sqrt(
         statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
 
 
 def _interval(v: list[float], w: list[float]) -> tuple[int, int]:
     """The 95 % Welch interval of mean(v) - mean(w), rounded."""
-    import math
-    import statistics
     from scipy import stats
     a, b = statistics.variance(v) / len(v), statistics.variance(w) / len(w)
     df = (a + b) ** 2 / (a * a / (len(v) - 1) + b * b / (len(w) - 1))
@@ -365,7 +357,6 @@ def _fails(rows: dict[int, dict], step: int) -> list:
 
 def _ratio(a: dict[int, dict], b: dict[int, dict], step: int) -> float:
     """a's seed-mean failures at ``step`` over b's, to 2 places."""
-    import statistics
     return round(statistics.mean(_fails(a, step)) / statistics.mean(_fails(b, step)), 2)
 
 
@@ -384,8 +375,6 @@ def test_sac_to_1m_rebuilds_from_the_committed_logs():
     add 19.0 to 26.6 per seed (23.3 on average) and the other 63 chunks 0.89; 3 failures at
     c = 1 (seed 1 by 10k, seed 0 by 150k, seed 5 by 710k); R* = 970.56 at 840k, f·R* =
     922.03 first reached at 210k; final return 967.95 ± 5.31."""
-    import statistics
-
     cfg, train, ev = _run("h200-2026-12-20/table1/sac")
     assert (cfg["variant"], cfg["seeds"], cfg["num_envs"], cfg["total_steps"]) == (
         "sac", 9, 100, 1_000_000)
@@ -435,8 +424,6 @@ def test_saac_msd_alone_against_sac_rebuilds_from_the_committed_logs():
     620k); level at 50k in both pairs; c = 1: 5 failures (seed 1 by 10k, 2 and 5 by 30k, 0
     by 70k) against SAC's 2; beta and the repulsion fading as stated; evaluation ahead of SAC
     from 70k to 90k (801.78 against 673.31); a 10k chunk 5.80 s (SAC) and 7.70 s (SAAC-MSD)."""
-    import statistics
-
     (cm, tm, em), (cs, ts, es) = (_run(f"h200-2026-12-20/{d}")
                                   for d in ("table1-partial/saac-msd", "table1/sac"))
     assert {k for k in cm if cm[k] != cs.get(k)} == {"variant", "run_dir"}
@@ -514,8 +501,6 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
     three 100-env SAAC-MSD runs'; 5.22 joint-angle violations per seed (SAC), none
     (SAAC-MSD); c = 1: 8 failures (seeds 2, 6, 7, 8) and 2 (2, 3); returns 684.58 ± 175.49
     (SAC's best, f·R* = 650.35) and 621.28 ± 153.47, not reached."""
-    import statistics
-
     exp = ROOT / "docs" / "runs" / "cpu-2026-12-20" / "table1-1env-seeds-5-8"
     _, runs = report.load_experiment(exp)
     assert [report.seed_ids(r) for r in runs.values()] == [list(range(9))] * 2
@@ -565,7 +550,6 @@ def test_nine_seed_layout_comparison_rebuilds_from_the_committed_logs():
 def _first_at(returns: dict[int, list[float]], target: float, leave_out=None) -> int | None:
     """The first env step whose seed-mean evaluation return (without seed leave_out) reaches
     target: the T of the efficiency."""
-    import statistics
     mean = lambda v: statistics.mean(x for i, x in enumerate(v) if i != leave_out)
     return next((s for s in sorted(returns) if mean(returns[s]) >= target), None)
 
@@ -637,8 +621,6 @@ def test_session33_failures_rebuild_from_the_committed_logs():
     session 32's SAC: the ratios and Welch's t over the run, seed 1's 3,775 failures, the
     other seeds' episode-start failures, SAAC-Cons so far, beta, the counts against the
     paper's, the constraints, and the c = 1 counts."""
-    import statistics
-
     (_, ts, _), (_, tm, _), (_, tc, _) = _session33()
     f = _fails
     mean = lambda r, s: statistics.mean(f(r, s))
@@ -696,8 +678,6 @@ def test_gpu_runs_of_one_config_differ_in_the_committed_logs():
     """docs/results.md's "A GPU run does not repeat": session 32's SAAC-MSD (to 190k) and
     session 33's, of one config and seeds, differ at the step-0 evaluation and from the
     first 10k; the three 100-env SAAC-MSD runs' failures by 100k and 190k."""
-    import statistics
-
     (_, _, _), (_, tm, em), _ = _session33()
     tp, ep = _run(f"{S33}/table1-partial/saac-msd")[1:]
     zero = lambda e: (round(float(e[0]["return_mean"]), 2), round(e[0]["return"][0], 2))
@@ -779,9 +759,6 @@ def test_saac_cons_in_the_paper_layout_on_another_cpu_to_60k_from_the_committed_
     """docs/results.md's "The same run to 60k on session 35's CPU": a second draw of session
     34's 1-env SAAC-Cons (the same config, on another machine); its chunk times, where the
     two part, their failures at 60k, and this draw against the 1-env SAC and SAAC-MSD."""
-    import math
-    import statistics
-
     cpu = "cpu-2026-12-20"
     c35, t35, e35 = _run(f"{cpu}/table1-1env-saac-cons-60k/saac-cons")
     c34, t34, e34 = _run(f"{cpu}/table1-1env-saac-cons/saac-cons")
@@ -840,8 +817,6 @@ def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
     reordered evaluation rows and changed clocks are the same run; one changed cell, a
     missing row, two seeds' returns swapped (the mean unchanged), NaN against a number and
     a last line cut off mid-write are each found."""
-    import shutil
-
     compare = _tool("compare_runs").compare
     early = ROOT / "docs/runs" / S33 / "table1-partial/saac-msd"
     late = ROOT / "docs/runs" / S33 / "table1-saac-msd/saac-msd"
@@ -937,8 +912,6 @@ def test_session33_chunk_times_and_projections_rebuild_from_the_committed_logs()
     """docs/benchmarks.md's "table1, SAAC-MSD alone to 1M and SAAC-Cons alone": chunk times
     (median, min, max; count), ms per env step, the learner-step probe's ratios, starts, ends,
     the calls' logs and SAAC-Cons's projection from a cold start."""
-    import statistics
-
     (_, ts, _), (_, tm, _), (_, tc, _) = _session33()
     runs = ROOT / "docs" / "runs" / S33
     g = lambda r, s, k: float(r[s][k])
