@@ -12,7 +12,6 @@ import pathlib
 import re
 import shutil
 import statistics
-from math import comb
 
 import pytest
 
@@ -976,6 +975,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's call named nvidia-h100-x1; 29, 30, 32, 33 and 34 named nvidia-h200. The
     p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
+    from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     cells = {int(c[1].split()[0]): c[2] for c in (
         l.split("|") for l in text.splitlines()
@@ -990,9 +990,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         return started, failed + started
 
     def fisher(a, n1, b, n2):  # started a of n1 against b of n2
-        p = lambda k: comb(n1, k) * comb(n2, a + b - k) / comb(n1 + n2, a + b)
-        ks = range(max(0, a + b - n2), min(n1, a + b) + 1)
-        return sum(p(k) for k in ks if p(k) <= p(a) * (1 + 1e-9))
+        return stats.fisher_exact([[a, n1 - a], [b, n2 - b]]).pvalue
 
     para = " ".join(text.split("\nWhich pool starts.")[1].split("\n\n")[0].split())
     ps = []
