@@ -980,7 +980,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     cells = {int(c[1].split()[0]): c[2] for c in (
         l.split("|") for l in text.splitlines()
         if re.match(r"\| \d+ (and \d+ |to \d+ )?\(2026-", l))}
-    assert set(range(13, 39)) - set(cells) == {24}  # 23 and 24 share a row
+    assert set(range(13, 40)) - set(cells) == {24}  # 23 and 24 share a row
     starts = {"H100": {15}, "H200": {29, 30, 32, 33, 34}}
 
     def tries(pool, first):
@@ -1001,4 +1001,4 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (1, 113) and tries("H200", 28) == (5, 61)
+    assert tries("H100", 13) == (1, 116) and tries("H200", 28) == (5, 68)
