@@ -968,6 +968,13 @@ def test_device_site_rehearsal_ran_python_3_12_and_jax_0_11_and_resumed():
     assert "brax.training.agents.sac.train: imported" in log  # tools/gpu_probe.sh learner
 
 
+def _session_failed_starts(text):
+    """docs/results.md's table of sessions' device time: {first session: "failed starts" cell}."""
+    return {int(c[1].split()[0]): c[2] for c in (
+        l.split("|") for l in text.splitlines()
+        if re.match(r"\| \d+ (and \d+ |to \d+ )?\(2026-", l))}
+
+
 def test_device_pool_counts_in_results_md_match_its_session_table():
     """docs/results.md's "Which pool starts" paragraph, from its own table of sessions'
     device time. The failed starts per pool are the table's "N H100" and "N H200" counts
@@ -977,9 +984,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
-    cells = {int(c[1].split()[0]): c[2] for c in (
-        l.split("|") for l in text.splitlines()
-        if re.match(r"\| \d+ (and \d+ |to \d+ )?\(2026-", l))}
+    cells = _session_failed_starts(text)
     assert set(range(13, 40)) - set(cells) == {24}  # 23 and 24 share a row
     starts = {"H100": {15}, "H200": {29, 30, 32, 33, 34}}
 
@@ -1002,3 +1007,31 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert tries("H100", 13) == (1, 116) and tries("H200", 28) == (5, 68)
+
+
+def test_each_session_rows_failed_starts_add_up():
+    """In each row of the sessions' table from session 13 on, a stretch "N, hh:mm-hh:mm UTC:"
+    (a row of two sessions has two, joined by "; then") names N failed starts, which must be
+    the sum of its per-pool counts ("6 H100", "5 H200", "1 naming no kind"), and each pool's
+    count must be the sum of its parenthesised costs ("one 91 s, five 90 s", "90 s each",
+    "91 s, 90 s")."""
+    words = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+             "eight": 8, "nine": 9, "ten": 10, "eleven": 11}
+    cells = _session_failed_starts((ROOT / "docs" / "results.md").read_text())
+    stretches = 0
+    for k, cell in cells.items():
+        if k < 13:
+            continue
+        for part in re.split(r"; then (?=\d+, )", cell):
+            m = re.match(r" ?(\d+), [\d:\- and]+ UTC: ([^;]*)", part)
+            assert m, (k, part)
+            pools = re.findall(r"(\d+) (H100|H200|naming no kind)(?! call)(?: \(([^)]*)\))?",
+                               m[2])
+            assert int(m[1]) == sum(int(n) for n, _, _ in pools), (k, part)
+            for n, pool, costs in pools:
+                if not costs or costs.endswith(" each"):
+                    continue
+                listed = sum(words.get(c.split()[0], 1) for c in re.split(r", | and ", costs))
+                assert int(n) == listed, (k, pool, costs)
+            stretches += 1
+    assert stretches == sum(k >= 13 for k in cells) + 1  # the row of 23 and 24 has two
