@@ -968,7 +968,7 @@ def test_device_site_rehearsal_ran_python_3_12_and_jax_0_11_and_resumed():
     assert "brax.training.agents.sac.train: imported" in log  # tools/gpu_probe.sh learner
 
 
-def _session_failed_starts(text):
+def _session_failed_starts(text: str) -> dict[int, str]:
     """docs/results.md's table of sessions' device time: {first session: "failed starts" cell}."""
     return {int(c[1].split()[0]): c[2] for c in (
         l.split("|") for l in text.splitlines()
@@ -1011,27 +1011,31 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
 
 def test_each_session_rows_failed_starts_add_up():
     """In each row of the sessions' table from session 13 on, a stretch "N, hh:mm-hh:mm UTC:"
-    (a row of two sessions has two, joined by "; then") names N failed starts, which must be
-    the sum of its per-pool counts ("6 H100", "5 H200", "1 naming no kind"), and each pool's
-    count must be the sum of its parenthesised costs ("one 91 s, five 90 s", "90 s each",
-    "91 s, 90 s")."""
+    (or "hh:mm-hh:mm and hh:mm"; a row of two sessions has two, joined by "; then") names N
+    failed starts as a list of pools, "6 H100 (one 91 s, five 90 s), 5 H200 (180 s each)",
+    up to its first ";". N must be the sum of the pools' counts, and a pool whose costs are
+    listed one by one ("81 s, 60 s and six 90 s") must have as many as its count. Which
+    sessions have rows is the pool-count test's check, above; the rows' seconds are not
+    summed (13's and 15's listed costs are 1 s short of their totals, from the records)."""
     words = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-             "eight": 8, "nine": 9, "ten": 10, "eleven": 11}
+             "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13}
+    cost = r"(?:[a-z]+ )?\d+ s"
+    pool = rf"(\d+) (H100|H200|naming no kind)(?: \((\d+ s each|{cost}(?:(?:, | and ){cost})*)\))?"
     cells = _session_failed_starts((ROOT / "docs" / "results.md").read_text())
     stretches = 0
     for k, cell in cells.items():
         if k < 13:
             continue
         for part in re.split(r"; then (?=\d+, )", cell):
-            m = re.match(r" ?(\d+), [\d:\- and]+ UTC: ([^;]*)", part)
+            m = re.match(r" ?(\d+), [\d:-]+(?: and [\d:]+)? UTC: ([^;]*?) ?(?:;|$)", part)
             assert m, (k, part)
-            pools = re.findall(r"(\d+) (H100|H200|naming no kind)(?! call)(?: \(([^)]*)\))?",
-                               m[2])
+            assert re.fullmatch(rf"{pool}(?:(?:, | and ){pool})*", m[2]), (k, m[2])
+            pools = re.findall(pool, m[2])
             assert int(m[1]) == sum(int(n) for n, _, _ in pools), (k, part)
-            for n, pool, costs in pools:
-                if not costs or costs.endswith(" each"):
-                    continue
-                listed = sum(words.get(c.split()[0], 1) for c in re.split(r", | and ", costs))
-                assert int(n) == listed, (k, pool, costs)
+            for n, name, costs in pools:
+                if costs and not costs.endswith(" each"):
+                    listed = [c.split() for c in re.split(r", | and ", costs)]
+                    assert int(n) == sum(words[c[0]] if len(c) == 3 else 1 for c in listed), \
+                        (k, name, costs)
             stretches += 1
     assert stretches == sum(k >= 13 for k in cells) + 1  # the row of 23 and 24 has two
