@@ -968,11 +968,30 @@ def test_device_site_rehearsal_ran_python_3_12_and_jax_0_11_and_resumed():
     assert "brax.training.agents.sac.train: imported" in log  # tools/gpu_probe.sh learner
 
 
-def _session_failed_starts(text: str) -> dict[int, str]:
-    """docs/results.md's table of sessions' device time: {first session: "failed starts" cell}."""
-    return {int(c[1].split()[0]): c[2] for c in (
-        l.split("|") for l in text.splitlines()
-        if re.match(r"\| \d+ (and \d+ |to \d+ )?\(2026-", l))}
+def _session_stretches(text: str) -> list[tuple[int, int, list[tuple[int, str, str]]]]:
+    """docs/results.md's table of sessions' device time, from session 13 on: each stretch
+    "N, hh:mm-hh:mm UTC:" (or "hh:mm-hh:mm and hh:mm"; a row of two sessions has two, joined
+    by "; then") as (first session of the row, N, [(count, pool, costs)]). A stretch names
+    its failed starts up to its first ";" as a list of pools and nothing else, "6 H100 (one
+    91 s, five 90 s), 5 H200 (180 s each)"; what follows (session 30's "1 H200 call" taken
+    back, 15's and 21's "then ...") is left out."""
+    cost = r"(?:[a-z]+ )?\d+ s"
+    pool = rf"(\d+) (H100|H200|naming no kind)(?: \((\d+ s each|{cost}(?:(?:, | and ){cost})*)\))?"
+    out = []
+    for line in text.splitlines():
+        if not re.match(r"\| \d+ (and \d+ |to \d+ )?\(2026-", line):
+            continue
+        cells = line.split("|")
+        k, cell = int(cells[1].split()[0]), cells[2]
+        if k < 13:
+            continue
+        for part in re.split(r"; then (?=\d+, )", cell):
+            m = re.match(r" ?(\d+), [\d:-]+(?: and [\d:]+)? UTC: ([^;]*?) ?(?:;|$)", part)
+            assert m, (k, part)
+            assert re.fullmatch(rf"{pool}(?:(?:, | and ){pool})*", m[2]), (k, m[2])
+            out.append((k, int(m[1]), [(int(n), name, costs)
+                                       for n, name, costs in re.findall(pool, m[2])]))
+    return out
 
 
 def test_device_pool_counts_in_results_md_match_its_session_table():
@@ -984,13 +1003,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
-    cells = _session_failed_starts(text)
-    assert set(range(13, 40)) - set(cells) == {24}  # 23 and 24 share a row
+    stretches = _session_stretches(text)
+    assert set(range(13, 40)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     starts = {"H100": {15}, "H200": {29, 30, 32, 33, 34}}
 
     def tries(pool, first):
-        failed = sum(int(n) for k, c in cells.items() if k >= first
-                     for n in re.findall(rf"(\d+) {pool}(?! call)", c))
+        failed = sum(n for k, _, pools in stretches if k >= first
+                     for n, name, _ in pools if name == pool)
         started = sum(1 for k in starts[pool] if k >= first)
         return started, failed + started
 
@@ -1010,32 +1029,18 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
 
 
 def test_each_session_rows_failed_starts_add_up():
-    """In each row of the sessions' table from session 13 on, a stretch "N, hh:mm-hh:mm UTC:"
-    (or "hh:mm-hh:mm and hh:mm"; a row of two sessions has two, joined by "; then") names N
-    failed starts as a list of pools, "6 H100 (one 91 s, five 90 s), 5 H200 (180 s each)",
-    up to its first ";". N must be the sum of the pools' counts, and a pool whose costs are
-    listed one by one ("81 s, 60 s and six 90 s") must have as many as its count. Which
-    sessions have rows is the pool-count test's check, above; the rows' seconds are not
-    summed (13's and 15's listed costs are 1 s short of their totals, from the records)."""
-    words = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-             "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13}
-    cost = r"(?:[a-z]+ )?\d+ s"
-    pool = rf"(\d+) (H100|H200|naming no kind)(?: \((\d+ s each|{cost}(?:(?:, | and ){cost})*)\))?"
-    cells = _session_failed_starts((ROOT / "docs" / "results.md").read_text())
-    stretches = 0
-    for k, cell in cells.items():
-        if k < 13:
-            continue
-        for part in re.split(r"; then (?=\d+, )", cell):
-            m = re.match(r" ?(\d+), [\d:-]+(?: and [\d:]+)? UTC: ([^;]*?) ?(?:;|$)", part)
-            assert m, (k, part)
-            assert re.fullmatch(rf"{pool}(?:(?:, | and ){pool})*", m[2]), (k, m[2])
-            pools = re.findall(pool, m[2])
-            assert int(m[1]) == sum(int(n) for n, _, _ in pools), (k, part)
-            for n, name, costs in pools:
-                if costs and not costs.endswith(" each"):
-                    listed = [c.split() for c in re.split(r", | and ", costs)]
-                    assert int(n) == sum(words[c[0]] if len(c) == 3 else 1 for c in listed), \
-                        (k, name, costs)
-            stretches += 1
-    assert stretches == sum(k >= 13 for k in cells) + 1  # the row of 23 and 24 has two
+    """In each stretch of the sessions' table (`_session_stretches`), N failed starts must be
+    the sum of the pools' counts, and a pool whose costs are listed one by one ("81 s, 60 s
+    and six 90 s") must have as many as its count. Which sessions have rows is the
+    pool-count test's check, above; the rows' seconds are not summed (13's and 15's listed
+    costs are 1 s short of their totals, from the records)."""
+    words = "one two three four five six seven eight nine ten eleven twelve thirteen".split()
+    stretches = _session_stretches((ROOT / "docs" / "results.md").read_text())
+    for k, n, pools in stretches:
+        assert n == sum(count for count, _, _ in pools), (k, n, pools)
+        for count, name, costs in pools:
+            if costs and not costs.endswith(" each"):
+                listed = [c.split() for c in re.split(r", | and ", costs)]
+                assert count == sum(words.index(c[0]) + 1 if len(c) == 3 else 1
+                                    for c in listed), (k, name, costs)
+    assert len(stretches) == len({k for k, _, _ in stretches}) + 1  # 23 and 24's row has two
