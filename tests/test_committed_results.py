@@ -996,8 +996,10 @@ def _session_stretches(text: str) -> list[tuple[int, int, list[tuple[int, str, s
 
 def test_device_pool_counts_in_results_md_match_its_session_table():
     """docs/results.md's "Which pool starts" paragraph, from its own table of sessions'
-    device time. The failed starts per pool are the table's "N H100" and "N H200" counts
-    (session 30's row also names "1 H200 call", its machine taken back mid-call: a start).
+    device time. The failed starts per pool are the table's "N H100" and "N H200" counts, by
+    the kind each call named (a 180-s `nvidia-h200` failure also tried a card of either kind
+    first; the paragraph says so); session 30's row also names "1 H200 call", its machine
+    taken back mid-call: a start.
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's call named nvidia-h100-x1; 29, 30, 32, 33 and 34 named nvidia-h200. The
     p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
