@@ -1006,7 +1006,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 46)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 47)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     starts = {"H100": {15}, "H200": {29, 30, 32, 33, 34}}
 
     def tries(pool, first):
@@ -1027,7 +1027,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (1, 133) and tries("H200", 28) == (5, 120)
+    assert tries("H100", 13) == (1, 136) and tries("H200", 28) == (5, 132)
 
 
 def test_each_session_rows_failed_starts_add_up():
