@@ -17,8 +17,11 @@ for spec in "${specs[@]}"; do
   timeout "${RUN_TIMEOUT:-300}" $py -m experiments.run "$proto" --methods "$methods" \
     --steps "$steps" --seeds "$seeds" --results "$root" --no-report "$@" 2>&1 \
     | quiet | tail -n 4
-  echo "== $spec: $(( $(date +%s) - t0 )) s for the process"
+  rc=${PIPESTATUS[0]}
+  [ "$rc" = 124 ] && echo "== $spec: cut off by RUN_TIMEOUT (${RUN_TIMEOUT:-300} s)"
+  echo "== $spec: rc $rc, $(( $(date +%s) - t0 )) s for the process"
   for f in "$root/$proto"/*/train.csv; do
+    [ -f "$f" ] || { echo "-- no train.csv under $root/$proto: no chunk was logged"; continue; }
     m=$(basename "$(dirname "$f")")
     echo "-- $m"; cut -d, -f1-3 "$f"
     cp "$f" "$OUT/$proto-${methods//,/_}-$m.csv"
