@@ -3,8 +3,10 @@
 # persistent cache), under its own results root, and its train.csv rows (env_steps,
 # time_s, steps_per_s) are printed and copied to $OUT/<protocol>-<methods>-<method>.csv
 # (the commas of METHODS as '_': $OUT's names take letters, digits, '.', '_', '-').
+# A run that RUN_TIMEOUT cuts off is named, and so is one that logged no chunk. Results roots
+# go under CHUNKS (default /tmp/chunks).
 # usage: SPECS="table1 sac,saac-msd 60000 9;table1 sac 60000 9" [RUN_TIMEOUT=300] \
-#          bash tools/gpu_chunk_times.sh [--set ...]
+#          [CHUNKS=/tmp/chunks] bash tools/gpu_chunk_times.sh [--set ...]
 set -u
 . "$(dirname "$0")/gpu_quiet.sh"
 py=${PYTHON:-python3}
@@ -12,7 +14,7 @@ preflight
 IFS=';' read -r -a specs <<< "${SPECS:?set SPECS}"
 for spec in "${specs[@]}"; do
   read -r proto methods steps seeds <<< "$spec"
-  root="/tmp/chunks/$proto-$methods"
+  root="${CHUNKS:-/tmp/chunks}/$proto-$methods"
   t0=$(date +%s)
   timeout "${RUN_TIMEOUT:-300}" $py -m experiments.run "$proto" --methods "$methods" \
     --steps "$steps" --seeds "$seeds" --results "$root" --no-report "$@" 2>&1 \

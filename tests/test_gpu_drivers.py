@@ -1,0 +1,54 @@
+"""tools/gpu_chunk_times.sh, the GPU driver that times short runs of protocol parts, run here
+with a stand-in for Python: what it prints and copies when a run logs its chunks, and when
+RUN_TIMEOUT cuts a run off before its first chunk (session 47's table2 SAC on an H100,
+docs/results.md)."""
+import os
+import pathlib
+import subprocess
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+SCRIPT = ROOT / "tools" / "gpu_chunk_times.sh"
+ROWS = "env_steps,time_s,steps_per_s\n10000,90.5,1802.7\n20000,96.4,1694.9\n"
+
+# The stand-in passes the preflight's `python -c "import ..."`; as `-m experiments.run` it
+# writes ROWS to <results>/<protocol>/sac/train.csv, or sleeps past the timeout first.
+FAKE = """#!/usr/bin/env bash
+[ "$1" = -m ] || exit 0
+while [ $# -gt 0 ]; do [ "$1" = --results ] && results=$2; shift; done
+[ -n "${FAKE_SLEEP:-}" ] && sleep "$FAKE_SLEEP"
+mkdir -p "$results/table2/sac" && printf '%s' "$FAKE_ROWS" > "$results/table2/sac/train.csv"
+"""
+
+
+def _run(tmp_path, **env):
+    fake = tmp_path / "python"
+    fake.write_text(FAKE)
+    fake.chmod(0o755)
+    out = tmp_path / "out"
+    out.mkdir()
+    env = dict(os.environ, PYTHON=str(fake), OUT=str(out), CHUNKS=str(tmp_path / "chunks"),
+               SPECS="table2 sac 30000 9", FAKE_ROWS=ROWS, **env)
+    done = subprocess.run(["bash", str(SCRIPT)], env=env, capture_output=True, text=True,
+                          timeout=60)
+    return done, out
+
+
+def test_a_run_that_logs_chunks_is_printed_and_copied(tmp_path):
+    done, out = _run(tmp_path, RUN_TIMEOUT="20")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0].startswith("== table2 sac 30000 9: rc 0, ")
+    assert lines[1:] == ["-- sac"] + ROWS.splitlines()
+    assert (out / "table2-sac-sac.csv").read_text() == ROWS
+    assert "cut off" not in done.stdout and done.stderr == ""
+
+
+def test_a_run_cut_off_before_its_first_chunk_says_so(tmp_path):
+    done, out = _run(tmp_path, RUN_TIMEOUT="1", FAKE_SLEEP="10")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0] == "== table2 sac 30000 9: cut off by RUN_TIMEOUT (1 s)"
+    assert lines[1].startswith("== table2 sac 30000 9: rc 124, ")
+    assert lines[2] == (f"-- no train.csv under {tmp_path / 'chunks'}/table2-sac/table2:"
+                        " no chunk was logged")
+    assert list(out.iterdir()) == [] and done.stderr == ""
