@@ -808,6 +808,42 @@ def test_session34_cut_off_repeat_run_from_the_committed_log():
     assert round(float(rows[0]["time_s"]), 1) == 84.3
 
 
+def test_session47_repeat_check_on_an_h100_from_the_committed_logs():
+    """docs/results.md's "A GPU run repeats only with `--xla_gpu_deterministic_ops=true`":
+    session 47's pairs of gpu_repeat.sh (SAC, 9 seeds to 10k, replay capacity 100k) on one
+    H100. Pair a (as it is) differs at the step-0 evaluation and in the 10k row's losses, Q
+    values, entropy, temperature and failures; pair b (with the flag) agrees in everything
+    but the clocks, by compare_runs.py's lines and by the committed rows themselves. The
+    flag's cost on that one row: 1.10x compiling, 1.22x from the cache; at 1.22x SAAC-Cons's
+    projected 1,170 s (docs/benchmarks.md) would be about 24 min."""
+    d = ROOT / "docs/runs/h100-2026-12-21/repeat"
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H100 80GB HBM3"
+    lines = {r["tag"]: r for r in map(json.loads, (d / "repeat.jsonl").read_text().splitlines())}
+    assert list(lines) == ["a-a2", "b-b2", "a-b"]
+    aa, bb = lines["a-a2"], lines["b-b2"]
+    assert (aa["identical"], bb["identical"], lines["a-b"]["identical"]) == (False, True, False)
+    assert (aa["eval"]["rows"], aa["eval"]["rows_differing"], aa["eval"]["first_differing_step"],
+            aa["train"]["first_differing_step"]) == (2, 2, 0, 10_000)
+    for part in ("train", "eval"):
+        lines_b = bb[part]
+        assert lines_b["rows_differing"] == 0 and lines_b["only_in_a"] == lines_b["only_in_b"] == []
+    assert (bb["train"]["rows"], bb["eval"]["rows"]) == (1, 2)
+    row = {n: next(csv.DictReader(open(d / f"repeat-{n}.csv", newline="")))
+           for n in ("a", "a2", "b", "b2")}
+    clocks = {"time_s", "steps_per_s"}
+    differ = lambda x, y: {k for k in row[x] if row[x][k] != row[y][k]} - clocks
+    assert differ("b", "b2") == set() and len(row["b"]) == 35
+    assert {"actor_loss", "critic_loss", "q_data", "q_pi", "entropy", "alpha",
+            "failures"} <= differ("a", "a2")
+    seeds = lambda n: [int(float(row[n][f"failures_per_seed/{i}"])) for i in range(9)]
+    assert seeds("a") == [1, 2, 2, 7, 1, 2, 6, 5, 0]
+    assert seeds("a2") == [2, 4, 1, 5, 0, 2, 8, 4, 1]
+    time = {n: round(float(r["time_s"]), 1) for n, r in row.items()}
+    assert time == {"a": 90.5, "a2": 37.9, "b": 99.5, "b2": 46.2}
+    assert (round(time["b"] / time["a"], 2), round(time["b2"] / time["a2"], 2)) == (1.10, 1.22)
+    assert round(1_170 * 1.22 / 60) == 24
+
+
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
     """tools/compare_runs.py, which tools/gpu_repeat.sh runs on the GPU, on the committed pair
     of test_gpu_runs_of_one_config_differ_in_the_committed_logs: it must find the step-0
@@ -1001,13 +1037,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     first; the paragraph says so); session 30's row also names "1 H200 call", its machine
     taken back mid-call: a start.
     The starts are listed here by hand from the table's "what ran" column and the bullets:
-    session 15's call named nvidia-h100-x1; 29, 30, 32, 33 and 34 named nvidia-h200. The
+    session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33 and 34 named nvidia-h200. The
     p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 47)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    starts = {"H100": {15}, "H200": {29, 30, 32, 33, 34}}
+    assert set(range(13, 48)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    starts = {"H100": {15, 47}, "H200": {29, 30, 32, 33, 34}}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -1021,13 +1057,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     para = " ".join(text.split("\nWhich pool starts.")[1].split("\n\n")[0].split())
     ps = []
     for first, want in ((13, "From session 13 on, {} of {} tries naming `nvidia-h100-x1`"
-                                   " started (session 15's) and {} of {} naming"),
+                                   " started (sessions 15 and 47's) and {} of {} naming"),
                         (28, "from session 28 on, {} of {} against {} of {}.")):
         counts = (*tries("H100", first), *tries("H200", first))
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (1, 136) and tries("H200", 28) == (5, 132)
+    assert tries("H100", 13) == (2, 139) and tries("H200", 28) == (5, 140)
 
 
 def test_each_session_rows_failed_starts_add_up():
