@@ -809,13 +809,15 @@ def test_session34_cut_off_repeat_run_from_the_committed_log():
 
 
 def test_session47_repeat_check_on_an_h100_from_the_committed_logs():
-    """docs/results.md's "A GPU run repeats only with `--xla_gpu_deterministic_ops=true`":
-    session 47's pairs of gpu_repeat.sh (SAC, 9 seeds to 10k, replay capacity 100k) on one
-    H100. Pair a (as it is) differs at the step-0 evaluation and in the 10k row's losses, Q
-    values, entropy, temperature and failures; pair b (with the flag) agrees in everything
-    but the clocks, by compare_runs.py's lines and by the committed rows themselves. The
-    flag's cost on that one row: 1.10x compiling, 1.22x from the cache; at 1.22x SAAC-Cons's
-    projected 1,170 s (docs/benchmarks.md) would be about 24 min."""
+    """docs/results.md's "Two GPU programs of one config differ, unless
+    `--xla_gpu_deterministic_ops=true` is set": session 47's pairs of gpu_repeat.sh (SAC, 9
+    seeds to 10k, replay capacity 100k) on one H100. Pair a (as it is) differs at the step-0
+    evaluation and in the 10k row's losses, Q values, entropy, temperature and failures;
+    pair b (with the flag) agrees in everything but the clocks, by compare_runs.py's lines
+    and by the committed rows themselves. The flag's cost on that one row, 1.10x compiling
+    and 1.22x from the cache (docs/benchmarks.md's table); at 1.22x over SAAC-Cons's
+    projected 1,055 s of the runner's time, with the 115 s of start and calls, about 1,400
+    s (docs/results.md)."""
     d = ROOT / "docs/runs/h100-2026-12-21/repeat"
     assert (d / "card.txt").read_text().strip() == "NVIDIA H100 80GB HBM3"
     lines = {r["tag"]: r for r in map(json.loads, (d / "repeat.jsonl").read_text().splitlines())}
@@ -840,8 +842,20 @@ def test_session47_repeat_check_on_an_h100_from_the_committed_logs():
     assert seeds("a2") == [2, 4, 1, 5, 0, 2, 8, 4, 1]
     time = {n: round(float(r["time_s"]), 1) for n, r in row.items()}
     assert time == {"a": 90.5, "a2": 37.9, "b": 99.5, "b2": 46.2}
-    assert (round(time["b"] / time["a"], 2), round(time["b2"] / time["a2"], 2)) == (1.10, 1.22)
-    assert round(1_170 * 1.22 / 60) == 24
+    ratio = (round(time["b"] / time["a"], 2), round(time["b2"] / time["a2"], 2))
+    assert ratio == (1.10, 1.22)
+    assert round((1_055 * time["b2"] / time["a2"] + 115) / 100) * 100 == 1_400
+    verdict = " ".join((ROOT / "docs" / "results.md").read_text().split(
+        "- *Two GPU programs of one config differ")[1].split("\n- ")[0].split())
+    assert ("failures per seed {} against {})".format(
+        *(", ".join(map(str, seeds(n))) for n in ("a", "a2")))) in verdict
+    assert "1.10x in a program that compiles and 1.22x in one that reads" in verdict
+    assert "about 1,400 s (23 min)" in verdict
+    bench = (ROOT / "docs" / "benchmarks.md").read_text()
+    for what, n, m in (("compiles", "a", "b"), ("reads the cache", "a2", "b2")):
+        r = round(time[m] / time[n], 2)
+        assert f"| the 10k row, a program that {what} | {time[n]} s | {time[m]} s | {r:.2f} |" \
+            in bench
 
 
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
