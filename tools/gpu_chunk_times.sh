@@ -20,7 +20,7 @@ for spec in "${specs[@]}"; do
     --steps "$steps" --seeds "$seeds" --results "$root" --no-report "$@" 2>&1 \
     | quiet | tail -n 4
   rc=${PIPESTATUS[0]}
-  [ "$rc" = 124 ] && echo "== $spec: cut off by RUN_TIMEOUT (${RUN_TIMEOUT:-300} s)"
+  cut_off "$spec" "$rc" "${RUN_TIMEOUT:-300}"
   echo "== $spec: rc $rc, $(( $(date +%s) - t0 )) s for the process"
   for f in "$root/$proto"/*/train.csv; do
     [ -f "$f" ] || { echo "-- no train.csv under $root/$proto: no chunk was logged"; continue; }

@@ -34,7 +34,7 @@ train() {  # train NAME XLA_FLAGS [--set ...]: a fresh root; says if RUN_TIMEOUT
     --no-report "$@" > "/tmp/repeat-$name.out" 2>&1
   rc=$?
   quiet < "/tmp/repeat-$name.out" | tail -n 2
-  [ "$rc" = 124 ] && echo "== $name: cut off by RUN_TIMEOUT (${RUN_TIMEOUT:-240} s)"
+  cut_off "$name" "$rc" "${RUN_TIMEOUT:-240}"
   echo "== $name (XLA_FLAGS='$xla'): rc $rc, $(( $(date +%s) - t0 )) s for the process"
   cp "$(run_dir "$name")/train.csv" "$OUT/repeat-$name.csv" 2>/dev/null
   return "$rc"
