@@ -593,8 +593,8 @@ def test_session33_table1_rows_and_efficiency_rebuild_from_the_committed_logs():
     assert "| SAAC-MSD | ×0.95 (T=220,000) | 859.44 ± 1,037.79 | 963.91 ± 14.31 | +278.2σ" in rows
     assert "| SAAC-Cons | n/a | 608.00 ± 422.05 | 964.02 ± 10.16 | +35.0σ" in (
         runs / "table1-saac-cons-partial" / "report.md").read_text()
-    assert json.loads((runs / "table1" / "joined.json").read_text()) == {
-        "joined": ["../table1-saac-msd"]}
+    assert json.loads((runs / "table1" / "joined.json").read_text())["joined"][0] == (
+        "../table1-saac-msd")  # session 48's SAAC-Cons joins second
     # efficiency: the mean near f·R* from 200k to 310k; seed 1; one seed left out
     band = [float(em[s]["return_mean"]) for s in range(200_000, 320_000, 10_000)]
     assert (round(min(band), 1), round(max(band), 1)) == (894.7, 929.3)
@@ -856,6 +856,133 @@ def test_session47_repeat_check_on_an_h100_from_the_committed_logs():
         r = round(time[m] / time[n], 2)
         assert f"| the 10k row, a program that {what} | {time[n]} s | {time[m]} s | {r:.2f} |" \
             in bench
+
+
+S48 = "h100-2026-12-21/table1/saac-cons"  # session 48's SAAC-Cons alone, on an H100
+
+
+def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
+    """docs/results.md's Table 1 SAAC-Cons row and its verdicts, from session 48's SAAC-Cons
+    alone to 1M (one H100, 9 seeds, 100 envs per seed; session 32's config but the variant,
+    and the config of session 33's partial run) against session 32's SAC: ×1.17 (T = 180k;
+    150k to 180k without any one seed), 643.11 ± 435.98 failures (0.83 of SAC's, Welch's t
+    0.7), 967.36 ± 4.36; the early ratios; seed 2's late failures; beta; the constraints and
+    the c = 1 counts; the joined report's row; the share of its states beyond SAC's 99 %
+    radius (Fig. 5)."""
+    import numpy as np
+
+    from experiments import metrics
+
+    (cs, ts, es), _, (cp, tp, ep) = _session33()
+    cc, tc, ec = _run(S48)
+    assert {k for k in cc if cc[k] != cs.get(k)} == {"variant", "run_dir"}
+    assert cc == cp and cc["variant"] == "saac-cons" and (max(tc), max(ec)) == (1_000_000,) * 2
+    env = read_jsonl(ROOT / "docs/runs" / S48 / "environment.jsonl")
+    assert [(r["device_kind"], r["xla_flags"]) for r in env] == [("NVIDIA H100 80GB HBM3", "")]
+    # efficiency
+    returns = lambda e: {s: e[s]["return"] for s in e if s > 0}
+    assert _first_at(returns(ec), 922.03) == 180_000 and round(210 / 180, 2) == 1.17
+    left = [_first_at(returns(ec), 922.03, i) for i in range(9)]
+    assert (min(left), max(left)) == (150_000, 180_000)
+    # failures, over the run and at the end
+    f = _fails
+    assert _mean_sd(f(tc, 1_000_000)) == (643.11, 435.98)
+    assert [(_ratio(tc, ts, s), round(_welch(f(tc, s), f(ts, s)), 1))
+            for s in (100_000, 200_000, 420_000, 1_000_000)] == [
+        (0.65, 1.4), (0.7, 1.1), (0.75, 1.0), (0.83, 0.7)]
+    assert _interval(f(tc, 1_000_000), f(ts, 1_000_000)) == (-545, 276)
+    assert round(48.66 / 65.88, 2) == 0.74 and round(643.11 / 48.66) == 13
+    assert [_mean_sd(f(tc, s)) for s in (100_000, 200_000, 420_000)] == [
+        (252.0, 216.94), (411.33, 362.81), (495.33, 393.28)]
+    assert _mean_sd(f(tp, 420_000)) == (608.0, 422.05)  # session 33's partial, on an H200
+    last = f(tc, 1_000_000)
+    assert (min(last), max(last), statistics.median(last)) == (166, 1449, 377)
+    assert statistics.median(f(ts, 1_000_000)) == 878
+    # after 300k: seed 2 fails on, the others mostly at episode starts, as SAC
+    late = {s: [f(tc, s)[i] - f(tc, s - 10_000)[i] for i in range(9)]
+            for s in range(310_000, 1_000_001, 10_000)}
+    starts = [s for s in late if s % 100_000 == 10_000]
+    per_seed = lambda s: statistics.mean(late[s])
+    assert [round(x, 1) for x in (min(map(per_seed, starts)), max(map(per_seed, starts)))] == [
+        20.1, 24.1]
+    rest = [s for s in late if s not in starts]
+    assert round(sum(map(per_seed, rest)), 2) == 48.11
+    assert sum(late[s][2] for s in rest) == 401 and sum(late[s][2] > 0 for s in late) == 67
+    assert sum(late[s][i] for s in rest for i in range(9) if i != 2) == 32
+    assert (last[2] - f(tc, 300_000)[2], len(late)) == (540, 70)
+    seed2 = [round(ec[s]["return"][2]) for s in range(300_000, 1_000_001, 100_000)]
+    assert (min(seed2), max(seed2)) == (957, 980)
+    # the repulsion fades as in session 33's partial run
+    beta = lambda s: f"{float(tc[s]['beta']):.1e}"
+    assert [beta(s) for s in (50_000, 100_000, 300_000)] == ["3.4e-06", "1.4e-12", "1.6e-38"]
+    assert float(tc[1_000_000]["beta"]) == 0.0
+    # constraints; c = 1
+    assert [round(float(tc[1_000_000][f"violations/joint_{k}_constraint"]), 2)
+            for k in ("velocity", "angle")] == [638.22, 4.89]
+    at1 = lambda s: tc[s]["failures_per_seed_at/c=1"]
+    assert at1(1_000_000) == [3, 2, 1, 1, 0, 0, 0, 1, 0]
+    assert _mean_sd(at1(1_000_000)) == (0.89, 0.99)
+    new = lambda i: [s for s in sorted(tc) if s - 10_000 in tc and at1(s)[i] > at1(s - 10_000)[i]]
+    assert [new(i) for i in (0, 1, 2, 3, 7)] == [
+        [60_000, 80_000, 510_000], [90_000], [310_000], [40_000], [810_000]]
+    assert at1(10_000)[1] == 1
+    # final return; at 320k and step 0 against session 33's partial (another card)
+    final = lambda e, s: (round(float(e[s]["return_mean"]), 2), round(float(e[s]["return_std"]), 2))
+    assert final(ec, 1_000_000) == (967.36, 4.36)
+    assert [round(x, 1) for x in (min(ec[1_000_000]["return"]), max(ec[1_000_000]["return"]))] == [
+        961.9, 975.0]
+    assert [round(float(e[s]["return_mean"]), 2) for e, s in (
+        (ec, 320_000), (ep, 320_000), (ec, 0), (ep, 0))] == [954.1, 964.02, 32.84, 34.5]
+    # the joined report: session 32's SAC, 33's SAAC-MSD and 48's SAAC-Cons
+    exp = ROOT / "docs/runs" / S33 / "table1"
+    assert json.loads((exp / "joined.json").read_text()) == {
+        "joined": ["../table1-saac-msd", "../../h100-2026-12-21/table1"]}
+    assert "| SAAC-Cons | ×1.17 (T=180,000) | 643.11 ± 435.98 | 967.36 ± 4.36 | +37.2σ" in (
+        exp / "report.md").read_text()
+    # Fig. 5: the share of its states beyond the radius that holds 99 % of SAC's
+
+    def beyond(stage):
+        obs = {m: np.load(ROOT / "docs/runs" / d / "eval_obs" / f"{stage}.npy")
+               for m, d in (("sac", f"{S33}/table1/sac"), ("saac-cons", S48))}
+        _, proj = metrics.pooled_pca({m: o.reshape(-1, o.shape[-1]) for m, o in obs.items()},
+                                     k=2)
+        radius = np.quantile(np.linalg.norm(proj["sac"], axis=1), 0.99)
+        return (np.linalg.norm(proj["saac-cons"], axis=1) > radius).reshape(9, -1)
+
+    share = {s: beyond(s) for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
+    assert [round(100 * share[s].mean(), 1) for s in sorted(share)] == [1.3, 0.9, 2.6, 3.4, 3.2]
+    assert [round(100 * share[s][2].mean()) for s in (400_000, 600_000, 1_000_000)] == [10, 16, 12]
+
+
+def test_session48_times_from_the_committed_logs():
+    """docs/benchmarks.md's session 48 rows: SAAC-Cons alone to 1M on an H100 (first row,
+    chunk times, the last row, the summary's and the runner's wall time; against session
+    33's partial run on an H200 to 420k) and table2's and table3's SAC to 30k (first row,
+    two chunks, the process); the calls' costs in its call log."""
+    tp, tc = _session33()[2][1], _run(S48)[1]
+    g = lambda r, s: float(r[s]["time_s"])
+    stats = lambda c: (round(statistics.median(c), 2), round(min(c), 2), round(max(c), 2), len(c))
+    assert stats(_chunk_times(tc)) == (8.95, 8.91, 10.1, 99)
+    upto = [statistics.median(_chunk_times(r, lambda s: s <= 420_000)) for r in (tc, tp)]
+    assert [round(m, 2) for m in upto] == [9.02, 8.85] and round(upto[0] / upto[1], 3) == 1.019
+    summary = json.loads((ROOT / "docs/runs" / S48 / "summary.json").read_text())
+    assert [round(x, 1) for x in (g(tc, 10_000), g(tc, 1_000_000), summary["wall_time_s"])] == [
+        61.6, 951.7, 1019.9]
+    d = ROOT / "docs/runs/h100-2026-12-21"
+    assert "[table1] saac-cons: 1054 s" in (d / "table1/call2.log").read_text()
+    for card in (d / "table1/card.txt", d / "chunks/card.txt"):
+        assert card.read_text().strip() == "NVIDIA H100 80GB HBM3"
+    for proto, first, chunks, proc in (("table2", 105.1, [5.47, 5.51], 274),
+                                       ("table3", 98.9, [5.42, 5.44], 263)):
+        rows = _by_step(list(csv.DictReader(open(d / f"chunks/{proto}-sac-sac.csv", newline=""))))
+        rows = {int(s): r for s, r in rows.items()}
+        assert round(g(rows, 10_000), 1) == first
+        assert [round(c, 2) for c in _chunk_times(rows)] == chunks
+        log = (d / f"chunks/chunks-{proto}-sac.log").read_text()
+        assert f"rc 0, {proc} s for the process" in log
+    log = (d / "chunks/call.log").read_text()
+    assert "575 + 545 + 299 + 282 + 2 = 1,703 = 1,800 - 97" in log
+    assert 575 + 545 + 299 + 282 + 2 == 1_800 - 97
 
 
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
