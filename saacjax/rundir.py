@@ -17,6 +17,7 @@ import json
 import os
 import pathlib
 import platform
+import re
 import sys
 import time
 from importlib import metadata
@@ -164,6 +165,10 @@ def resume_tidy(run_dir: pathlib.Path, cfg: Config, env_steps: int) -> None:
 ENVIRONMENT = "environment.jsonl"  # in a run directory: one row per program that trained it
 PACKAGES = ("jax", "jaxlib", "jax-cuda12-plugin", "jax-cuda12-pjrt", "mujoco", "mujoco-mjx",
             "flax", "optax", "distrax", "orbax-checkpoint", "numpy")
+# jax's CUDA plugins are named by CUDA major version (jax-cuda12-plugin, jax-cuda13-plugin,
+# ...): any installed one is recorded besides PACKAGES, since session 48's H100 ran CUDA 13
+# (platform_version "cuda 13000") and the record named only CUDA 12's (both None).
+_JAX_CUDA = re.compile(r"jax-cuda\d+-(?:plugin|pjrt)")
 CPUINFO = pathlib.Path("/proc/cpuinfo")
 # What identifies the host CPU in its /proc/cpuinfo entry (x86, then Arm). Where two CPU
 # machines give one config different numbers (docs/results.md, session 35), the record shows
@@ -192,9 +197,19 @@ def host_cpu(cpuinfo: pathlib.Path | None = None) -> dict:
             else os.cpu_count()}
 
 
+def jax_cuda_plugins(dists=None) -> list[str]:
+    """The installed distributions (``dists``: importlib.metadata's by default) of jax's CUDA
+    plugins, by their normalised names (PEP 503: lower case, runs of '-', '_' and '.' as one
+    '-'), sorted."""
+    names = {re.sub(r"[-_.]+", "-", (d.metadata["Name"] or "")).lower()
+             for d in (metadata.distributions() if dists is None else dists)}
+    return sorted(n for n in names if _JAX_CUDA.fullmatch(n))
+
+
 def environment_row(env_steps: int) -> dict:
-    """What this program trains on, from ``env_steps`` on: the software versions (a package
-    that is not installed is None), the devices and the host CPU. A run's numbers depend on
+    """What this program trains on, from ``env_steps`` on: the software versions (PACKAGES and
+    any installed CUDA plugin of jax; a package that is not installed is None), the devices
+    and the host CPU. A run's numbers depend on
     them: on a GPU, two programs of one config and seeds need not agree, nor on two CPU
     machines (docs/results.md, Table 1 and session 35)."""
     def probe(get):  # a record, never a reason to stop a training: None where unknown
@@ -203,10 +218,11 @@ def environment_row(env_steps: int) -> dict:
         except Exception:  # noqa: BLE001 (a missing package, an older jax's device API)
             return None
     dev = jax.devices()[0]
+    names = PACKAGES + tuple(n for n in probe(jax_cuda_plugins) or () if n not in PACKAGES)
     return {"env_steps": env_steps,
             "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
             "python": platform.python_version(),
-            "packages": {name: probe(lambda: metadata.version(name)) for name in PACKAGES},
+            "packages": {name: probe(lambda: metadata.version(name)) for name in names},
             "backend": jax.default_backend(), "device_kind": probe(lambda: dev.device_kind),
             "platform_version": probe(lambda: dev.client.platform_version),
             "host_cpu": probe(host_cpu),

@@ -271,6 +271,34 @@ def test_environment_row_records_what_it_cannot_read_as_none(monkeypatch, tmp_pa
     assert rows[0]["host_cpu"] == (rundir.host_cpu() if rundir.CPUINFO.exists() else None)
 
 
+def test_environment_row_records_any_installed_cuda_plugin_of_jax(monkeypatch):
+    """Session 48's H100 ran CUDA 13 ("cuda 13000"), and the record named only CUDA 12's
+    plugins (None): an installed jax-cuda<N>-plugin or -pjrt is recorded with its version,
+    however its dist-info spells the name, and no other distribution is added."""
+    import types
+
+    from saacjax import rundir
+
+    class Dist:
+        def __init__(self, name, version):
+            self.metadata, self.version = {"Name": name}, version
+    fake = [Dist("jax_cuda13_plugin", "0.11.2"), Dist("jax-cuda13-pjrt", "0.11.2"),
+            Dist("Jax.Cuda12-Plugin", "0.10.0"), Dist("jax-cuda-tools", "1.0"),
+            Dist("numpy", np.__version__)]
+    versions = {rundir.re.sub(r"[-_.]+", "-", d.metadata["Name"]).lower(): d.version
+                for d in fake}
+    assert rundir.jax_cuda_plugins(fake) == [
+        "jax-cuda12-plugin", "jax-cuda13-pjrt", "jax-cuda13-plugin"]
+    # rundir's view of importlib.metadata only: jax's own plugin lookup keeps the real one
+    monkeypatch.setattr(rundir, "metadata", types.SimpleNamespace(
+        distributions=lambda: iter(fake), version=lambda name: versions[name]))
+    packages = rundir.environment_row(0)["packages"]
+    assert (packages["jax-cuda13-plugin"], packages["jax-cuda13-pjrt"]) == ("0.11.2", "0.11.2")
+    assert packages["jax-cuda12-plugin"] == "0.10.0" and packages["jax-cuda12-pjrt"] is None
+    assert list(packages)[:len(rundir.PACKAGES)] == list(rundir.PACKAGES)
+    assert set(packages) == set(rundir.PACKAGES) | {"jax-cuda13-plugin", "jax-cuda13-pjrt"}
+
+
 def test_environment_row_names_the_host_cpu_and_its_flags(monkeypatch, tmp_path):
     """Two CPU machines may give one config different numbers (docs/results.md, session 35):
     the record names the host CPU from the first processor's entry of /proc/cpuinfo (its
