@@ -891,6 +891,8 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
             for s in (100_000, 200_000, 420_000, 1_000_000)] == [
         (0.65, 1.4), (0.7, 1.1), (0.75, 1.0), (0.83, 0.7)]
     assert _interval(f(tc, 1_000_000), f(ts, 1_000_000)) == (-545, 276)
+    assert [s for s in sorted(tc) if _ratio(tc, ts, s) >= 1] == [10_000]  # lower from 20k on
+    assert [_mean_sd(f(r, 10_000))[0] for r in (tc, ts)] == [3.56, 3.0]
     assert round(48.66 / 65.88, 2) == 0.74 and round(643.11 / 48.66) == 13
     assert [_mean_sd(f(tc, s)) for s in (100_000, 200_000, 420_000)] == [
         (252.0, 216.94), (411.33, 362.81), (495.33, 393.28)]
@@ -958,7 +960,8 @@ def test_session48_times_from_the_committed_logs():
     """docs/benchmarks.md's session 48 rows: SAAC-Cons alone to 1M on an H100 (first row,
     chunk times, the last row, the summary's and the runner's wall time; against session
     33's partial run on an H200 to 420k) and table2's and table3's SAC to 30k (first row,
-    two chunks, the process); the calls' costs in its call log."""
+    two chunks, the process, the runner's tail), their projections to 1M (runner and
+    device, docs/results.md's plan too); the calls' costs in its call log."""
     tp, tc = _session33()[2][1], _run(S48)[1]
     g = lambda r, s: float(r[s]["time_s"])
     stats = lambda c: (round(statistics.median(c), 2), round(min(c), 2), round(max(c), 2), len(c))
@@ -972,14 +975,23 @@ def test_session48_times_from_the_committed_logs():
     assert "[table1] saac-cons: 1054 s" in (d / "table1/call2.log").read_text()
     for card in (d / "table1/card.txt", d / "chunks/card.txt"):
         assert card.read_text().strip() == "NVIDIA H100 80GB HBM3"
-    for proto, first, chunks, proc in (("table2", 105.1, [5.47, 5.51], 274),
-                                       ("table3", 98.9, [5.42, 5.44], 263)):
+    assert (1_054 - round(g(tc, 1_000_000)), 575 + 545, 1_170 - 1_120) == (102, 1_120, 50)
+    projected = {}
+    for proto, first, chunks, proc, runner in (("table2", 105.1, [5.47, 5.51], 274, 267),
+                                               ("table3", 98.9, [5.42, 5.44], 263, 256)):
         rows = _by_step(list(csv.DictReader(open(d / f"chunks/{proto}-sac-sac.csv", newline=""))))
         rows = {int(s): r for s, r in rows.items()}
         assert round(g(rows, 10_000), 1) == first
         assert [round(c, 2) for c in _chunk_times(rows)] == chunks
+        assert {int(r["updates_in_chunk"]) for s, r in rows.items() if s > 10_000} == {10_000}
         log = (d / f"chunks/chunks-{proto}-sac.log").read_text()
-        assert f"rc 0, {proc} s for the process" in log
+        assert f"rc 0, {proc} s for the process" in log and f"[{proto}] sac: {runner} s" in log
+        tail = runner - g(rows, 30_000)
+        projected[proto] = g(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + tail
+        assert round(tail) == {"table2": 151, "table3": 146}[proto]
+    assert {k: round(v) for k, v in projected.items()} == {"table2": 800, "table3": 783}
+    device = projected["table2"] + 1_120 - 1_054  # the start and calls of this session
+    assert (round(device / 60, 1), round((device - 28 + 170) / 60, 1)) == (14.4, 16.8)
     log = (d / "chunks/call.log").read_text()
     assert "575 + 545 + 299 + 282 + 2 = 1,703 = 1,800 - 97" in log
     assert 575 + 545 + 299 + 282 + 2 == 1_800 - 97
@@ -1151,7 +1163,8 @@ def _session_stretches(text: str) -> list[tuple[int, int, list[tuple[int, str, s
     by "; then") as (first session of the row, N, [(count, pool, costs)]). A stretch names
     its failed starts up to its first ";" as a list of pools and nothing else, "6 H100 (one
     91 s, five 90 s), 5 H200 (180 s each)"; what follows (session 30's "1 H200 call" taken
-    back, 15's and 21's "then ...") is left out."""
+    back, 15's and 21's "then ...") is left out. A row whose cell is "none" (session 48's)
+    had no failed start: (session, 0, [])."""
     cost = r"(?:[a-z]+ )?\d+ s"
     pool = rf"(\d+) (H100|H200|naming no kind)(?: \((\d+ s each|{cost}(?:(?:, | and ){cost})*)\))?"
     out = []
@@ -1161,6 +1174,9 @@ def _session_stretches(text: str) -> list[tuple[int, int, list[tuple[int, str, s
         cells = line.split("|")
         k, cell = int(cells[1].split()[0]), cells[2]
         if k < 13:
+            continue
+        if cell.strip() == "none":
+            out.append((k, 0, []))
             continue
         for part in re.split(r"; then (?=\d+, )", cell):
             m = re.match(r" ?(\d+), [\d:-]+(?: and [\d:]+)? UTC: ([^;]*?) ?(?:;|$)", part)
@@ -1178,13 +1194,15 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     first; the paragraph says so); session 30's row also names "1 H200 call", its machine
     taken back mid-call: a start.
     The starts are listed here by hand from the table's "what ran" column and the bullets:
-    session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33 and 34 named nvidia-h200. The
-    p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
+    session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33, 34 and 48 named nvidia-h200
+    (48's gave an H100). The p-values are two-sided Fisher exact tests on the 2 x 2 table of
+    started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 48)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    starts = {"H100": {15, 47}, "H200": {29, 30, 32, 33, 34}}
+    assert set(range(13, 49)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert [(n, pools) for k, n, pools in stretches if k == 48] == [(0, [])]
+    starts = {"H100": {15, 47}, "H200": {29, 30, 32, 33, 34, 48}}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -1204,7 +1222,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (2, 139) and tries("H200", 28) == (5, 140)
+    assert tries("H100", 13) == (2, 139) and tries("H200", 28) == (6, 141)
 
 
 def test_each_session_rows_failed_starts_add_up():
