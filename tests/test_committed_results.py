@@ -918,6 +918,15 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     beta = lambda s: f"{float(tc[s]['beta']):.1e}"
     assert [beta(s) for s in (50_000, 100_000, 300_000)] == ["3.4e-06", "1.4e-12", "1.6e-38"]
     assert float(tc[1_000_000]["beta"]) == 0.0
+    # "Differences from the paper's setup": beta is 0.0 from 360k (SAAC-MSD) and 370k on
+    runs = (_session33()[1][1], tc)
+    zeros = [min(s for s in r if float(r[s]["beta"]) == 0.0) for r in runs]
+    assert zeros == [360_000, 370_000]
+    for r, zero in zip(runs, zeros):
+        assert all(float(r[s]["beta"]) == 0.0 for s in r if s >= zero)
+    # T known only to 10k: SAC's in (200k, 210k], SAAC-Cons's in (170k, 180k]
+    assert (round(201 / 180, 2), round(210 / 171, 2)) == (1.12, 1.23)
+    assert max(s for s in ec if s < 180_000) == 170_000 and 200_000 in es
     # constraints; c = 1
     assert [round(float(tc[1_000_000][f"violations/joint_{k}_constraint"]), 2)
             for k in ("velocity", "angle")] == [638.22, 4.89]
