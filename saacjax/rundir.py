@@ -201,7 +201,7 @@ def jax_cuda_plugins(dists=None) -> list[str]:
     """The installed distributions (``dists``: importlib.metadata's by default) of jax's CUDA
     plugins, by their normalised names (PEP 503: lower case, runs of '-', '_' and '.' as one
     '-'), sorted."""
-    names = {re.sub(r"[-_.]+", "-", (d.metadata["Name"] or "")).lower()
+    names = {re.sub(r"[-_.]+", "-", (d.metadata.get("Name") or "")).lower()
              for d in (metadata.distributions() if dists is None else dists)}
     return sorted(n for n in names if _JAX_CUDA.fullmatch(n))
 

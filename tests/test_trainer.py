@@ -281,11 +281,11 @@ def test_environment_row_records_any_installed_cuda_plugin_of_jax(monkeypatch):
 
     class Dist:
         def __init__(self, name, version):
-            self.metadata, self.version = {"Name": name}, version
+            self.metadata, self.version = {} if name is None else {"Name": name}, version
     fake = [Dist("jax_cuda13_plugin", "0.11.2"), Dist("jax-cuda13-pjrt", "0.11.2"),
             Dist("Jax.Cuda12-Plugin", "0.10.0"), Dist("jax-cuda-tools", "1.0"),
-            Dist("numpy", np.__version__)]
-    versions = {rundir.re.sub(r"[-_.]+", "-", d.metadata["Name"]).lower(): d.version
+            Dist("numpy", np.__version__), Dist(None, "0")]  # the last: no Name field
+    versions = {rundir.re.sub(r"[-_.]+", "-", d.metadata.get("Name", "")).lower(): d.version
                 for d in fake}
     assert rundir.jax_cuda_plugins(fake) == [
         "jax-cuda12-plugin", "jax-cuda13-pjrt", "jax-cuda13-plugin"]
