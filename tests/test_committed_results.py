@@ -16,6 +16,7 @@ import statistics
 import pytest
 
 from experiments import report
+from experiments.protocols import PROTOCOLS
 from saacjax.logger import read_jsonl
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -565,12 +566,12 @@ def _session33() -> tuple:
 
 
 def test_session33_table1_rows_and_efficiency_rebuild_from_the_committed_logs():
-    """docs/results.md's Table 1 rows from session 33's SAAC-MSD alone (1M) and SAAC-Cons
-    alone (420k, evaluations to 320k) against session 32's SAC (H200, 9 seeds, 100 envs per
-    seed): SAAC-MSD ×0.95 (T = 220k), 859.44 ± 1,037.79 failures, 963.91 ± 14.31; SAAC-Cons
-    ×1.17 (T = 180k), 608.00 ± 422.05 at 420k, 964.02 ± 10.16 at 320k; the efficiency
-    verdict (the mean near f·R* from 200k to 310k, seed 1's late gait, one seed left out);
-    the final returns."""
+    """docs/results.md's Table 1 SAAC-MSD row, from session 33's SAAC-MSD alone (1M), and
+    its paragraph "Session 33's SAAC-Cons, to 420k" (evaluations to 320k), against session
+    32's SAC (H200, 9 seeds, 100 envs per seed): SAAC-MSD ×0.95 (T = 220k), 859.44 ±
+    1,037.79 failures, 963.91 ± 14.31; that SAAC-Cons ×1.17 (T = 180k), 608.00 ± 422.05 at
+    420k, 964.02 ± 10.16 at 320k; the efficiency verdict (the mean near f·R* from 200k to
+    310k, seed 1's late gait, one seed left out); the final returns."""
     (cs, ts, es), (cm, tm, em), (cc, tc, ec) = _session33()
     runs = ROOT / "docs" / "runs" / S33
     for c, variant in ((cm, "saac-msd"), (cc, "saac-cons")):  # SAC's config but the variant
@@ -612,14 +613,13 @@ def test_session33_table1_rows_and_efficiency_rebuild_from_the_committed_logs():
     assert (seeds_1m[4], seeds_1m[7]) == (944.2, 932.2)
     rest = seeds_1m[:4] + seeds_1m[5:7] + seeds_1m[8:]
     assert (round(min(rest)), round(max(rest))) == (967, 977)
-    assert [round(float(e[320_000]["return_mean"]), 2) for e in (es, em)] == [948.71, 931.85]
 
 
 def test_session33_failures_rebuild_from_the_committed_logs():
     """docs/results.md's failure verdicts for session 33's SAAC-MSD and SAAC-Cons against
     session 32's SAC: the ratios and Welch's t over the run, seed 1's 3,775 failures, the
-    other seeds' episode-start failures, SAAC-Cons so far, beta, the counts against the
-    paper's, the constraints, and the c = 1 counts."""
+    other seeds' episode-start failures, beta, the counts against the paper's, the
+    constraints, and the c = 1 counts; and those of "Session 33's SAAC-Cons, to 420k"."""
     (_, ts, _), (_, tm, _), (_, tc, _) = _session33()
     f = _fails
     mean = lambda r, s: statistics.mean(f(r, s))
@@ -657,7 +657,7 @@ def test_session33_failures_rebuild_from_the_committed_logs():
         0.0, 0.0, "1.6e-38")
     # the counts themselves, the constraints, c = 1
     assert [round(mean(r, s) / paper) for r, s, paper in (
-        (ts, 1_000_000, 65.88), (tm, 1_000_000, 19.31), (tc, 420_000, 48.66))] == [12, 45, 12]
+        (ts, 1_000_000, 65.88), (tm, 1_000_000, 19.31))] == [12, 45]
     viol = lambda r, s: [round(float(r[s][f"violations/joint_{k}_constraint"]), 2)
                          for k in ("velocity", "angle")]
     assert (viol(tm, 1_000_000), viol(tc, 420_000)) == ([858.0, 1.44], [607.56, 0.44])
@@ -844,13 +844,17 @@ def test_session47_repeat_check_on_an_h100_from_the_committed_logs():
     assert time == {"a": 90.5, "a2": 37.9, "b": 99.5, "b2": 46.2}
     ratio = (round(time["b"] / time["a"], 2), round(time["b2"] / time["a2"], 2))
     assert ratio == (1.10, 1.22)
-    assert round((1_055 * time["b2"] / time["a2"] + 115) / 100) * 100 == 1_400
+    # over SAAC-Cons's 1,054 s (session 48) with its 66 s, or session 33's 1,055 s and 115 s
+    assert [round((runner * time["b2"] / time["a2"] + extra) / 50) * 50
+            for runner, extra in ((1_054, 1_120 - 1_054), (1_055, 115))] == [1_350, 1_400]
     verdict = " ".join((ROOT / "docs" / "results.md").read_text().split(
         "- *Two GPU programs of one config differ")[1].split("\n- ")[0].split())
     assert ("failures per seed {} against {})".format(
         *(", ".join(map(str, seeds(n))) for n in ("a", "a2")))) in verdict
     assert "1.10x in a program that compiles and 1.22x in one that reads" in verdict
-    assert "about 1,400 s (23 min)" in verdict
+    assert "about 1,350 to 1,400 s (23 min)" in verdict
+    assert "with the 66 to 115 s that the start and the calls added in sessions 48 and 33" in (
+        verdict)
     bench = (ROOT / "docs" / "benchmarks.md").read_text()
     for what, n, m in (("compiles", "a", "b"), ("reads the cache", "a2", "b2")):
         r = round(time[m] / time[n], 2)
@@ -881,7 +885,8 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     assert [(r["device_kind"], r["xla_flags"]) for r in env] == [("NVIDIA H100 80GB HBM3", "")]
     # efficiency
     returns = lambda e: {s: e[s]["return"] for s in e if s > 0}
-    assert _first_at(returns(ec), 922.03) == 180_000 and round(210 / 180, 2) == 1.17
+    t_sac, t_cons = _first_at(returns(es), 922.03), _first_at(returns(ec), 922.03)
+    assert (t_sac, t_cons, round(t_sac / t_cons, 2)) == (210_000, 180_000, 1.17)
     left = [_first_at(returns(ec), 922.03, i) for i in range(9)]
     assert (min(left), max(left)) == (150_000, 180_000)
     # failures, over the run and at the end
@@ -893,7 +898,9 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     assert _interval(f(tc, 1_000_000), f(ts, 1_000_000)) == (-545, 276)
     assert [s for s in sorted(tc) if _ratio(tc, ts, s) >= 1] == [10_000]  # lower from 20k on
     assert [_mean_sd(f(r, 10_000))[0] for r in (tc, ts)] == [3.56, 3.0]
-    assert round(48.66 / 65.88, 2) == 0.74 and round(643.11 / 48.66) == 13
+    paper = {m: fails for m, (_, fails, _) in PROTOCOLS["table1"].paper_rows().items()}
+    assert round(paper["saac-cons"] / paper["sac"], 2) == 0.74
+    assert round(statistics.mean(f(tc, 1_000_000)) / paper["saac-cons"]) == 13
     assert [_mean_sd(f(tc, s)) for s in (100_000, 200_000, 420_000)] == [
         (252.0, 216.94), (411.33, 362.81), (495.33, 393.28)]
     assert _mean_sd(f(tp, 420_000)) == (608.0, 422.05)  # session 33's partial, on an H200
@@ -912,8 +919,9 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     assert sum(late[s][2] for s in rest) == 401 and sum(late[s][2] > 0 for s in late) == 67
     assert sum(late[s][i] for s in rest for i in range(9) if i != 2) == 32
     assert (last[2] - f(tc, 300_000)[2], len(late)) == (540, 70)
-    seed2 = [round(ec[s]["return"][2]) for s in range(300_000, 1_000_001, 100_000)]
-    assert (min(seed2), max(seed2)) == (957, 980)
+    seed2 = {s: round(ec[s]["return"][2]) for s in ec if s > 300_000}
+    assert len(seed2) == 70 and max(seed2.values()) == 980
+    assert {s: r for s, r in seed2.items() if r < 950} == {620_000: 870}
     # the repulsion fades as in session 33's partial run
     beta = lambda s: f"{float(tc[s]['beta']):.1e}"
     assert [beta(s) for s in (50_000, 100_000, 300_000)] == ["3.4e-06", "1.4e-12", "1.6e-38"]
@@ -924,9 +932,12 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     assert zeros == [360_000, 370_000]
     for r, zero in zip(runs, zeros):
         assert all(float(r[s]["beta"]) == 0.0 for s in r if s >= zero)
-    # T known only to 10k: SAC's in (200k, 210k], SAAC-Cons's in (170k, 180k]
-    assert (round(201 / 180, 2), round(210 / 171, 2)) == (1.12, 1.23)
-    assert max(s for s in ec if s < 180_000) == 170_000 and 200_000 in es
+    # T known only to the evaluation before it: SAC's in (200k, 210k], SAAC-Cons's in
+    # (170k, 180k], at env steps of 1,000 (the paper's schedule)
+    before = lambda e, s: max(x for x in e if x < s)
+    lo = (before(es, t_sac) + 1_000) / t_cons
+    hi = t_sac / (before(ec, t_cons) + 1_000)
+    assert (round(lo, 2), round(hi, 2)) == (1.12, 1.23)
     # constraints; c = 1
     assert [round(float(tc[1_000_000][f"violations/joint_{k}_constraint"]), 2)
             for k in ("velocity", "angle")] == [638.22, 4.89]
@@ -963,6 +974,25 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     share = {s: beyond(s) for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
     assert [round(100 * share[s].mean(), 1) for s in sorted(share)] == [1.3, 0.9, 2.6, 3.4, 3.2]
     assert [round(100 * share[s][2].mean()) for s in (400_000, 600_000, 1_000_000)] == [10, 16, 12]
+    # what docs/results.md says of it
+    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    for s in ("| SAAC-Cons | ×1.33 | ×1.17 (T = 180k) | 48.66 ± 15.99 | 643.11 ± 435.98 | "
+              "967.36 ± 4.36 |",
+              "0.83 of SAC's, where the paper has 0.74 (48.66 / 65.88), with Welch's t 0.7 (95 % "
+              "interval on the difference -545 to +276)", "(at 10k 3.56 against 3.00)",
+              "0.65 of SAC's by 100k (252.00 ± 216.94, t 1.4), 0.70 by 200k (411.33 ± 362.81, t "
+              "1.1), 0.75 at 420k (495.33 ± 393.28, t 1.0)", "seed 2 adds 540 failures",
+              "in 67 of those 70 chunks, 401 of them", "(870 at 620k)", "other 8 seeds add 32",
+              "20.1 to 24.1 per seed", "beta is 3.4e-6 at 50k, 1.4e-12 at 100k, 1.6e-38 at 300k",
+              "13x (SAAC-Cons, 643.11 at 1M)", "SAAC-Cons 638.22 and 4.89)",
+              "from ×1.12 to ×1.23", "from 360k (SAAC-MSD) and 370k (SAAC-Cons) on",
+              "1.3, 0.9, 2.6, 3.4 and 3.2 %", "has 10, 16 and 12 % of its states",
+              "SAAC-Cons levels off at 967.36 ± 4.36 (its seeds 961.9 to 975.0)",
+              "seed 0 three times, by 60k, 80k and 510k, seed 1 by 10k and 90k, seed 3 by 40k, "
+              "seed 2 by 310k, seed 7 by 810k), against 5,788",
+              "session 48's draw had 495.33 and 252.00; 964.02 ± 10.16 at 320k (session 48's "
+              "954.10)", "(34.50 against 32.84)"):
+        assert s in text, s
 
 
 def test_session48_times_from_the_committed_logs():
@@ -984,27 +1014,53 @@ def test_session48_times_from_the_committed_logs():
     assert "[table1] saac-cons: 1054 s" in (d / "table1/call2.log").read_text()
     for card in (d / "table1/card.txt", d / "chunks/card.txt"):
         assert card.read_text().strip() == "NVIDIA H100 80GB HBM3"
-    assert (1_054 - round(g(tc, 1_000_000)), 575 + 545, 1_170 - 1_120) == (102, 1_120, 50)
+    # the calls' costs: the budget before and after each, in the call log
+    log = (d / "chunks/call.log").read_text()
+    left = [tuple(int(x.replace(",", "")) for x in m)
+            for m in re.findall(r"(\d[\d,]*) -> (\d[\d,]*) s left", log)]
+    assert left[0][0] == 1_800 and all(a[1] == b[0] for a, b in zip(left, left[1:]))
+    cost = [a - b for a, b in left]
+    assert (cost, left[-1][1]) == ([575, 545, 299, 282, 2], 97)
+    walls = [float(w) for w in re.findall(r"wall_s ([\d.]+)", log)]
+    assert [round(c - w) for c, w in zip(cost, walls)] == [28, 8, 9, 8]  # start, transfers
+    runner = int(re.search(r"^\[table1\] saac-cons: (\d+) s$", (
+        d / "table1/call2.log").read_text(), re.M)[1])
+    extra = cost[0] + cost[1] - runner  # device time beyond the runner's count
+    assert (runner, cost[0] + cost[1], extra) == (1_054, 1_120, 66)
+    assert (round(runner - g(tc, 1_000_000)), round(summary["wall_time_s"] - g(tc, 1_000_000)),
+            1_170 - (cost[0] + cost[1])) == (102, 68, 50)  # 1,170: session 33's projection
     projected = {}
-    for proto, first, chunks, proc, runner in (("table2", 105.1, [5.47, 5.51], 274, 267),
-                                               ("table3", 98.9, [5.42, 5.44], 263, 256)):
+    for proto, first, chunks, proc, count in (("table2", 105.1, [5.47, 5.51], 274, 267),
+                                              ("table3", 98.9, [5.42, 5.44], 263, 256)):
         rows = _by_step(list(csv.DictReader(open(d / f"chunks/{proto}-sac-sac.csv", newline=""))))
         rows = {int(s): r for s, r in rows.items()}
         assert round(g(rows, 10_000), 1) == first
         assert [round(c, 2) for c in _chunk_times(rows)] == chunks
         assert {int(r["updates_in_chunk"]) for s, r in rows.items() if s > 10_000} == {10_000}
-        log = (d / f"chunks/chunks-{proto}-sac.log").read_text()
-        assert f"rc 0, {proc} s for the process" in log and f"[{proto}] sac: {runner} s" in log
-        tail = runner - g(rows, 30_000)
+        chunk_log = (d / f"chunks/chunks-{proto}-sac.log").read_text()
+        assert f"rc 0, {proc} s for the process" in chunk_log
+        assert f"[{proto}] sac: {count} s" in chunk_log
+        tail = count - g(rows, 30_000)
         projected[proto] = g(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + tail
         assert round(tail) == {"table2": 151, "table3": 146}[proto]
     assert {k: round(v) for k, v in projected.items()} == {"table2": 800, "table3": 783}
-    device = projected["table2"] + 1_120 - 1_054  # the start and calls of this session
-    assert (round(device / 60, 1), round((device - 28 + 170) / 60, 1)) == (14.4, 16.8)
-    log = (d / "chunks/call.log").read_text()
-    assert "575 + 545 + 299 + 282 + 2 = 1,703 = 1,800 - 97" in log
-    assert 575 + 545 + 299 + 282 + 2 == 1_800 - 97
-
+    device = projected["table2"] + extra  # with a start and calls as quick as this session's
+    slow = device - (cost[0] - walls[0]) + 170  # with session 34's start of about 170 s
+    assert (round(device / 60, 1), round(slow / 60, 1)) == (14.4, 16.8)
+    # what the docs say of it
+    bench = " ".join((ROOT / "docs" / "benchmarks.md").read_text().split())
+    for s in ("| 8.95 s (8.91, 10.10; 99): 0.90 ms per env step |",
+              "| 9.02 s: 1.019x session 33's |",
+              "| 951.7 s / 1,019.9 s / 1,054 s |", "105 + 99 x 5.49 + 151 = 800 s",
+              "(table3's: 783 s), about 14.4 min", "and 17 min with a start as slow",
+              "1,120 s from the machine's start, 50 s under the projected 1,170 s",
+              "by 151 and 146 s", "by 102 s, 68 s of them after its last row"):
+        assert s in bench, s
+    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    for s in ("project it at about 800 s of the runner's time", "about 14.4 min of device time",
+              "575 + 545 + 299 + 282 + 2 = 1,703 s", "1,120 s of device time",
+              "| 48 (2026-12-21) | none | 0 | table1's SAAC-Cons alone to 1M"):
+        assert s in text, s
 
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
     """tools/compare_runs.py, which tools/gpu_repeat.sh runs on the GPU, on the committed pair
@@ -1077,7 +1133,7 @@ def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
 
 def test_fig5_spread_rebuilds_from_the_committed_states():
     """docs/results.md's "Fig. 5's states, 200k to 1M": the share of SAAC-MSD's states beyond
-    the radius that holds 99 % of SAC's (PCA fit per stage on both pooled, as the figure), per
+    the radius that holds 99 % of SAC's (a PCA fit per stage on the two pooled), per
     stage and per seed, and what share of those beyond it the named seeds hold; session 12's
     pair on the same measure."""
     import numpy as np
