@@ -410,6 +410,43 @@ def _where(run: Run, exp_dir: pathlib.Path | None) -> str:
     return (os.path.relpath(run.dir, exp_dir) if _joined(run, exp_dir) else run.dir.name) + "/"
 
 
+CARD = "card.txt"  # beside a run's experiment directory: the GPU drivers' nvidia-smi name
+
+
+def _cards(run_dir: pathlib.Path) -> list[str]:
+    """The device kinds a single run trained on: its environment.jsonl rows' ``device_kind``
+    (one row per program), else the ``card.txt`` that the GPU drivers write beside its
+    experiment directory (runs from before environment.jsonl), else none."""
+    env = run_dir / "environment.jsonl"
+    if env.exists():
+        kinds = []
+        for i, line in enumerate(env.read_text().splitlines(), 1):
+            if not line.strip():
+                continue
+            try:
+                kinds.append(json.loads(line).get("device_kind"))
+            except (ValueError, AttributeError) as e:
+                raise ValueError(f"{env}, line {i}: not a JSON object ({e}); a record cut "
+                                 f"short? Remove or mend that line, then report again") from e
+        return list(dict.fromkeys(k for k in kinds if k))
+    exp = run_dir.parent.parent if run_dir.name.startswith("seeds-") else run_dir.parent
+    card = exp / CARD
+    return [card.read_text().strip()] if card.exists() and card.read_text().strip() else []
+
+
+def _device(run: Run) -> str:
+    """The Runs table's Device cell: each part's summary device and, where known, its card
+    (``_cards``), e.g. "cuda:0 (NVIDIA H200), cuda:0 (NVIDIA H100 80GB HBM3)"; the card
+    alone for a run without a summary yet."""
+    cells = []
+    for p in run.parts or [run]:
+        dev = str((p.summary or {}).get("device", "-"))
+        kinds = [k for k in _cards(p.dir) if not dev.startswith(k)]  # "cpu" says no more
+        cells.append(", ".join(kinds) if dev == "-" and kinds
+                     else f"{dev} ({', '.join(kinds)})" if kinds else dev)
+    return ", ".join(dict.fromkeys(cells))
+
+
 AT_PREFIX = "failures_per_seed_at/"  # train-row keys of the failures at other bounds
 
 
@@ -525,7 +562,10 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
     lines += ["## Figures", ""]
     for fig in figures:
         lines += [f"![{fig}]({fig})", ""]
-    lines += ["## Runs", "", "| Method | Directory | Env steps | Finished | Wall time (s) | "
+    lines += ["## Runs", "", "Wall time: `summary.json`'s, the trainer's own clock (for a run "
+              "joined from parts, their sum). Device: the summary's, with the card that the "
+              "run's `environment.jsonl` (or its experiment's `card.txt`) names.", "",
+              "| Method | Directory | Env steps | Finished | Wall time (s) | "
               "Device |", "|---|---|---|---|---|---|"]
     for r in runs.values():
         s = r.summary or {}
@@ -536,7 +576,7 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
             where = ", ".join(f"`{_where(p, exp_dir)}` (seeds {_ranges(seed_ids(p))})"
                               for p in r.parts)
         lines.append(f"| {_name(r.method)} | {where} | {r.env_steps:,} | "
-                     f"{'yes' if r.finished else 'no'} | {wall} | {s.get('device', '-')} |")
+                     f"{'yes' if r.finished else 'no'} | {wall} | {_device(r)} |")
     lines.append("")
     return "\n".join(lines)
 

@@ -397,6 +397,46 @@ def test_report_joins_one_methods_seeds_from_other_experiment_directories(tmp_pa
         report.load_experiment(first)
 
 
+def test_report_names_each_runs_card(tmp_path):
+    """Table 1's rows come from an H200 and an H100 (docs/results.md): the Runs table names
+    each part's card, from its environment.jsonl (every program's row, a resumed run's too)
+    or, for runs from before that record, the experiment's card.txt (a seed block's too);
+    a run without a summary gets its card alone; a record cut short is an error naming the
+    file and the line."""
+    per_seed = [[x - 1, x, x + 1] for x in SAC]
+    msd = [[9] * 3, [95, 96, 97], [99] * 3, [99] * 3, [101, 99, 100]]
+    first, second = tmp_path / "h200-day1" / "table1", tmp_path / "h100-day2" / "table1"
+    _fake_run(first, "sac", "walker_walk", [r[:2] for r in per_seed], [10, 20], seeds=2)
+    (first / "card.txt").write_text("NVIDIA H200\n")
+    _block(second, "sac", 2, [r[2:] for r in per_seed], [30])
+    (second / "card.txt").write_text("NVIDIA H200\n")  # a block: two levels up
+    run = _fake_run(second, "saac-msd", "walker_walk", msd, [4, 6, 8])
+    rows = [{"env_steps": 0, "device_kind": "NVIDIA H100 80GB HBM3"},
+            {"env_steps": 3000, "device_kind": "NVIDIA H200"},
+            {"env_steps": 4000, "device_kind": "NVIDIA H200"}]
+    (run / "environment.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    cons = _fake_run(second, "saac-cons", "walker_walk", msd, [5, 7, 9], finished=False)
+    (cons / "environment.jsonl").write_text(json.dumps({"device_kind": "cpu"}) + "\n")
+    layout = {"num_envs_per_seed": 1}
+    for exp, meta in ((first, {"seeds": 2}), (second, {"seeds": None, "seed_blocks": [[2, 1]]})):
+        (exp / "protocol.json").write_text(json.dumps(
+            {"protocol": "table1", "layout": layout, **meta}))
+    runs = [l for l in report.write_report(first, join=[second]).read_text().splitlines()
+            if l.startswith("| SA") and l.count("|") == 7]
+    cells = {l.split(" | ")[0][2:]: l.split(" | ")[-1][:-2] for l in runs}
+    assert cells == {"SAC": "TFRT_CPU_0 (NVIDIA H200)",
+                     "SAAC-Cons": "cpu",
+                     "SAAC-MSD": "TFRT_CPU_0 (NVIDIA H100 80GB HBM3, NVIDIA H200)"}
+    (second / "card.txt").unlink()  # the block's card unknown: each part its own cell
+    text = report.write_report(first).read_text()
+    assert "| TFRT_CPU_0 (NVIDIA H200), TFRT_CPU_0 |" in text
+    with open(run / "environment.jsonl", "a") as f:
+        f.write('{"env_steps": 5000, "device_ki')
+    with pytest.raises(ValueError, match=r"saac-msd/environment.jsonl, line 4: not a JSON "
+                                         r"object .*a record cut short\? Remove or mend"):
+        report.write_report(first)
+
+
 def test_report_tables_the_failures_counted_at_other_bounds(tmp_path):
     """Runs that also counted failures at c = 1 (train rows' failures_per_seed_at/c=1) get a
     second table of them, mean ± σ of the last row (hand-computed); runs without get none."""
