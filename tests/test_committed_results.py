@@ -974,6 +974,15 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     share = {s: beyond(s) for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
     assert [round(100 * share[s].mean(), 1) for s in sorted(share)] == [1.3, 0.9, 2.6, 3.4, 3.2]
     assert [round(100 * share[s][2].mean()) for s in (400_000, 600_000, 1_000_000)] == [10, 16, 12]
+    # Fig. 2's curves: who lies below SAC's cumulative failures, and where
+    _, tm, em = _session33()[1]
+    mean = lambda r, s: statistics.mean(f(r, s))
+    assert [s for s in sorted(ts) if mean(tc, s) >= mean(ts, s)] == [10_000]
+    below = [s for s in sorted(ts) if mean(tm, s) < mean(ts, s)]
+    assert below == list(range(30_000, 530_000, 10_000))
+    assert round(mean(tm, 530_000), 2) == round(mean(ts, 530_000), 2) == 690.56
+    assert all(mean(tm, s) > mean(ts, s) for s in range(540_000, 1_000_001, 10_000))
+    assert [_first_at(returns(e), 922.03) for e in (es, ec, em)] == [210_000, 180_000, 220_000]
     # what docs/results.md says of it
     text = " ".join((ROOT / "docs" / "results.md").read_text().split())
     for s in ("| SAAC-Cons | ×1.33 | ×1.17 (T = 180k) | 48.66 ± 15.99 | 643.11 ± 435.98 | "
@@ -991,7 +1000,9 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
               "seed 0 three times, by 60k, 80k and 510k, seed 1 by 10k and 90k, seed 3 by 40k, "
               "seed 2 by 310k, seed 7 by 810k), against 5,788",
               "session 48's draw had 495.33 and 252.00; 964.02 ± 10.16 at 320k (session 48's "
-              "954.10)", "(34.50 against 32.84)"):
+              "954.10)", "(34.50 against 32.84)", "SAAC-MSD's lie below SAC's from 30k to 520k, "
+              "level at 530k (690.56 each) and above from 540k on", "at every row from 20k on;",
+              "first reach f·R* between 180k and 220k"):
         assert s in text, s
 
 
