@@ -1060,6 +1060,22 @@ def test_session48_times_from_the_committed_logs():
     assert (round(device / 60, 1), round(slow / 60, 1)) == (14.4, 16.8)
     # what the docs say of it
     bench = " ".join((ROOT / "docs" / "benchmarks.md").read_text().split())
+    # Table 1's wall time, part by part: the runners' lines and the summaries
+    parts = (("h200-2026-12-20/table1", "sac"), ("h200-2026-12-20/table1-saac-msd", "saac-msd"),
+             ("h100-2026-12-21/table1", "saac-cons"))
+    counts, walls = [], []
+    for exp, method in parts:
+        e = ROOT / "docs/runs" / exp
+        counts.append(int(re.search(rf"^\[table1\] {method}: (\d+) s$",
+                                    (e / "call2.log").read_text(), re.M)[1]))
+        walls.append(json.loads((e / method / "summary.json").read_text())["wall_time_s"])
+    device = [892, 1_045, cost[0] + cost[1]]  # sessions 32's and 33's: their sections' counts
+    assert (counts, [round(w, 1) for w in walls]) == ([769, 930, 1_054], [726.5, 892.4, 1019.9])
+    assert (sum(counts), round(sum(walls), 1), sum(device)) == (2_753, 2638.7, 3_057)
+    for s in ("| SAAC-Cons alone (session 48) | NVIDIA H100 80GB HBM3 | 1,054 s | 1,019.9 s | "
+              "1,120 s |", "| the three so far | | 2,753 s (45.9 min) | 2,638.7 s | 3,057 s "
+              "(51.0 min) |", "1,045 s from the machine's start", "892 s of device time"):
+        assert s in bench, s
     for s in ("| 8.95 s (8.91, 10.10; 99): 0.90 ms per env step |",
               "| 9.02 s: 1.019x session 33's |",
               "| 951.7 s / 1,019.9 s / 1,054 s |", "105 + 99 x 5.49 + 151 = 800 s",
