@@ -1088,6 +1088,10 @@ def test_session48_times_from_the_committed_logs():
               "575 + 545 + 299 + 282 + 2 = 1,703 s", "1,120 s of device time",
               "| 48 (2026-12-21) | none | 0 | table1's SAAC-Cons alone to 1M"):
         assert s in text, s
+    for proto, proj in projected.items():  # Tables 2 and 3's headers in docs/results.md
+        assert (f"Timed only: {proto}'s SAC, 9 seeds to 30k" in text and
+                f"projects SAC alone to 1M at about {round(proj)} s of the runner's time" in text)
+
 
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
     """tools/compare_runs.py, which tools/gpu_repeat.sh runs on the GPU, on the committed pair
