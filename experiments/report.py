@@ -410,16 +410,17 @@ def _where(run: Run, exp_dir: pathlib.Path | None) -> str:
     return (os.path.relpath(run.dir, exp_dir) if _joined(run, exp_dir) else run.dir.name) + "/"
 
 
-CARD = "card.txt"  # beside a run's experiment directory: the GPU drivers' nvidia-smi name
+CARD = "card.txt"  # in an experiment directory: the GPU's name, as a call's nvidia-smi wrote it
+ENVIRONMENT = "environment.jsonl"  # saacjax.rundir's name (not imported: that loads jax)
 
 
-def _cards(run_dir: pathlib.Path) -> list[str]:
+def _cards(run: Run) -> list[str]:
     """The device kinds a single run trained on: its environment.jsonl rows' ``device_kind``
-    (one row per program), else the ``card.txt`` that the GPU drivers write beside its
-    experiment directory (runs from before environment.jsonl), else none."""
-    env = run_dir / "environment.jsonl"
+    (one row per program, first seen first), else the ``card.txt`` in its experiment
+    directory (runs from before environment.jsonl, or whose rows name none), else none."""
+    env = run.dir / ENVIRONMENT
+    kinds = []
     if env.exists():
-        kinds = []
         for i, line in enumerate(env.read_text().splitlines(), 1):
             if not line.strip():
                 continue
@@ -428,20 +429,21 @@ def _cards(run_dir: pathlib.Path) -> list[str]:
             except (ValueError, AttributeError) as e:
                 raise ValueError(f"{env}, line {i}: not a JSON object ({e}); a record cut "
                                  f"short? Remove or mend that line, then report again") from e
-        return list(dict.fromkeys(k for k in kinds if k))
-    exp = run_dir.parent.parent if run_dir.name.startswith("seeds-") else run_dir.parent
-    card = exp / CARD
-    return [card.read_text().strip()] if card.exists() and card.read_text().strip() else []
+    kinds = list(dict.fromkeys(k for k in kinds if k))
+    card = _experiment_of(run) / CARD
+    if not kinds and card.exists() and card.read_text().strip():
+        kinds = [card.read_text().strip()]
+    return kinds
 
 
 def _device(run: Run) -> str:
     """The Runs table's Device cell: each part's summary device and, where known, its card
     (``_cards``), e.g. "cuda:0 (NVIDIA H200), cuda:0 (NVIDIA H100 80GB HBM3)"; the card
-    alone for a run without a summary yet."""
+    alone for a run without a summary yet. Parts alike are named once."""
     cells = []
     for p in run.parts or [run]:
         dev = str((p.summary or {}).get("device", "-"))
-        kinds = [k for k in _cards(p.dir) if not dev.startswith(k)]  # "cpu" says no more
+        kinds = [k for k in _cards(p) if not dev.startswith(k)]  # "cpu" says no more
         cells.append(", ".join(kinds) if dev == "-" and kinds
                      else f"{dev} ({', '.join(kinds)})" if kinds else dev)
     return ", ".join(dict.fromkeys(cells))
@@ -564,7 +566,8 @@ def markdown(meta: dict, runs: Mapping[str, Run], rows: list[Row], note: str | N
         lines += [f"![{fig}]({fig})", ""]
     lines += ["## Runs", "", "Wall time: `summary.json`'s, the trainer's own clock (for a run "
               "joined from parts, their sum). Device: the summary's, with the card that the "
-              "run's `environment.jsonl` (or its experiment's `card.txt`) names.", "",
+              "run's `environment.jsonl` (or its experiment's `card.txt`) names; parts alike "
+              "are named once.", "",
               "| Method | Directory | Env steps | Finished | Wall time (s) | "
               "Device |", "|---|---|---|---|---|---|"]
     for r in runs.values():

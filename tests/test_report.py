@@ -411,12 +411,18 @@ def test_report_names_each_runs_card(tmp_path):
     _block(second, "sac", 2, [r[2:] for r in per_seed], [30])
     (second / "card.txt").write_text("NVIDIA H200\n")  # a block: two levels up
     run = _fake_run(second, "saac-msd", "walker_walk", msd, [4, 6, 8])
-    rows = [{"env_steps": 0, "device_kind": "NVIDIA H100 80GB HBM3"},
-            {"env_steps": 3000, "device_kind": "NVIDIA H200"},
+    rows = [{"env_steps": 0, "device_kind": "NVIDIA H200"},  # first seen first, not sorted
+            {"env_steps": 3000, "device_kind": "NVIDIA H100 80GB HBM3"},
             {"env_steps": 4000, "device_kind": "NVIDIA H200"}]
     (run / "environment.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
     cons = _fake_run(second, "saac-cons", "walker_walk", msd, [5, 7, 9], finished=False)
     (cons / "environment.jsonl").write_text(json.dumps({"device_kind": "cpu"}) + "\n")
+    cvar = _fake_run(first, "saac-cvar", "walker_walk", msd, [5, 7, 9])
+    summary = json.loads((cvar / "summary.json").read_text())
+    (cvar / "summary.json").write_text(json.dumps(dict(summary, device="cpu:0")))
+    (cvar / "environment.jsonl").write_text(json.dumps({"device_kind": "cpu"}) + "\n")
+    tqc = _fake_run(first, "tqc", "walker_walk", msd, [5, 7, 9])  # a row that names none
+    (tqc / "environment.jsonl").write_text(json.dumps({"device_kind": None}) + "\n")
     layout = {"num_envs_per_seed": 1}
     for exp, meta in ((first, {"seeds": 2}), (second, {"seeds": None, "seed_blocks": [[2, 1]]})):
         (exp / "protocol.json").write_text(json.dumps(
@@ -425,8 +431,11 @@ def test_report_names_each_runs_card(tmp_path):
             if l.startswith("| SA") and l.count("|") == 7]
     cells = {l.split(" | ")[0][2:]: l.split(" | ")[-1][:-2] for l in runs}
     assert cells == {"SAC": "TFRT_CPU_0 (NVIDIA H200)",
-                     "SAAC-Cons": "cpu",
-                     "SAAC-MSD": "TFRT_CPU_0 (NVIDIA H100 80GB HBM3, NVIDIA H200)"}
+                     "SAAC-Cons": "cpu", "SAAC-CVaR": "cpu:0",
+                     "SAAC-MSD": "TFRT_CPU_0 (NVIDIA H200, NVIDIA H100 80GB HBM3)"}
+    assert report._device(report.load_experiment(first)[1]["tqc"]) == "TFRT_CPU_0 (NVIDIA H200)"
+    from saacjax import rundir
+    assert report.ENVIRONMENT == rundir.ENVIRONMENT
     (second / "card.txt").unlink()  # the block's card unknown: each part its own cell
     text = report.write_report(first).read_text()
     assert "| TFRT_CPU_0 (NVIDIA H200), TFRT_CPU_0 |" in text
