@@ -982,6 +982,22 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     assert below == list(range(30_000, 530_000, 10_000))
     assert round(mean(tm, 530_000), 2) == round(mean(ts, 530_000), 2) == 690.56
     assert all(mean(tm, s) > mean(ts, s) for s in range(540_000, 1_000_001, 10_000))
+    assert mean(tm, 10_000) == mean(ts, 10_000)
+    assert [round(mean(r, 20_000), 2) for r in (tm, ts)] == [13.22, 9.78]
+    gap = [mean(ts, s) - mean(tm, s) for s in range(480_000, 530_000, 10_000)]
+    assert (round(min(gap)), round(max(gap))) == (3, 9)
+    band = lambda r, s: (mean(r, s) - statistics.pstdev(f(r, s)),
+                         mean(r, s) + statistics.pstdev(f(r, s)))
+    for r in (tm, tc):  # the ± 1 σ bands overlap with SAC's at every row
+        assert all(band(r, s)[0] <= band(ts, s)[1] and band(ts, s)[0] <= band(r, s)[1]
+                   for s in ts)
+    assert [s for s in sorted(tm) if band(tm, s)[0] < 0] == list(range(280_000, 1_000_001, 10_000))
+    assert not any(band(r, s)[0] < 0 for r in (ts, tc) for s in r)
+    # "Differences from the paper's setup": SAC's mean is not monotone near its T; c = 1
+    assert [round(float(es[s]["return_mean"]), 1) for s in (170_000, 180_000)] == [886.5, 851.9]
+    at1 = {n: statistics.mean(r[1_000_000]["failures_per_seed_at/c=1"])
+           for n, r in (("sac", ts), ("saac-cons", tc), ("saac-msd", tm))}
+    assert [round(paper[n] / at1[n]) for n in at1] == [198, 55, 22]
     assert [_first_at(returns(e), 922.03) for e in (es, ec, em)] == [210_000, 180_000, 220_000]
     # what docs/results.md says of it
     text = " ".join((ROOT / "docs" / "results.md").read_text().split())
@@ -1000,8 +1016,11 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
               "seed 0 three times, by 60k, 80k and 510k, seed 1 by 10k and 90k, seed 3 by 40k, "
               "seed 2 by 310k, seed 7 by 810k), against 5,788",
               "session 48's draw had 495.33 and 252.00; 964.02 ± 10.16 at 320k (session 48's "
-              "954.10)", "(34.50 against 32.84)", "SAAC-MSD's lie below SAC's from 30k to 520k, "
-              "level at 530k (690.56 each) and above from 540k on", "at every row from 20k on;",
+              "954.10)", "(34.50 against 32.84)", "SAAC-MSD's lie below SAC's from 30k to 520k "
+              "(at 10k the two are equal, at 20k SAAC-MSD's are above: 13.22 against 9.78; from "
+              "480k to 520k below by only 3 to 9 per seed", "equal at 530k (690.56 each) and "
+              "above from 540k on", "reaches below zero from 280k on", "at every row from 20k on;",
+              "(SAC's is 886.5 at 170k and 851.9 at 180k)", "about 200, 55 and 22 times below",
               "first reach f·R* between 180k and 220k"):
         assert s in text, s
 
@@ -1069,9 +1088,12 @@ def test_session48_times_from_the_committed_logs():
         counts.append(int(re.search(rf"^\[table1\] {method}: (\d+) s$",
                                     (e / "call2.log").read_text(), re.M)[1]))
         walls.append(json.loads((e / method / "summary.json").read_text())["wall_time_s"])
-    device = [892, 1_045, cost[0] + cost[1]]  # sessions 32's and 33's: their sections' counts
+    counted = [892, 1_045, cost[0] + cost[1]]  # sessions 32's and 33's: their sections' counts
     assert (counts, [round(w, 1) for w in walls]) == ([769, 930, 1_054], [726.5, 892.4, 1019.9])
-    assert (sum(counts), round(sum(walls), 1), sum(device)) == (2_753, 2638.7, 3_057)
+    assert (sum(counts), round(sum(walls), 1), sum(counted)) == (2_753, 2638.7, 3_057)
+    whole = sum(counts) + counts[2]  # SAAC-CVaR planned at SAAC-Cons's time
+    assert (round(whole, -2), round(whole / 60)) == (3_800, 63)
+    assert f"comes to about {round(whole, -2):,} s (63 min) of the runner's time" in bench
     for s in ("| SAAC-Cons alone (session 48) | NVIDIA H100 80GB HBM3 | 1,054 s | 1,019.9 s | "
               "1,120 s |", "| the three so far | | 2,753 s (45.9 min) | 2,638.7 s | 3,057 s "
               "(51.0 min) |", "1,045 s from the machine's start", "892 s of device time"):
