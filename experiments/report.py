@@ -419,21 +419,11 @@ def _cards(run: Run) -> list[str]:
     (one row per program, first seen first), else the ``card.txt`` in its experiment
     directory (runs from before environment.jsonl, or whose rows name none), else none."""
     env = run.dir / ENVIRONMENT
-    kinds = []
-    if env.exists():
-        for i, line in enumerate(env.read_text().splitlines(), 1):
-            if not line.strip():
-                continue
-            try:
-                kinds.append(json.loads(line).get("device_kind"))
-            except (ValueError, AttributeError) as e:
-                raise ValueError(f"{env}, line {i}: not a JSON object ({e}); a record cut "
-                                 f"short? Remove or mend that line, then report again") from e
-    kinds = list(dict.fromkeys(k for k in kinds if k))
+    rows = read_jsonl(env) if env.exists() else []
+    kinds = list(dict.fromkeys(r["device_kind"] for r in rows if r.get("device_kind")))
     card = _experiment_of(run) / CARD
-    if not kinds and card.exists() and card.read_text().strip():
-        kinds = [card.read_text().strip()]
-    return kinds
+    name = card.read_text().strip() if not kinds and card.exists() else ""
+    return kinds or ([name] if name else [])
 
 
 def _device(run: Run) -> str:
@@ -443,9 +433,8 @@ def _device(run: Run) -> str:
     cells = []
     for p in run.parts or [run]:
         dev = str((p.summary or {}).get("device", "-"))
-        kinds = [k for k in _cards(p) if not dev.startswith(k)]  # "cpu" says no more
-        cells.append(", ".join(kinds) if dev == "-" and kinds
-                     else f"{dev} ({', '.join(kinds)})" if kinds else dev)
+        kinds = ", ".join(k for k in _cards(p) if not dev.startswith(k))  # "cpu" says no more
+        cells.append(dev if not kinds else kinds if dev == "-" else f"{dev} ({kinds})")
     return ", ".join(dict.fromkeys(cells))
 
 

@@ -97,8 +97,22 @@ class Logger:
 
 
 def read_jsonl(path) -> list[dict]:
+    """The rows of a JSON-lines log, blank lines skipped. A line that is not a JSON object
+    (a record cut short, say) is a ValueError naming the file and the line."""
+    rows = []
     with open(path) as f:
-        return [json.loads(line) for line in f if line.strip()]
+        for i, line in enumerate(f, 1):
+            if not line.strip():
+                continue
+            try:
+                row = json.loads(line)
+            except ValueError as e:
+                row = e
+            if not isinstance(row, dict):
+                raise ValueError(f"{path}, line {i}: not a JSON object ({row}); a record cut "
+                                 f"short? Remove or mend that line")
+            rows.append(row)
+    return rows
 
 
 class Progress:

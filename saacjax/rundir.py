@@ -209,9 +209,9 @@ def jax_cuda_plugins(dists=None) -> list[str]:
 def environment_row(env_steps: int) -> dict:
     """What this program trains on, from ``env_steps`` on: the software versions (PACKAGES and
     any installed CUDA plugin of jax; a package that is not installed is None), the devices
-    and the host CPU. A run's numbers depend on
-    them: on a GPU, two programs of one config and seeds need not agree, nor on two CPU
-    machines (docs/results.md, Table 1 and session 35)."""
+    and the host CPU. A run's numbers depend on them: on a GPU, two programs of one config
+    and seeds need not agree, nor on two CPU machines (docs/results.md, Table 1 and session
+    35)."""
     def probe(get):  # a record, never a reason to stop a training: None where unknown
         try:
             return get()
