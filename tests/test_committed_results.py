@@ -554,6 +554,30 @@ def _first_at(returns: dict[int, list[float]], target: float, leave_out=None) ->
     return next((s for s in sorted(returns) if mean(returns[s]) >= target), None)
 
 
+def _beyond(sac_dir: str, other_dir: str, stage: int):
+    """Which of other_dir's visited evaluation states at ``stage`` lie beyond the radius that
+    holds 99 % of sac_dir's, in a PCA fit on the two runs' states pooled (docs/runs paths):
+    a boolean array [seeds, states]."""
+    import numpy as np
+
+    from experiments import metrics
+    obs = {m: np.load(ROOT / "docs" / "runs" / d / "eval_obs" / f"{stage}.npy")
+           for m, d in (("sac", sac_dir), ("other", other_dir))}
+    _, proj = metrics.pooled_pca({m: o.reshape(-1, o.shape[-1]) for m, o in obs.items()}, k=2)
+    radius = np.quantile(np.linalg.norm(proj["sac"], axis=1), 0.99)
+    return (np.linalg.norm(proj["other"], axis=1) > radius).reshape(obs["other"].shape[0], -1)
+
+
+def _doc(name: str) -> str:
+    """docs/<name> with its whitespace runs as single spaces (sentences wrap across lines)."""
+    return " ".join((ROOT / "docs" / name).read_text().split())
+
+
+def _runner_seconds(log: pathlib.Path, proto: str, method: str) -> int:
+    """experiments.run's own count in a call's log: "[<proto>] <method>: <N> s"."""
+    return int(re.search(rf"^\[{proto}\] {method}: (\d+) s$", log.read_text(), re.M)[1])
+
+
 S33 = "h200-2026-12-20"  # session 32's SAC, 33's SAAC-MSD and SAAC-Cons, 34's repeat-partial
 
 
@@ -873,10 +897,6 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     0.7), 967.36 ± 4.36; the early ratios; seed 2's late failures; beta; the constraints and
     the c = 1 counts; the joined report's row; the share of its states beyond SAC's 99 %
     radius (Fig. 5)."""
-    import numpy as np
-
-    from experiments import metrics
-
     (cs, ts, es), _, (cp, tp, ep) = _session33()
     cc, tc, ec = _run(S48)
     assert {k for k in cc if cc[k] != cs.get(k)} == {"variant", "run_dir"}
@@ -962,16 +982,8 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     assert "| SAAC-Cons | ×1.17 (T=180,000) | 643.11 ± 435.98 | 967.36 ± 4.36 | +37.2σ" in (
         exp / "report.md").read_text()
     # Fig. 5: the share of its states beyond the radius that holds 99 % of SAC's
-
-    def beyond(stage):
-        obs = {m: np.load(ROOT / "docs/runs" / d / "eval_obs" / f"{stage}.npy")
-               for m, d in (("sac", f"{S33}/table1/sac"), ("saac-cons", S48))}
-        _, proj = metrics.pooled_pca({m: o.reshape(-1, o.shape[-1]) for m, o in obs.items()},
-                                     k=2)
-        radius = np.quantile(np.linalg.norm(proj["sac"], axis=1), 0.99)
-        return (np.linalg.norm(proj["saac-cons"], axis=1) > radius).reshape(9, -1)
-
-    share = {s: beyond(s) for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
+    share = {s: _beyond(f"{S33}/table1/sac", S48, s)
+             for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
     assert [round(100 * share[s].mean(), 1) for s in sorted(share)] == [1.3, 0.9, 2.6, 3.4, 3.2]
     assert [round(100 * share[s][2].mean()) for s in (400_000, 600_000, 1_000_000)] == [10, 16, 12]
     # Fig. 2's curves: who lies below SAC's cumulative failures, and where
@@ -995,12 +1007,12 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     assert not any(band(r, s)[0] < 0 for r in (ts, tc) for s in r)
     # "Differences from the paper's setup": SAC's mean is not monotone near its T; c = 1
     assert [round(float(es[s]["return_mean"]), 1) for s in (170_000, 180_000)] == [886.5, 851.9]
-    at1 = {n: statistics.mean(r[1_000_000]["failures_per_seed_at/c=1"])
-           for n, r in (("sac", ts), ("saac-cons", tc), ("saac-msd", tm))}
-    assert [round(paper[n] / at1[n]) for n in at1] == [198, 55, 22]
+    at_c1 = {n: statistics.mean(r[1_000_000]["failures_per_seed_at/c=1"])
+             for n, r in (("sac", ts), ("saac-cons", tc), ("saac-msd", tm))}
+    assert [round(paper[n] / at_c1[n]) for n in at_c1] == [198, 55, 22]
     assert [_first_at(returns(e), 922.03) for e in (es, ec, em)] == [210_000, 180_000, 220_000]
     # what docs/results.md says of it
-    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    text = _doc("results.md")
     for s in ("| SAAC-Cons | ×1.33 | ×1.17 (T = 180k) | 48.66 ± 15.99 | 643.11 ± 435.98 | "
               "967.36 ± 4.36 |",
               "0.83 of SAC's, where the paper has 0.74 (48.66 / 65.88), with Welch's t 0.7 (95 % "
@@ -1053,8 +1065,7 @@ def test_session48_times_from_the_committed_logs():
     assert (cost, left[-1][1]) == ([575, 545, 299, 282, 2], 97)
     walls = [float(w) for w in re.findall(r"wall_s ([\d.]+)", log)]
     assert [round(c - w) for c, w in zip(cost, walls)] == [28, 8, 9, 8]  # start, transfers
-    runner = int(re.search(r"^\[table1\] saac-cons: (\d+) s$", (
-        d / "table1/call2.log").read_text(), re.M)[1])
+    runner = _runner_seconds(d / "table1/call2.log", "table1", "saac-cons")
     extra = cost[0] + cost[1] - runner  # device time beyond the runner's count
     assert (runner, cost[0] + cost[1], extra) == (1_054, 1_120, 66)
     assert (round(runner - g(tc, 1_000_000)), round(summary["wall_time_s"] - g(tc, 1_000_000)),
@@ -1078,34 +1089,32 @@ def test_session48_times_from_the_committed_logs():
     slow = device - (cost[0] - walls[0]) + 170  # with session 34's start of about 170 s
     assert (round(device / 60, 1), round(slow / 60, 1)) == (14.4, 16.8)
     # what the docs say of it
-    bench = " ".join((ROOT / "docs" / "benchmarks.md").read_text().split())
+    bench = _doc("benchmarks.md")
     # Table 1's wall time, part by part: the runners' lines and the summaries
     parts = (("h200-2026-12-20/table1", "sac"), ("h200-2026-12-20/table1-saac-msd", "saac-msd"),
              ("h100-2026-12-21/table1", "saac-cons"))
-    counts, walls = [], []
-    for exp, method in parts:
-        e = ROOT / "docs/runs" / exp
-        counts.append(int(re.search(rf"^\[table1\] {method}: (\d+) s$",
-                                    (e / "call2.log").read_text(), re.M)[1]))
-        walls.append(json.loads((e / method / "summary.json").read_text())["wall_time_s"])
+    counts = [_runner_seconds(ROOT / "docs/runs" / e / "call2.log", "table1", m)
+              for e, m in parts]
+    summaries = [json.loads((ROOT / "docs/runs" / e / m / "summary.json").read_text())[
+        "wall_time_s"] for e, m in parts]
     counted = [892, 1_045, cost[0] + cost[1]]  # sessions 32's and 33's: their sections' counts
-    assert (counts, [round(w, 1) for w in walls]) == ([769, 930, 1_054], [726.5, 892.4, 1019.9])
-    assert (sum(counts), round(sum(walls), 1), sum(counted)) == (2_753, 2638.7, 3_057)
+    assert (counts, [round(w, 1) for w in summaries]) == (
+        [769, 930, 1_054], [726.5, 892.4, 1019.9])
+    assert (sum(counts), round(sum(summaries), 1), sum(counted)) == (2_753, 2638.7, 3_057)
     whole = sum(counts) + counts[2]  # SAAC-CVaR planned at SAAC-Cons's time
     assert (round(whole, -2), round(whole / 60)) == (3_800, 63)
     assert f"comes to about {round(whole, -2):,} s (63 min) of the runner's time" in bench
     for s in ("| SAAC-Cons alone (session 48) | NVIDIA H100 80GB HBM3 | 1,054 s | 1,019.9 s | "
               "1,120 s |", "| the three so far | | 2,753 s (45.9 min) | 2,638.7 s | 3,057 s "
-              "(51.0 min) |", "1,045 s from the machine's start", "892 s of device time"):
-        assert s in bench, s
-    for s in ("| 8.95 s (8.91, 10.10; 99): 0.90 ms per env step |",
+              "(51.0 min) |", "1,045 s from the machine's start", "892 s of device time",
+              "| 8.95 s (8.91, 10.10; 99): 0.90 ms per env step |",
               "| 9.02 s: 1.019x session 33's |",
               "| 951.7 s / 1,019.9 s / 1,054 s |", "105 + 99 x 5.49 + 151 = 800 s",
               "(table3's: 783 s), about 14.4 min", "and 17 min with a start as slow",
               "1,120 s from the machine's start, 50 s under the projected 1,170 s",
               "by 151 and 146 s", "by 102 s, 68 s of them after its last row"):
         assert s in bench, s
-    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    text = _doc("results.md")
     for s in ("project it at about 800 s of the runner's time", "about 14.4 min of device time",
               "575 + 545 + 299 + 282 + 2 = 1,703 s", "1,120 s of device time",
               "| 48 (2026-12-21) | none | 0 | table1's SAAC-Cons alone to 1M"):
@@ -1189,28 +1198,15 @@ def test_fig5_spread_rebuilds_from_the_committed_states():
     the radius that holds 99 % of SAC's (a PCA fit per stage on the two pooled), per
     stage and per seed, and what share of those beyond it the named seeds hold; session 12's
     pair on the same measure."""
-    import numpy as np
-
-    from experiments import metrics
-
-    def beyond(sac_dir, msd_dir, stage):
-        obs = {m: np.load(ROOT / "docs" / "runs" / d / "eval_obs" / f"{stage}.npy")
-               for m, d in (("sac", sac_dir), ("saac-msd", msd_dir))}
-        _, proj = metrics.pooled_pca({m: o.reshape(-1, o.shape[-1]) for m, o in obs.items()},
-                                     k=2)
-        radius = np.quantile(np.linalg.norm(proj["sac"], axis=1), 0.99)
-        out = np.linalg.norm(proj["saac-msd"], axis=1) > radius
-        return out.reshape(obs["saac-msd"].shape[0], -1)  # [seeds, states]
-
     pair33 = (f"{S33}/table1/sac", f"{S33}/table1-saac-msd/saac-msd")
-    share = {s: beyond(*pair33, s) for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
+    share = {s: _beyond(*pair33, s) for s in (0, 200_000, 400_000, 600_000, 1_000_000)}
     assert [round(100 * share[s].mean(), 1) for s in sorted(share)] == [1.6, 3.2, 2.9, 6.9, 5.7]
     held = lambda s, seeds: round(100 * share[s][seeds].sum() / share[s].sum())
     assert [round(100 * share[1_000_000][i].mean()) for i in (4, 7, 1)] == [15, 18, 4]
     assert (held(1_000_000, [4, 7]), held(600_000, [2, 4, 7])) == (65, 80)
     assert [round(100 * share[600_000][i].mean()) for i in (2, 4, 7)] == [13, 19, 18]
     pair12 = ("h200-2026-12-17/table1/sac", "h200-2026-12-17/table1/saac-msd")
-    assert [round(100 * beyond(*pair12, s).mean(), 1) for s in (200_000, 400_000, 600_000)] == [
+    assert [round(100 * _beyond(*pair12, s).mean(), 1) for s in (200_000, 400_000, 600_000)] == [
         0.5, 5.6, 3.1]
 
 
