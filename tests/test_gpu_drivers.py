@@ -1,7 +1,7 @@
 """tools/gpu_chunk_times.sh, the GPU driver that times short runs of protocol parts, run here
-with a stand-in for Python: what it prints and copies when a run logs its chunks, and when
-RUN_TIMEOUT cuts a run off before its first chunk (session 47's table2 SAC on an H100,
-docs/results.md)."""
+with a stand-in for Python: what it prints and copies when a run logs its chunks (and its
+summary.json, once the run has ended), and when RUN_TIMEOUT cuts a run off before its first
+chunk (session 47's table2 SAC on an H100, docs/results.md)."""
 import os
 import pathlib
 import subprocess
@@ -17,6 +17,8 @@ FAKE = """#!/usr/bin/env bash
 while [ $# -gt 0 ]; do [ "$1" = --results ] && results=$2; shift; done
 [ -n "${FAKE_SLEEP:-}" ] && sleep "$FAKE_SLEEP"
 mkdir -p "$results/table2/sac" && printf '%s' "$FAKE_ROWS" > "$results/table2/sac/train.csv"
+[ -n "${FAKE_SUMMARY:-}" ] && printf '%s' "$FAKE_SUMMARY" > "$results/table2/sac/summary.json"
+exit 0
 """
 
 
@@ -41,6 +43,15 @@ def test_a_run_that_logs_chunks_is_printed_and_copied(tmp_path):
     assert lines[1:] == ["-- sac"] + ROWS.splitlines()
     assert (out / "table2-sac-sac.csv").read_text() == ROWS
     assert "cut off" not in done.stdout and done.stderr == ""
+    assert sorted(p.name for p in out.iterdir()) == ["table2-sac-sac.csv"]  # no summary.json
+
+
+def test_a_run_that_ended_has_its_summary_copied(tmp_path):
+    summary = '{"wall_time_s": 140.2}'
+    done, out = _run(tmp_path, RUN_TIMEOUT="20", FAKE_SUMMARY=summary)
+    assert done.returncode == 0, done.stderr
+    assert (out / "table2-sac-sac.summary.json").read_text() == summary
+    assert (out / "table2-sac-sac.csv").read_text() == ROWS
 
 
 def test_a_run_cut_off_before_its_first_chunk_says_so(tmp_path):

@@ -3,8 +3,11 @@
 # persistent cache), under its own results root, and its train.csv rows (env_steps,
 # time_s, steps_per_s) are printed and copied to $OUT/<protocol>-<methods>-<method>.csv
 # (the commas of METHODS as '_': $OUT's names take letters, digits, '.', '_', '-').
-# A run that RUN_TIMEOUT cuts off is named, and so is one that logged no chunk. Results roots
-# go under CHUNKS (default /tmp/chunks).
+# A run that RUN_TIMEOUT cuts off is named, and so is one that logged no chunk. A run that
+# ended also has its summary.json copied (<...>.summary.json): its wall_time_s, beside the
+# last row's time_s and the runner's own count, splits the time outside the trainer's clock
+# into the part before it starts and the run's end. Results roots go under CHUNKS (default
+# /tmp/chunks).
 # usage: SPECS="table1 sac,saac-msd 60000 9;table1 sac 60000 9" [RUN_TIMEOUT=300] \
 #          [CHUNKS=/tmp/chunks] bash tools/gpu_chunk_times.sh [--set ...]
 set -u
@@ -27,5 +30,7 @@ for spec in "${specs[@]}"; do
     m=$(basename "$(dirname "$f")")
     echo "-- $m"; cut -d, -f1-3 "$f"
     cp "$f" "$OUT/$proto-${methods//,/_}-$m.csv"
+    summary="$(dirname "$f")/summary.json"
+    if [ -f "$summary" ]; then cp "$summary" "$OUT/$proto-${methods//,/_}-$m.summary.json"; fi
   done
 done
