@@ -1,0 +1,160 @@
+"""Where a protocol run's time goes, phase by phase: ``experiments.run``'s main under
+timestamps.
+
+usage: python tools/phase_times.py <experiments.run arguments...> 2> phases.log
+
+Prints ``T+<seconds since the process started> <event>`` lines to stderr: the setup before
+the trainer's clock starts (env, run directory, the jitted init, the logs), each call of the
+training program's chunk and flush, the evaluation and train rows, the final checkpoint
+(orbax's save and wait, the digests, ``verify``) and the summary, each with the XLA backend
+compile and trace time spent inside it (``jax.monitoring``'s duration events). It wraps the
+trainer's functions from outside; nothing in ``saacjax`` is changed.
+"""
+import sys
+import time
+
+T0 = time.perf_counter()
+
+
+def stamp(msg):
+    print(f"T+{time.perf_counter() - T0:8.2f} {msg}", file=sys.stderr, flush=True)
+
+
+stamp("wrapper start")
+import jax  # noqa: E402
+import jax.monitoring  # noqa: E402
+
+stamp("jax imported")
+
+_compile = {"backend": 0.0, "trace": 0.0, "lower": 0.0}
+
+
+def _listener(event, duration, **kw):
+    if "backend_compile" in event:
+        _compile["backend"] += duration
+        stamp(f"  [compile] backend_compile {duration:.2f} s")
+    elif "jaxpr_trace" in event:
+        _compile["trace"] += duration
+        if duration > 0.5:
+            stamp(f"  [compile] trace {duration:.2f} s")
+    elif "to_mlir" in event:
+        _compile["lower"] += duration
+        if duration > 0.5:
+            stamp(f"  [compile] lower {duration:.2f} s")
+
+
+jax.monitoring.register_event_duration_secs_listener(_listener)
+
+from experiments import run as run_mod  # noqa: E402
+
+stamp("experiments.run imported")
+from saacjax import checkpoint as ckpt_lib  # noqa: E402
+from saacjax import loop, trainer  # noqa: E402
+
+stamp("saacjax.trainer imported")
+
+
+def wrap(obj, name, label=None):
+    fn = getattr(obj, name)
+    label = label or f"{getattr(obj, '__name__', obj)}.{name}"
+
+    def inner(*a, **k):
+        t = time.perf_counter()
+        stamp(f"> {label}")
+        c0 = dict(_compile)
+        out = fn(*a, **k)
+        if name == "_restore":  # the init program runs asynchronously: wait for it
+            jax.block_until_ready(out)
+        dc = _compile["backend"] - c0["backend"]
+        dt_ = _compile["trace"] - c0["trace"]
+        stamp(f"< {label}: {time.perf_counter() - t:.2f} s (backend compile {dc:.2f} s, "
+              f"trace {dt_:.2f} s)")
+        return out
+
+    setattr(obj, name, inner)
+
+
+wrap(trainer, "make_env")
+wrap(loop.Trainer, "__init__", "Trainer.__init__")
+wrap(trainer, "check_run_dir")
+wrap(trainer, "check_replay_memory")
+wrap(trainer, "prepare_run_dir")
+wrap(trainer, "_restore")
+wrap(trainer, "record_environment")
+wrap(trainer, "Logger")
+wrap(trainer._Run, "open_logs", "_Run.open_logs")
+wrap(trainer._Run, "evaluate_on_host", "_Run.evaluate_on_host")
+wrap(trainer._Run, "read_finished", "_Run.read_finished")
+wrap(trainer._Run, "checkpoint", "_Run.checkpoint")
+wrap(trainer._Run, "result", "_Run.result")
+wrap(ckpt_lib, "verify")
+wrap(ckpt_lib.ocp.StandardCheckpointer, "save", "orbax.save")
+wrap(ckpt_lib.ocp.StandardCheckpointer, "wait_until_finished", "orbax.wait")
+wrap(jax, "device_get")
+
+_dig = ckpt_lib._digest
+_dig_t = [0.0, 0]
+
+
+def _digest(p):
+    t = time.perf_counter()
+    out = _dig(p)
+    _dig_t[0] += time.perf_counter() - t
+    _dig_t[1] += 1
+    return out
+
+
+ckpt_lib._digest = _digest
+
+_emit = trainer._Run.emit
+
+
+def emit(self, stream, row):
+    if stream == "train":
+        stamp(f"  train row {row['env_steps']} time_s={row['time_s']:.2f}")
+    else:
+        stamp(f"  eval row {row['env_steps']}")
+    return _emit(self, stream, row)
+
+
+trainer._Run.emit = emit
+
+_pinit = loop.Program.__init__
+
+
+def pinit(self, trainers):
+    _pinit(self, trainers)
+    for nm in ("chunk", "flush"):
+        f = getattr(self, nm)
+        n = [0]
+
+        def g(states, f=f, nm=nm, n=n):
+            t = time.perf_counter()
+            c0 = _compile["backend"]
+            out = f(states)
+            jax.block_until_ready(out)
+            n[0] += 1
+            stamp(f"  Program.{nm} call {n[0]}: {time.perf_counter() - t:.2f} s "
+                  f"(backend compile {_compile['backend'] - c0:.2f} s)")
+            return out
+
+        setattr(self, nm, g)
+
+
+loop.Program.__init__ = pinit
+
+
+
+def main():
+    argv = sys.argv[1:]
+    t = time.perf_counter()
+    rc = run_mod.main(argv)
+    stamp(f"main() returned rc={rc} after {time.perf_counter() - t:.2f} s; digests "
+          f"{_dig_t[0]:.2f} s over {_dig_t[1]} files; compile totals {_compile}")
+    return rc
+
+
+if __name__ == "__main__":
+    rc = main()
+    stamp("exit")
+    sys.exit(rc)
