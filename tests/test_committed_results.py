@@ -1022,7 +1022,8 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
               "in 67 of those 70 chunks, 401 of them", "(870 at 620k)", "other 8 seeds add 32",
               "20.1 to 24.1 per seed", "beta is 3.4e-6 at 50k, 1.4e-12 at 100k, 1.6e-38 at 300k",
               "13x (SAAC-Cons, 643.11 at 1M)", "SAAC-Cons 638.22 and 4.89)",
-              "from ×1.12 to ×1.23", "from 360k (SAAC-MSD) and 370k (SAAC-Cons) on",
+              "from ×1.12 to ×1.23",
+              "from 360k (SAAC-MSD), 370k (SAAC-Cons) and 380k (SAAC-CVaR, to 460k) on",
               "1.3, 0.9, 2.6, 3.4 and 3.2 %", "has 10, 16 and 12 % of its states",
               "SAAC-Cons levels off at 967.36 ± 4.36 (its seeds 961.9 to 975.0)",
               "seed 0 three times, by 60k, 80k and 510k, seed 1 by 10k and 90k, seed 3 by 40k, "
@@ -1122,6 +1123,192 @@ def test_session48_times_from_the_committed_logs():
     for proto, proj in projected.items():  # Tables 2 and 3's headers in docs/results.md
         assert (f"Timed only: {proto}'s SAC, 9 seeds to 30k" in text and
                 f"projects SAC alone to 1M at about {round(proj)} s of the runner's time" in text)
+
+
+S49 = "h100-2026-12-21/table1-saac-cvar-partial"  # session 49's SAAC-CVaR alone, to 460k
+
+
+def _welch(a: list[float], b: list[float]) -> float:
+    """Welch's t of b's mean over a's (positive where a's is the lower), to 1 place."""
+    se = math.sqrt(statistics.variance(a) / len(a) + statistics.variance(b) / len(b))
+    return round((statistics.mean(b) - statistics.mean(a)) / se, 1)
+
+
+def test_session49_saac_cvar_to_460k_from_the_committed_logs():
+    """docs/results.md's "Session 49's SAAC-CVaR, to 460k" and its two verdicts, from
+    session 49's SAAC-CVaR alone (one H100, 9 seeds, 100 envs per seed; session 32's config
+    but the variant, with no Fig. 5 stages), whose machine was taken back after the first
+    call had packed it at 460k: ×1.91 (T = 110k, 100k or 110k without any one seed),
+    1,115.89 ± 440.02 failures at 460k against SAC's 663.78 ± 308.13 there (1.68, Welch's t
+    -2.4), lower only from 100k to 200k; the failures outside the episode-start chunks; c = 1;
+    beta; the Q estimates beside SAC's and SAAC-Cons's; its own report's row."""
+    (cs, ts, es), _, _ = _session33()
+    _, tc, _ = _run(S48)
+    cv, tv, ev = _run(f"{S49}/saac-cvar")
+    assert {k for k in cv if cv[k] != cs.get(k)} == {"variant", "run_dir", "eval_obs_steps"}
+    assert (cv["variant"], cv["eval_obs_steps"], max(tv), max(ev)) == (
+        "saac-cvar", [], 460_000, 360_000)
+    assert min(ev) == 10_000  # no step-0 evaluation without a Fig. 5 stage at 0
+    env = read_jsonl(ROOT / "docs/runs" / S49 / "saac-cvar/environment.jsonl")
+    assert [(r["device_kind"], r["xla_flags"]) for r in env] == [("NVIDIA H100 80GB HBM3", "")]
+    d = ROOT / "docs/runs" / S49
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H100 80GB HBM3"
+    assert "call wall time: 540 s" in (d / "call1.log").read_text()
+    assert "taken back for other work" in (d / "call2.log").read_text()
+    target = 922.03  # session 32's SAC: test_session33_...
+    returns = {s: ev[s]["return"] for s in ev}
+    assert _first_at(returns, target) == 110_000 and round(210 / 110, 2) == 1.91
+    assert {_first_at(returns, target, i) for i in range(9)} == {100_000, 110_000}
+    below = [(s, round(float(ev[s]["return_mean"]), 1)) for s in ev
+             if s >= 110_000 and float(ev[s]["return_mean"]) < target]
+    assert below == [(180_000, 901.0), (200_000, 836.4), (270_000, 858.6), (280_000, 856.1)]
+    final = lambda e: (round(float(e[360_000]["return_mean"]), 2),
+                       round(float(e[360_000]["return_std"]), 2))
+    assert (final(ev), final(es)) == ((963.91, 7.66), (951.91, 32.79))
+    # failures against SAC's at the same steps
+    assert (_mean_sd(_fails(tv, 460_000)), _mean_sd(_fails(ts, 460_000))) == (
+        (1115.89, 440.02), (663.78, 308.13))
+    assert (min(_fails(tv, 460_000)), max(_fails(tv, 460_000))) == (403, 1692)
+    steps = (100_000, 150_000, 200_000, 250_000, 300_000, 460_000)
+    assert [_ratio(tv, ts, s) for s in steps] == [0.75, 0.7, 0.79, 0.98, 1.16, 1.68]
+    assert [_welch(_fails(tv, s), _fails(ts, s)) for s in (100_000, 150_000, 200_000, 460_000)
+            ] == [1.3, 1.5, 0.9, -2.4]
+    ratios = [_ratio(tv, ts, s) for s in range(200_000, 460_001, 10_000)]
+    assert all(a <= b for a, b in zip(ratios, ratios[1:])) and _ratio(tv, ts, 400_000) == 1.5
+    assert round(54.39 / 65.88, 2) == 0.83  # the paper's
+    velocity, angle = (tv[460_000][f"violations/joint_{c}_constraint"]
+                       for c in ("velocity", "angle"))
+    assert (round(velocity, 2), round(angle, 2), round(100 * velocity / (velocity + angle), 1)
+            ) == (1111.11, 4.78, 99.6)
+    # after 300k: in every chunk, not only in the two that hold each env's first 100 steps
+    added = lambda t, s: [a - b for a, b in zip(_fails(t, s), _fails(t, s - 10_000))]
+    chunks = range(310_000, 460_001, 10_000)
+    failing = [sum(added(tv, s)[i] > 0 for s in chunks) for i in range(9)]
+    assert (len(chunks), failing) == (16, [6, 16, 16, 15, 16, 16, 16, 16, 16])
+    start = lambda t: statistics.mean(a + b for a, b in zip(added(t, 310_000), added(t, 410_000)))
+    rest = lambda t: sum(sum(added(t, s)) for s in chunks if s not in (310_000, 410_000))
+    assert (round(start(tv), 1), round(start(ts), 1), rest(tv), rest(ts)) == (90.6, 49.4, 2816, 3)
+    late = lambda t: [a - b for a, b in zip(_fails(t, 460_000), _fails(t, 360_000))]
+    assert (min(late(tv)[1:]), max(late(tv)), late(tv)[0]) == (180, 386, 34)
+    assert (min(late(ts)), max(late(ts))) == (7, 42)
+    c1 = lambda t, s: t[s]["failures_per_seed_at/c=1"]
+    assert [sum(c1(tv, s)) for s in (100_000, 300_000, 460_000)] == [4, 34, 68]
+    assert (_mean_sd(c1(tv, 460_000)), sum(c1(ts, 460_000))) == ((7.56, 4.62), 2)
+    beta = [float(tv[s]["beta"]) for s in (50_000, 100_000)]
+    assert [f"{b:.1e}" for b in beta] == ["3.1e-06", "9.3e-13"]
+    assert min(s for s in tv if all(tv[r]["beta"] == 0 for r in tv if r >= s)) == 380_000
+    q = lambda t: [round(float(t[s]["q_pi"]), 1) for s in (100_000, 200_000, 460_000)]
+    assert (q(tv), q(ts), q(tc)) == ([70.9, 95.7, 98.1], [42.9, 75.7, 91.2], [43.9, 79.8, 92.8])
+    ch = _chunk_times(tv)
+    assert (round(statistics.median(ch), 2), len(ch), round(float(tv[10_000]["time_s"]), 1)) == (
+        8.97, 45, 73.0)
+    assert "| SAAC-CVaR | n/a | 1,115.89 ± 440.02 | 963.91 ± 7.66 | +69.1σ **> 2σ** |" in (
+        d / "report.md").read_text()
+    assert "**Incomplete:** SAAC-CVaR (460,000 of 1,000,000 steps)" in (d / "report.md").read_text()
+
+
+def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed_logs():
+    """docs/benchmarks.md's session 49 sections and docs/results.md's session 49 row, bullet
+    and plan: the calls' costs (call.log); SAAC-CVaR's chunk against SAAC-Cons's over the
+    same chunks (both H100); table2's TQC block to 30k (H200) and its projection to 1M;
+    table2's SAAC-MSD with no row in 280 s; the walker runs' time outside the trainer's clock
+    split at summary.json's wall time; the CPU phases of table2's SAC and SAAC-MSD
+    (tools/phase_times.py's logs)."""
+    runs = ROOT / "docs/runs"
+    d = runs / "h200-2026-12-21/chunks"
+    log = (d / "call.log").read_text()
+    left = [tuple(int(x.replace(",", "")) for x in m)
+            for m in re.findall(r"(\d[\d,]*) -> (\d[\d,]*) s left", log)]
+    assert left[0][0] == 1_800 and all(a[1] == b[0] for a, b in zip(left, left[1:]))
+    cost = [a - b for a, b in left]
+    assert (cost, left[-1][1], sum(cost)) == ([576, 308, 90, 669, 6], 151, 1_649)
+    walls = [float(w) for w in re.findall(r"wall_s ([\d.]+)", log)]
+    assert [round(c - w) for c, w in zip((cost[0], cost[3]), walls)] == [30, 79]  # the starts
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    chunk_log = (d / "chunks-table2-saac-msd-tqc.log").read_text()
+    assert chunk_log.count("cut off by RUN_TIMEOUT (280 s)") == 2
+    assert "-- no train.csv under /tmp/chunks/table2-saac-msd/table2: no chunk was logged" in (
+        chunk_log)
+    rows = {int(s): r for s, r in _by_step(
+        list(csv.DictReader(open(d / "table2-tqc-tqc.csv", newline="")))).items()}
+    g = lambda r, s: float(r[s]["time_s"])
+    assert (round(g(rows, 10_000), 1), round(g(rows, 30_000), 1)) == (137.7, 160.4)
+    assert [round(c, 2) for c in _chunk_times(rows)] == [11.34, 11.36]
+    assert [k for k in rows[10_000] if k.startswith("failures_per_seed/")] == [
+        f"failures_per_seed/{i}" for i in range(5)]  # a block of 5 seeds
+    tqc = g(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + 151  # SAC's tail
+    assert (round(tqc), round(tqc / 60, 1), round((tqc + 66) / 60, 1)) == (1_412, 23.5, 24.6)
+    # SAAC-CVaR's chunk beside SAAC-Cons's, over the same 45 chunks (20k to 460k)
+    tv, tc = _run(f"{S49}/saac-cvar")[1], _run(S48)[1]
+    same = [statistics.median(_chunk_times(r, lambda s: s <= 460_000)) for r in (tv, tc)]
+    assert [round(m, 2) for m in same] == [8.97, 9.0] and round(same[0] / same[1], 3) == 0.997
+    # the walker's 1M runs: setup (the runner's count less wall_time_s), end (wall_time_s
+    # less the last row)
+    split = []
+    for e, m in (("h200-2026-12-20/table1", "sac"), ("h200-2026-12-20/table1-saac-msd", "saac-msd"),
+                 ("h100-2026-12-21/table1", "saac-cons")):
+        wall = json.loads((runs / e / m / "summary.json").read_text())["wall_time_s"]
+        last = g(_run(f"{e}/{m}")[1], 1_000_000)
+        count = _runner_seconds(runs / e / "call2.log", "table1", m)
+        split.append((round(count - wall, 1), round(wall - last, 1)))
+    assert split == [(42.5, 77.7), (37.6, 69.9), (34.1, 68.2)]
+    # this CPU: tools/phase_times.py on table2's SAC and SAAC-MSD
+    cpu = {}
+    for m in ("sac", "saac-msd"):
+        p = runs / "cpu-2026-12-21/phases" / m
+        text = (p / "phases.log").read_text()
+        phase = lambda what: tuple(round(float(x), 1) for x in re.search(
+            rf"{what}: ([\d.]+) s \(backend compile ([\d.]+) s", text).groups())
+        cfg = json.loads((p / "config.json").read_text())
+        assert (cfg["variant"], cfg["task"], cfg["num_envs"], cfg["total_steps"],
+                cfg["eval_mode"], cfg["eval_episodes"]) == (
+            m, "quadruped_upright_walk", 10, 2_000, "chunk", 2)
+        rows = {int(r["env_steps"]): r for r in csv.DictReader(open(p / "train.csv"))}
+        assert [int(r["updates_in_chunk"]) for r in rows.values()] == [0, 1_000]
+        cpu[m] = (phase(r"< saacjax\.trainer\._restore"), phase(r"Program\.chunk call 1"),
+                  phase(r"Program\.flush call 1"),
+                  round(float(re.search(r"< _Run\.checkpoint: ([\d.]+) s", text)[1]), 2),
+                  _runner_seconds(p / "phases.log", "table2", m),
+                  round(json.loads((p / "summary.json").read_text())["wall_time_s"], 1),
+                  round(g(rows, 2_000), 1))
+    assert cpu == {"sac": ((63.7, 45.3), (138.5, 103.0), (92.4, 61.1), 1.96, 311, 245.6, 150.5),
+                   "saac-msd": ((62.2, 44.0), (140.1, 104.6), (87.9, 57.2), 1.78, 310, 246.3,
+                                155.8)}
+    # the same SAAC-MSD program on this CPU, 1 seed of 100 envs to 10k, a row every 1k
+    p = runs / "cpu-2026-12-21/phases/saac-msd-10k"
+    rows = {int(r["env_steps"]): r for r in csv.DictReader(open(p / "train.csv"))}
+    times = [float(rows[s]["time_s"]) - float(rows[s - 1_000]["time_s"]) for s in sorted(rows)
+             if s > 1_000]  # rows 2k to 5k: no update yet; 6k to 10k: 1,000 each
+    assert [int(rows[s]["updates_in_chunk"]) for s in rows] == [0] * 5 + [1_000] * 5
+    assert (round(min(times[:4]), 1), round(max(times[:4]), 1),
+            round(min(times[4:]), 1), round(max(times[4:]), 1)) == (3.3, 3.4, 24.0, 27.3)
+    losses = [k for k in rows[10_000] if k.endswith("_loss")]
+    assert len(losses) >= 5 and all(math.isfinite(float(rows[s][k])) for s in rows for k in losses)
+    assert json.loads((p / "config.json").read_text())["num_envs"] == 100
+    bench = _doc("benchmarks.md")
+    assert "took 3.3 to 3.4 s a row before the updates start at 5k and 24.0 to 27.3 s" in bench
+    for s in ("| 8.97 s (8.84, 9.98; 45): 0.90 ms per env step | 9.00 s over the same 45 |",
+              "| 11.35 s (11.34, 11.36; 2): 1.13 ms per env step | no row |",
+              "| 73.0 s | 61.6 s | 137.7 s | over 230 s |", "0.997 of it over the same 45",
+              "138 + 99 x 11.35 + 151 = 1,412 s of the runner's time, 23.5 min, and about 24.6 min",
+              "SAC 42.5 s and 77.7 s (769 s, 726.5 s, 648.8 s), SAAC-MSD 37.6 s and 69.9 s, "
+              "SAAC-Cons 34.1 s and 68.2 s",
+              "are 65 s and 95 s of SAC's 311 s"):
+        assert s in bench, s
+    (a, b), (c, e) = cpu["sac"][0], cpu["saac-msd"][0]
+    assert f"| {a} s ({b} s of it backend compile) | {c} s ({e} s) |" in bench
+    for i in (1, 2):  # the first chunk, the flush
+        (a, b), (c, e) = cpu["sac"][i], cpu["saac-msd"][i]
+        assert f"| {a} s ({b} s) | {c} s ({e} s) |" in bench
+    for row in ("| {3} s | ", "| {4} s / {5} s / {6} s | "):
+        assert row.format(*cpu["sac"]) + row.format(*cpu["saac-msd"])[2:] in bench
+    text = _doc("results.md")
+    for s in ("576 + 308 + 90 + 669 + 6 = 1,649 s", "so this start took about 80 s",
+              "about 30 s, and packed the run at 460k", "(8.97 s against 9.00 s over the same 45",
+              "at about 1,412 s of the runner's time, 24.6 min of device time",
+              "| 49 (2026-12-21) | 1, 21:21 UTC: 1 H100 (90 s); 90 s | 0 | table1's SAAC-CVaR",
+              "So three of the ten machines that started from session 13 on were taken back"):
+        assert s in text, s
 
 
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
@@ -1309,14 +1496,15 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     taken back mid-call: a start.
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33, 34 and 48 named nvidia-h200
-    (48's gave an H100). The p-values are two-sided Fisher exact tests on the 2 x 2 table of
-    started and failed."""
+    (48's gave an H100), and so did both of 49's (an H100, then an H200). The p-values are
+    two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 49)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 50)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     assert [(n, pools) for k, n, pools in stretches if k == 48] == [(0, [])]
-    starts = {"H100": {15, 47}, "H200": {29, 30, 32, 33, 34, 48}}
+    assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
+    starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49]}  # a try each
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -1336,7 +1524,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (2, 139) and tries("H200", 28) == (6, 141)
+    assert tries("H100", 13) == (2, 140) and tries("H200", 28) == (8, 143)
 
 
 def test_each_session_rows_failed_starts_add_up():
