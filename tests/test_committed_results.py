@@ -578,6 +578,23 @@ def _runner_seconds(log: pathlib.Path, proto: str, method: str) -> int:
     return int(re.search(rf"^\[{proto}\] {method}: (\d+) s$", log.read_text(), re.M)[1])
 
 
+def _call_costs(log: pathlib.Path) -> tuple[list[int], list[float]]:
+    """A session's call log: each call's device cost (the budget before less after, its
+    "A -> B s left" lines, which must chain from the session's 1,800 s) and the wall_s that
+    the device's answers gave."""
+    text = log.read_text()
+    left = [tuple(int(x.replace(",", "")) for x in m)
+            for m in re.findall(r"(\d[\d,]*) -> (\d[\d,]*) s left", text)]
+    assert left[0][0] == 1_800 and all(a[1] == b[0] for a, b in zip(left, left[1:])), left
+    return [a - b for a, b in left], [float(w) for w in re.findall(r"wall_s ([\d.]+)", text)]
+
+
+def _csv_rows(path: pathlib.Path) -> dict[int, dict[str, str]]:
+    """A train.csv-like file's rows by env step (the cells as strings)."""
+    with open(path, newline="") as f:
+        return {int(r["env_steps"]): r for r in csv.DictReader(f)}
+
+
 S33 = "h200-2026-12-20"  # session 32's SAC, 33's SAAC-MSD and SAAC-Cons, 34's repeat-partial
 
 
@@ -1058,13 +1075,8 @@ def test_session48_times_from_the_committed_logs():
     for card in (d / "table1/card.txt", d / "chunks/card.txt"):
         assert card.read_text().strip() == "NVIDIA H100 80GB HBM3"
     # the calls' costs: the budget before and after each, in the call log
-    log = (d / "chunks/call.log").read_text()
-    left = [tuple(int(x.replace(",", "")) for x in m)
-            for m in re.findall(r"(\d[\d,]*) -> (\d[\d,]*) s left", log)]
-    assert left[0][0] == 1_800 and all(a[1] == b[0] for a, b in zip(left, left[1:]))
-    cost = [a - b for a, b in left]
-    assert (cost, left[-1][1]) == ([575, 545, 299, 282, 2], 97)
-    walls = [float(w) for w in re.findall(r"wall_s ([\d.]+)", log)]
+    cost, walls = _call_costs(d / "chunks/call.log")
+    assert (cost, 1_800 - sum(cost)) == ([575, 545, 299, 282, 2], 97)
     assert [round(c - w) for c, w in zip(cost, walls)] == [28, 8, 9, 8]  # start, transfers
     runner = _runner_seconds(d / "table1/call2.log", "table1", "saac-cons")
     extra = cost[0] + cost[1] - runner  # device time beyond the runner's count
@@ -1074,8 +1086,7 @@ def test_session48_times_from_the_committed_logs():
     projected = {}
     for proto, first, chunks, proc, count in (("table2", 105.1, [5.47, 5.51], 274, 267),
                                               ("table3", 98.9, [5.42, 5.44], 263, 256)):
-        rows = _by_step(list(csv.DictReader(open(d / f"chunks/{proto}-sac-sac.csv", newline=""))))
-        rows = {int(s): r for s, r in rows.items()}
+        rows = _csv_rows(d / f"chunks/{proto}-sac-sac.csv")
         assert round(g(rows, 10_000), 1) == first
         assert [round(c, 2) for c in _chunk_times(rows)] == chunks
         assert {int(r["updates_in_chunk"]) for s, r in rows.items() if s > 10_000} == {10_000}
@@ -1128,12 +1139,6 @@ def test_session48_times_from_the_committed_logs():
 S49 = "h100-2026-12-21/table1-saac-cvar-partial"  # session 49's SAAC-CVaR alone, to 460k
 
 
-def _welch(a: list[float], b: list[float]) -> float:
-    """Welch's t of b's mean over a's (positive where a's is the lower), to 1 place."""
-    se = math.sqrt(statistics.variance(a) / len(a) + statistics.variance(b) / len(b))
-    return round((statistics.mean(b) - statistics.mean(a)) / se, 1)
-
-
 def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     """docs/results.md's "Session 49's SAAC-CVaR, to 460k" and its two verdicts, from
     session 49's SAAC-CVaR alone (one H100, 9 seeds, 100 envs per seed; session 32's config
@@ -1157,7 +1162,9 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     assert "taken back for other work" in (d / "call2.log").read_text()
     target = 922.03  # session 32's SAC: test_session33_...
     returns = {s: ev[s]["return"] for s in ev}
-    assert _first_at(returns, target) == 110_000 and round(210 / 110, 2) == 1.91
+    sac_t = _first_at({s: es[s]["return"] for s in es if s > 0}, target)
+    assert (_first_at(returns, target), round(sac_t / _first_at(returns, target), 2)) == (
+        110_000, 1.91)
     assert {_first_at(returns, target, i) for i in range(9)} == {100_000, 110_000}
     below = [(s, round(float(ev[s]["return_mean"]), 1)) for s in ev
              if s >= 110_000 and float(ev[s]["return_mean"]) < target]
@@ -1171,11 +1178,10 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     assert (min(_fails(tv, 460_000)), max(_fails(tv, 460_000))) == (403, 1692)
     steps = (100_000, 150_000, 200_000, 250_000, 300_000, 460_000)
     assert [_ratio(tv, ts, s) for s in steps] == [0.75, 0.7, 0.79, 0.98, 1.16, 1.68]
-    assert [_welch(_fails(tv, s), _fails(ts, s)) for s in (100_000, 150_000, 200_000, 460_000)
-            ] == [1.3, 1.5, 0.9, -2.4]
+    assert [round(_welch(_fails(tv, s), _fails(ts, s)), 1)
+            for s in (100_000, 150_000, 200_000, 460_000)] == [1.3, 1.5, 0.9, -2.4]
     ratios = [_ratio(tv, ts, s) for s in range(200_000, 460_001, 10_000)]
     assert all(a <= b for a, b in zip(ratios, ratios[1:])) and _ratio(tv, ts, 400_000) == 1.5
-    assert round(54.39 / 65.88, 2) == 0.83  # the paper's
     velocity, angle = (tv[460_000][f"violations/joint_{c}_constraint"]
                        for c in ("velocity", "angle"))
     assert (round(velocity, 2), round(angle, 2), round(100 * velocity / (velocity + angle), 1)
@@ -1205,6 +1211,35 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     assert "| SAAC-CVaR | n/a | 1,115.89 ± 440.02 | 963.91 ± 7.66 | +69.1σ **> 2σ** |" in (
         d / "report.md").read_text()
     assert "**Incomplete:** SAAC-CVaR (460,000 of 1,000,000 steps)" in (d / "report.md").read_text()
+    early = [_ratio(tv, ts, s) for s in range(20_000, 60_001, 10_000)]
+    assert (min(early), max(early)) == (1.08, 1.44)
+    assert [s for s in range(20_000, 460_001, 10_000) if _ratio(tv, ts, s) < 1] == list(
+        range(70_000, 250_001, 10_000))
+    other = lambda t, i: sum(added(t, s)[i] for s in chunks if s not in (310_000, 410_000))
+    assert (round(rest(tv) / 9, 1), round(rest(ts) / 9, 2), other(tc, 2)) == (312.9, 0.33, 75)
+    assert round(statistics.mean(_fails(tv, 460_000)) / 54.39, 1) == 20.5  # the paper's, at 1M
+    text = _doc("results.md")
+    for s in ("**held, in a run cut short at 460k.** Its seed mean first reaches f·R* at 110k, "
+              "SAC's at 210k: ×1.91 against the paper's ×2.02 (100k or 110k without any one",
+              "**not by 460k; lower in the mean only from 70k to 250k.** It has more failures "
+              "than SAC at 20k to 60k (1.08 to 1.44 of SAC's), fewer from 70k to 250k (0.75, "
+              "0.70 and 0.79 of SAC's at 100k, 150k and 200k, Welch's t 1.3, 1.5 and 0.9; 0.98 "
+              "at 250k)", "(1.16 at 300k, 1.50 at 400k): 1,115.89 ± 440.02 per seed at 460k "
+              "against SAC's 663.78 ± 308.13, 1.68 of SAC's (t -2.4)",
+              "(901.0, 836.4, 858.6 and 856.1 at 180k, 200k, 270k and 280k); at 360k it is "
+              "963.91 ± 7.66 (SAC's there: 951.91 ± 32.79)", "403 to 1,692, 99.6 % of them",
+              "(1,111.11 and 4.78 joint-angle)", "seven of its 9 seeds fail in every one of the "
+              "16 chunks to 460k and an eighth in 15", "add 90.6 per seed (SAC: 49.4), the other "
+              "14 chunks 312.9 per seed (SAC: 0.33; SAAC-Cons's seed 2, which fails on after "
+              "300k, 75)", "add 180 to 386 each (seed 0: 34), SAC's seeds 7 to 42",
+              "68 failures in 9 seeds by 460k (7.56 ± 4.62; 4 by 100k, 34 by 300k), SAC 2",
+              "3.1e-6 at 50k, 9.3e-13 at 100k and 0.0 in float32 from 380k on",
+              "`q_pi` 70.9 against 42.9 at 100k, 95.7 against 75.7 at 200k and 98.1 against 91.2 "
+              "at 460k (SAAC-Cons, on SAC's twin critics: 43.9, 79.8 and 92.8)",
+              "Its chunk took 8.97 s (the median of 45), its first row 73.0 s",
+              "(98.1 against 91.2 at 460k;", "about 20x the paper's whole-run count (1,115.89 "
+              "against 54.39; 7.56 per seed at c = 1)"):
+        assert s in text, s
 
 
 def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed_logs():
@@ -1216,32 +1251,37 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     (tools/phase_times.py's logs)."""
     runs = ROOT / "docs/runs"
     d = runs / "h200-2026-12-21/chunks"
-    log = (d / "call.log").read_text()
-    left = [tuple(int(x.replace(",", "")) for x in m)
-            for m in re.findall(r"(\d[\d,]*) -> (\d[\d,]*) s left", log)]
-    assert left[0][0] == 1_800 and all(a[1] == b[0] for a, b in zip(left, left[1:]))
-    cost = [a - b for a, b in left]
-    assert (cost, left[-1][1], sum(cost)) == ([576, 308, 90, 669, 6], 151, 1_649)
-    walls = [float(w) for w in re.findall(r"wall_s ([\d.]+)", log)]
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), sum(cost)) == ([576, 308, 90, 669, 6], 151, 1_649)
     assert [round(c - w) for c, w in zip((cost[0], cost[3]), walls)] == [30, 79]  # the starts
     assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
     chunk_log = (d / "chunks-table2-saac-msd-tqc.log").read_text()
     assert chunk_log.count("cut off by RUN_TIMEOUT (280 s)") == 2
     assert "-- no train.csv under /tmp/chunks/table2-saac-msd/table2: no chunk was logged" in (
         chunk_log)
-    rows = {int(s): r for s, r in _by_step(
-        list(csv.DictReader(open(d / "table2-tqc-tqc.csv", newline="")))).items()}
+    rows = _csv_rows(d / "table2-tqc-tqc.csv")
     g = lambda r, s: float(r[s]["time_s"])
     assert (round(g(rows, 10_000), 1), round(g(rows, 30_000), 1)) == (137.7, 160.4)
     assert [round(c, 2) for c in _chunk_times(rows)] == [11.34, 11.36]
     assert [k for k in rows[10_000] if k.startswith("failures_per_seed/")] == [
         f"failures_per_seed/{i}" for i in range(5)]  # a block of 5 seeds
-    tqc = g(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + 151  # SAC's tail
-    assert (round(tqc), round(tqc / 60, 1), round((tqc + 66) / 60, 1)) == (1_412, 23.5, 24.6)
+    d48 = runs / "h100-2026-12-21"  # session 48: table2's SAC tail, the calls' extra time
+    tail = (_runner_seconds(d48 / "chunks/chunks-table2-sac.log", "table2", "sac")
+            - g(_csv_rows(d48 / "chunks/table2-sac-sac.csv"), 30_000))
+    cost48 = _call_costs(d48 / "chunks/call.log")[0]
+    extra = cost48[0] + cost48[1] - _runner_seconds(d48 / "table1/call2.log", "table1", "saac-cons")
+    tqc = g(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + tail
+    assert (round(tail), extra, round(tqc), round(tqc / 60, 1)) == (151, 66, 1_412, 23.5)
+    assert round(280 - 7 - g(rows, 30_000)) == 113  # TQC still running after its last row
+    assert (round((tqc + extra) / 60, 1), round((tqc + extra + 10) / 60, 1)) == (24.6, 24.8)
     # SAAC-CVaR's chunk beside SAAC-Cons's, over the same 45 chunks (20k to 460k)
     tv, tc = _run(f"{S49}/saac-cvar")[1], _run(S48)[1]
     same = [statistics.median(_chunk_times(r, lambda s: s <= 460_000)) for r in (tv, tc)]
     assert [round(m, 2) for m in same] == [8.97, 9.0] and round(same[0] / same[1], 3) == 0.997
+    cons_tail = _runner_seconds(runs / "h100-2026-12-21/table1/call2.log", "table1",
+                                "saac-cons") - g(tc, 1_000_000)
+    cvar = g(tv, 10_000) + 99 * statistics.median(_chunk_times(tv)) + round(cons_tail)
+    assert (round(cons_tail), round(cvar)) == (102, 1_063)
     # the walker's 1M runs: setup (the runner's count less wall_time_s), end (wall_time_s
     # less the last row)
     split = []
@@ -1263,7 +1303,7 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
         assert (cfg["variant"], cfg["task"], cfg["num_envs"], cfg["total_steps"],
                 cfg["eval_mode"], cfg["eval_episodes"]) == (
             m, "quadruped_upright_walk", 10, 2_000, "chunk", 2)
-        rows = {int(r["env_steps"]): r for r in csv.DictReader(open(p / "train.csv"))}
+        rows = _csv_rows(p / "train.csv")
         assert [int(r["updates_in_chunk"]) for r in rows.values()] == [0, 1_000]
         cpu[m] = (phase(r"< saacjax\.trainer\._restore"), phase(r"Program\.chunk call 1"),
                   phase(r"Program\.flush call 1"),
@@ -1276,7 +1316,7 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
                                 155.8)}
     # the same SAAC-MSD program on this CPU, 1 seed of 100 envs to 10k, a row every 1k
     p = runs / "cpu-2026-12-21/phases/saac-msd-10k"
-    rows = {int(r["env_steps"]): r for r in csv.DictReader(open(p / "train.csv"))}
+    rows = _csv_rows(p / "train.csv")
     times = [float(rows[s]["time_s"]) - float(rows[s - 1_000]["time_s"]) for s in sorted(rows)
              if s > 1_000]  # rows 2k to 5k: no update yet; 6k to 10k: 1,000 each
     assert [int(rows[s]["updates_in_chunk"]) for s in rows] == [0] * 5 + [1_000] * 5
@@ -1289,8 +1329,11 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     assert "took 3.3 to 3.4 s a row before the updates start at 5k and 24.0 to 27.3 s" in bench
     for s in ("| 8.97 s (8.84, 9.98; 45): 0.90 ms per env step | 9.00 s over the same 45 |",
               "| 11.35 s (11.34, 11.36; 2): 1.13 ms per env step | no row |",
-              "| 73.0 s | 61.6 s | 137.7 s | over 230 s |", "0.997 of it over the same 45",
-              "138 + 99 x 11.35 + 151 = 1,412 s of the runner's time, 23.5 min, and about 24.6 min",
+              "| 73.0 s | 61.6 s | 137.7 s | none in 281 s of the process |",
+              "0.997 of it over the same 45", "73.0 + 99 x 8.97 + 102 = 1,063 s",
+              "137.7 + 99 x 11.346 + 150.9 = 1,412 s of the runner's time, 23.5 min, on an H200; "
+              "with session 48's 66 s", "about 24.8 min of device time after a quick start",
+              "TQC's own run here was still going 113 s after its last row",
               "SAC 42.5 s and 77.7 s (769 s, 726.5 s, 648.8 s), SAAC-MSD 37.6 s and 69.9 s, "
               "SAAC-Cons 34.1 s and 68.2 s",
               "are 65 s and 95 s of SAC's 311 s"):
@@ -1305,11 +1348,26 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     text = _doc("results.md")
     for s in ("576 + 308 + 90 + 669 + 6 = 1,649 s", "so this start took about 80 s",
               "about 30 s, and packed the run at 460k", "(8.97 s against 9.00 s over the same 45",
-              "at about 1,412 s of the runner's time, 24.6 min of device time",
+              "at about 1,412 s of the runner's time, about 25 min of device time",
               "| 49 (2026-12-21) | 1, 21:21 UTC: 1 H100 (90 s); 90 s | 0 | table1's SAAC-CVaR",
               "So three of the ten machines that started from session 13 on were taken back"):
         assert s in text, s
 
+
+
+def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
+    """tools/phase_times.py, which wrote the committed phases logs above: it wraps each of the
+    trainer's functions it names at start (a name the trainer no longer has fails here, before
+    any training) and hands its arguments to experiments.run; its stamps go to stderr."""
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, str(ROOT / "tools" / "phase_times.py"), "--help"],
+                          capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("usage: python -m experiments.run")
+    stamps = re.findall(r"^T\+ *[\d.]+ (.+)$", done.stderr, re.M)
+    assert stamps == ["wrapper start", "jax imported", "experiments.run imported",
+                      "saacjax.trainer imported"]
 
 def test_compare_runs_finds_where_two_runs_of_one_config_part(tmp_path):
     """tools/compare_runs.py, which tools/gpu_repeat.sh runs on the GPU, on the committed pair

@@ -5,9 +5,12 @@
 # (the commas of METHODS as '_': $OUT's names take letters, digits, '.', '_', '-').
 # A run that RUN_TIMEOUT cuts off is named, and so is one that logged no chunk. A run that
 # ended also has its summary.json copied (<...>.summary.json): its wall_time_s, beside the
-# last row's time_s and the runner's own count, splits the time outside the trainer's clock
-# into the part before it starts and the run's end. Results roots go under CHUNKS (default
-# /tmp/chunks).
+# last row's time_s and the runner's own count, splits the time outside the trainer's rows
+# into the setup before its clock and the run's end (not for a resumed run, whose clock
+# counts its earlier calls; and a spec run again on a warm machine finds its run finished
+# and copies the earlier files). Results roots go under CHUNKS (default /tmp/chunks); a spec
+# whose --set options differ from an earlier run's in the same root is refused there, so
+# give it a CHUNKS of its own.
 # usage: SPECS="table1 sac,saac-msd 60000 9;table1 sac 60000 9" [RUN_TIMEOUT=300] \
 #          [CHUNKS=/tmp/chunks] bash tools/gpu_chunk_times.sh [--set ...]
 set -u

@@ -1,14 +1,19 @@
 """Where a protocol run's time goes, phase by phase: ``experiments.run``'s main under
 timestamps.
 
-usage: python tools/phase_times.py <experiments.run arguments...> 2> phases.log
+usage: python tools/phase_times.py <experiments.run arguments...> 2>&1 | tee phases.log
 
-Prints ``T+<seconds since the process started> <event>`` lines to stderr: the setup before
+Prints ``T+<seconds since the wrapper started> <event>`` lines to stderr: the setup before
 the trainer's clock starts (env, run directory, the jitted init, the logs), each call of the
 training program's chunk and flush, the evaluation and train rows, the final checkpoint
-(orbax's save and wait, the digests, ``verify``) and the summary, each with the XLA backend
-compile and trace time spent inside it (``jax.monitoring``'s duration events). It wraps the
-trainer's functions from outside; nothing in ``saacjax`` is changed.
+(orbax's save and wait, the digests, ``verify``) and the summary. Each wrapped function's
+line gives the XLA backend compile and trace time spent inside it, the chunk's and flush's
+the backend compile (``jax.monitoring``'s duration events; a persistent compilation cache's
+hits send none, so under ``JAX_COMPILATION_CACHE_DIR`` they read as no compile). It wraps
+the trainer's functions from outside, nothing in ``saacjax`` is changed on disk, but it
+waits for the init's, each chunk's and the flush's results, so the init's execution counts
+in the setup rather than in the first row. A wrapped name that the trainer no longer has
+fails at start, before any training: update the list below with the trainer.
 """
 import sys
 import time
