@@ -32,20 +32,19 @@ import jax.monitoring  # noqa: E402
 stamp("jax imported")
 
 _compile = {"backend": 0.0, "trace": 0.0, "lower": 0.0}
+# jax.monitoring's duration events: (the event's name contains, the total it adds to, the
+# label its line prints, the shortest duration that prints one)
+_EVENTS = (("backend_compile", "backend", "backend_compile", 0.0),
+           ("jaxpr_trace", "trace", "trace", 0.5), ("to_mlir", "lower", "lower", 0.5))
 
 
 def _listener(event, duration, **kw):
-    if "backend_compile" in event:
-        _compile["backend"] += duration
-        stamp(f"  [compile] backend_compile {duration:.2f} s")
-    elif "jaxpr_trace" in event:
-        _compile["trace"] += duration
-        if duration > 0.5:
-            stamp(f"  [compile] trace {duration:.2f} s")
-    elif "to_mlir" in event:
-        _compile["lower"] += duration
-        if duration > 0.5:
-            stamp(f"  [compile] lower {duration:.2f} s")
+    for part, total, label, least in _EVENTS:
+        if part in event:
+            _compile[total] += duration
+            if duration > least:
+                stamp(f"  [compile] {label} {duration:.2f} s")
+            return
 
 
 jax.monitoring.register_event_duration_secs_listener(_listener)
@@ -59,21 +58,26 @@ from saacjax import loop, trainer  # noqa: E402
 stamp("saacjax.trainer imported")
 
 
+def _measure(fn, *a, block=False, **k):
+    """fn(*a, **k), waited for when ``block``: (its result, seconds, backend compile and
+    trace seconds spent inside it)."""
+    t, c0 = time.perf_counter(), dict(_compile)
+    out = fn(*a, **k)
+    if block:
+        jax.block_until_ready(out)
+    return (out, time.perf_counter() - t, _compile["backend"] - c0["backend"],
+            _compile["trace"] - c0["trace"])
+
+
 def wrap(obj, name, label=None):
     fn = getattr(obj, name)
     label = label or f"{getattr(obj, '__name__', obj)}.{name}"
 
     def inner(*a, **k):
-        t = time.perf_counter()
         stamp(f"> {label}")
-        c0 = dict(_compile)
-        out = fn(*a, **k)
-        if name == "_restore":  # the init program runs asynchronously: wait for it
-            jax.block_until_ready(out)
-        dc = _compile["backend"] - c0["backend"]
-        dt_ = _compile["trace"] - c0["trace"]
-        stamp(f"< {label}: {time.perf_counter() - t:.2f} s (backend compile {dc:.2f} s, "
-              f"trace {dt_:.2f} s)")
+        # the init program runs asynchronously: wait for it
+        out, secs, backend, trace = _measure(fn, *a, block=name == "_restore", **k)
+        stamp(f"< {label}: {secs:.2f} s (backend compile {backend:.2f} s, trace {trace:.2f} s)")
         return out
 
     setattr(obj, name, inner)
@@ -102,9 +106,8 @@ _dig_t = [0.0, 0]
 
 
 def _digest(p):
-    t = time.perf_counter()
-    out = _dig(p)
-    _dig_t[0] += time.perf_counter() - t
+    out, secs, _, _ = _measure(_dig, p)
+    _dig_t[0] += secs
     _dig_t[1] += 1
     return out
 
@@ -134,20 +137,15 @@ def pinit(self, trainers):
         n = [0]
 
         def g(states, f=f, nm=nm, n=n):
-            t = time.perf_counter()
-            c0 = _compile["backend"]
-            out = f(states)
-            jax.block_until_ready(out)
+            out, secs, backend, _ = _measure(f, states, block=True)
             n[0] += 1
-            stamp(f"  Program.{nm} call {n[0]}: {time.perf_counter() - t:.2f} s "
-                  f"(backend compile {_compile['backend'] - c0:.2f} s)")
+            stamp(f"  Program.{nm} call {n[0]}: {secs:.2f} s (backend compile {backend:.2f} s)")
             return out
 
         setattr(self, nm, g)
 
 
 loop.Program.__init__ = pinit
-
 
 
 def main():
