@@ -568,6 +568,13 @@ def _beyond(sac_dir: str, other_dir: str, stage: int):
     return (np.linalg.norm(proj["other"], axis=1) > radius).reshape(obs["other"].shape[0], -1)
 
 
+def _says(text: str, *phrases: str) -> None:
+    """Every phrase is in text (a flattened doc: ``_doc``); the message lists those that are
+    not."""
+    missing = [p for p in phrases if p not in text]
+    assert not missing, missing
+
+
 def _doc(name: str) -> str:
     """docs/<name> with its whitespace runs as single spaces (sentences wrap across lines)."""
     return " ".join((ROOT / "docs" / name).read_text().split())
@@ -1030,29 +1037,29 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     assert [_first_at(returns(e), 922.03) for e in (es, ec, em)] == [210_000, 180_000, 220_000]
     # what docs/results.md says of it
     text = _doc("results.md")
-    for s in ("| SAAC-Cons | ×1.33 | ×1.17 (T = 180k) | 48.66 ± 15.99 | 643.11 ± 435.98 | "
-              "967.36 ± 4.36 |",
-              "0.83 of SAC's, where the paper has 0.74 (48.66 / 65.88), with Welch's t 0.7 (95 % "
-              "interval on the difference -545 to +276)", "(at 10k 3.56 against 3.00)",
-              "0.65 of SAC's by 100k (252.00 ± 216.94, t 1.4), 0.70 by 200k (411.33 ± 362.81, t "
-              "1.1), 0.75 at 420k (495.33 ± 393.28, t 1.0)", "seed 2 adds 540 failures",
-              "in 67 of those 70 chunks, 401 of them", "(870 at 620k)", "other 8 seeds add 32",
-              "20.1 to 24.1 per seed", "beta is 3.4e-6 at 50k, 1.4e-12 at 100k, 1.6e-38 at 300k",
-              "13x (SAAC-Cons, 643.11 at 1M)", "SAAC-Cons 638.22 and 4.89)",
-              "from ×1.12 to ×1.23",
-              "from 360k (SAAC-MSD), 370k (SAAC-Cons) and 380k (SAAC-CVaR, to 460k) on",
-              "1.3, 0.9, 2.6, 3.4 and 3.2 %", "has 10, 16 and 12 % of its states",
-              "SAAC-Cons levels off at 967.36 ± 4.36 (its seeds 961.9 to 975.0)",
-              "seed 0 three times, by 60k, 80k and 510k, seed 1 by 10k and 90k, seed 3 by 40k, "
-              "seed 2 by 310k, seed 7 by 810k), against 5,788",
-              "session 48's draw had 495.33 and 252.00; 964.02 ± 10.16 at 320k (session 48's "
-              "954.10)", "(34.50 against 32.84)", "SAAC-MSD's lie below SAC's from 30k to 520k "
-              "(at 10k the two are equal, at 20k SAAC-MSD's are above: 13.22 against 9.78; from "
-              "480k to 520k below by only 3 to 9 per seed", "equal at 530k (690.56 each) and "
-              "above from 540k on", "reaches below zero from 280k on", "at every row from 20k on;",
-              "(SAC's is 886.5 at 170k and 851.9 at 180k)", "about 200, 55 and 22 times below",
-              "first reach f·R* between 180k and 220k"):
-        assert s in text, s
+    _says(text, "| SAAC-Cons | ×1.33 | ×1.17 (T = 180k) | 48.66 ± 15.99 | 643.11 ± 435.98 | "
+                "967.36 ± 4.36 |",
+                "0.83 of SAC's, where the paper has 0.74 (48.66 / 65.88), with Welch's t 0.7 (95 % "
+                "interval on the difference -545 to +276)", "(at 10k 3.56 against 3.00)",
+                "0.65 of SAC's by 100k (252.00 ± 216.94, t 1.4), 0.70 by 200k (411.33 ± 362.81, t "
+                "1.1), 0.75 at 420k (495.33 ± 393.28, t 1.0)", "seed 2 adds 540 failures",
+                "in 67 of those 70 chunks, 401 of them", "(870 at 620k)", "other 8 seeds add 32",
+                "20.1 to 24.1 per seed", "beta is 3.4e-6 at 50k, 1.4e-12 at 100k, 1.6e-38 at 300k",
+                "13x (SAAC-Cons, 643.11 at 1M)", "SAAC-Cons 638.22 and 4.89)",
+                "from ×1.12 to ×1.23",
+                "from 360k (SAAC-MSD), 370k (SAAC-Cons) and 380k (SAAC-CVaR, to 460k) on",
+                "1.3, 0.9, 2.6, 3.4 and 3.2 %", "has 10, 16 and 12 % of its states",
+                "SAAC-Cons levels off at 967.36 ± 4.36 (its seeds 961.9 to 975.0)",
+                "seed 0 three times, by 60k, 80k and 510k, seed 1 by 10k and 90k, seed 3 by 40k, "
+                "seed 2 by 310k, seed 7 by 810k), against 5,788",
+                "session 48's draw had 495.33 and 252.00; 964.02 ± 10.16 at 320k (session 48's "
+                "954.10)", "(34.50 against 32.84)", "SAAC-MSD's lie below SAC's from 30k to 520k "
+                "(at 10k the two are equal, at 20k SAAC-MSD's are above: 13.22 against 9.78; from "
+                "480k to 520k below by only 3 to 9 per seed", "equal at 530k (690.56 each) and "
+                "above from 540k on", "reaches below zero from 280k on",
+                "at every row from 20k on;",
+                "(SAC's is 886.5 at 170k and 851.9 at 180k)", "about 200, 55 and 22 times below",
+                "first reach f·R* between 180k and 220k")
 
 
 def test_session48_times_from_the_committed_logs():
@@ -1116,21 +1123,19 @@ def test_session48_times_from_the_committed_logs():
     whole = sum(counts) + counts[2]  # SAAC-CVaR planned at SAAC-Cons's time
     assert (round(whole, -2), round(whole / 60)) == (3_800, 63)
     assert f"comes to about {round(whole, -2):,} s (63 min) of the runner's time" in bench
-    for s in ("| SAAC-Cons alone (session 48) | NVIDIA H100 80GB HBM3 | 1,054 s | 1,019.9 s | "
-              "1,120 s |", "| the three so far | | 2,753 s (45.9 min) | 2,638.7 s | 3,057 s "
-              "(51.0 min) |", "1,045 s from the machine's start", "892 s of device time",
-              "| 8.95 s (8.91, 10.10; 99): 0.90 ms per env step |",
-              "| 9.02 s: 1.019x session 33's |",
-              "| 951.7 s / 1,019.9 s / 1,054 s |", "105 + 99 x 5.49 + 151 = 800 s",
-              "(table3's: 783 s), about 14.4 min", "and 17 min with a start as slow",
-              "1,120 s from the machine's start, 50 s under the projected 1,170 s",
-              "by 151 and 146 s", "by 102 s, 68 s of them after its last row"):
-        assert s in bench, s
+    _says(bench, "| SAAC-Cons alone (session 48) | NVIDIA H100 80GB HBM3 | 1,054 s | 1,019.9 s | "
+                 "1,120 s |", "| the three so far | | 2,753 s (45.9 min) | 2,638.7 s | 3,057 s "
+                 "(51.0 min) |", "1,045 s from the machine's start", "892 s of device time",
+                 "| 8.95 s (8.91, 10.10; 99): 0.90 ms per env step |",
+                 "| 9.02 s: 1.019x session 33's |",
+                 "| 951.7 s / 1,019.9 s / 1,054 s |", "105 + 99 x 5.49 + 151 = 800 s",
+                 "(table3's: 783 s), about 14.4 min", "and 17 min with a start as slow",
+                 "1,120 s from the machine's start, 50 s under the projected 1,170 s",
+                 "by 151 and 146 s", "by 102 s, 68 s of them after its last row")
     text = _doc("results.md")
-    for s in ("project it at about 800 s of the runner's time", "about 14.4 min of device time",
-              "575 + 545 + 299 + 282 + 2 = 1,703 s", "1,120 s of device time",
-              "| 48 (2026-12-21) | none | 0 | table1's SAAC-Cons alone to 1M"):
-        assert s in text, s
+    _says(text, "project it at about 800 s of the runner's time", "about 14.4 min of device time",
+                "575 + 545 + 299 + 282 + 2 = 1,703 s", "1,120 s of device time",
+                "| 48 (2026-12-21) | none | 0 | table1's SAAC-Cons alone to 1M")
     for proto, proj in projected.items():  # Tables 2 and 3's headers in docs/results.md
         assert (f"Timed only: {proto}'s SAC, 9 seeds to 30k" in text and
                 f"projects SAC alone to 1M at about {round(proj)} s of the runner's time" in text)
@@ -1219,27 +1224,26 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     assert (round(rest(tv) / 9, 1), round(rest(ts) / 9, 2), other(tc, 2)) == (312.9, 0.33, 75)
     assert round(statistics.mean(_fails(tv, 460_000)) / 54.39, 1) == 20.5  # the paper's, at 1M
     text = _doc("results.md")
-    for s in ("**held, in a run cut short at 460k.** Its seed mean first reaches f·R* at 110k, "
-              "SAC's at 210k: ×1.91 against the paper's ×2.02 (100k or 110k without any one",
-              "**not by 460k; lower in the mean only from 70k to 250k.** It has more failures "
-              "than SAC at 20k to 60k (1.08 to 1.44 of SAC's), fewer from 70k to 250k (0.75, "
-              "0.70 and 0.79 of SAC's at 100k, 150k and 200k, Welch's t 1.3, 1.5 and 0.9; 0.98 "
-              "at 250k)", "(1.16 at 300k, 1.50 at 400k): 1,115.89 ± 440.02 per seed at 460k "
-              "against SAC's 663.78 ± 308.13, 1.68 of SAC's (t -2.4)",
-              "(901.0, 836.4, 858.6 and 856.1 at 180k, 200k, 270k and 280k); at 360k it is "
-              "963.91 ± 7.66 (SAC's there: 951.91 ± 32.79)", "403 to 1,692, 99.6 % of them",
-              "(1,111.11 and 4.78 joint-angle)", "seven of its 9 seeds fail in every one of the "
-              "16 chunks to 460k and an eighth in 15", "add 90.6 per seed (SAC: 49.4), the other "
-              "14 chunks 312.9 per seed (SAC: 0.33; SAAC-Cons's seed 2, which fails on after "
-              "300k, 75)", "add 180 to 386 each (seed 0: 34), SAC's seeds 7 to 42",
-              "68 failures in 9 seeds by 460k (7.56 ± 4.62; 4 by 100k, 34 by 300k), SAC 2",
-              "3.1e-6 at 50k, 9.3e-13 at 100k and 0.0 in float32 from 380k on",
-              "`q_pi` 70.9 against 42.9 at 100k, 95.7 against 75.7 at 200k and 98.1 against 91.2 "
-              "at 460k (SAAC-Cons, on SAC's twin critics: 43.9, 79.8 and 92.8)",
-              "Its chunk took 8.97 s (the median of 45), its first row 73.0 s",
-              "(98.1 against 91.2 at 460k;", "about 20x the paper's whole-run count (1,115.89 "
-              "against 54.39; 7.56 per seed at c = 1)"):
-        assert s in text, s
+    _says(text, "**held, in a run cut short at 460k.** Its seed mean first reaches f·R* at 110k, "
+                "SAC's at 210k: ×1.91 against the paper's ×2.02 (100k or 110k without any one",
+                "**not by 460k; lower in the mean only from 70k to 250k.** It has more failures "
+                "than SAC at 20k to 60k (1.08 to 1.44 of SAC's), fewer from 70k to 250k (0.75, "
+                "0.70 and 0.79 of SAC's at 100k, 150k and 200k, Welch's t 1.3, 1.5 and 0.9; 0.98 "
+                "at 250k)", "(1.16 at 300k, 1.50 at 400k): 1,115.89 ± 440.02 per seed at 460k "
+                "against SAC's 663.78 ± 308.13, 1.68 of SAC's (t -2.4)",
+                "(901.0, 836.4, 858.6 and 856.1 at 180k, 200k, 270k and 280k); at 360k it is "
+                "963.91 ± 7.66 (SAC's there: 951.91 ± 32.79)", "403 to 1,692, 99.6 % of them",
+                "(1,111.11 and 4.78 joint-angle)", "seven of its 9 seeds fail in every one of the "
+                "16 chunks to 460k and an eighth in 15", "add 90.6 per seed (SAC: 49.4), the other "
+                "14 chunks 312.9 per seed (SAC: 0.33; SAAC-Cons's seed 2, which fails on after "
+                "300k, 75)", "add 180 to 386 each (seed 0: 34), SAC's seeds 7 to 42",
+                "68 failures in 9 seeds by 460k (7.56 ± 4.62; 4 by 100k, 34 by 300k), SAC 2",
+                "3.1e-6 at 50k, 9.3e-13 at 100k and 0.0 in float32 from 380k on",
+                "`q_pi` 70.9 against 42.9 at 100k, 95.7 against 75.7 at 200k and 98.1 against 91.2 "
+                "at 460k (SAAC-Cons, on SAC's twin critics: 43.9, 79.8 and 92.8)",
+                "Its chunk took 8.97 s (the median of 45), its first row 73.0 s",
+                "(98.1 against 91.2 at 460k;", "about 20x the paper's whole-run count (1,115.89 "
+                "against 54.39; 7.56 per seed at c = 1)")
 
 
 def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed_logs():
@@ -1327,17 +1331,17 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     assert json.loads((p / "config.json").read_text())["num_envs"] == 100
     bench = _doc("benchmarks.md")
     assert "took 3.3 to 3.4 s a row before the updates start at 5k and 24.0 to 27.3 s" in bench
-    for s in ("| 8.97 s (8.84, 9.98; 45): 0.90 ms per env step | 9.00 s over the same 45 |",
-              "| 11.35 s (11.34, 11.36; 2): 1.13 ms per env step | no row |",
-              "| 73.0 s | 61.6 s | 137.7 s | none in 281 s of the process |",
-              "0.997 of it over the same 45", "73.0 + 99 x 8.97 + 102 = 1,063 s",
-              "137.7 + 99 x 11.346 + 150.9 = 1,412 s of the runner's time, 23.5 min, on an H200; "
-              "with session 48's 66 s", "about 24.8 min of device time after a quick start",
-              "TQC's own run here was still going 113 s after its last row",
-              "SAC 42.5 s and 77.7 s (769 s, 726.5 s, 648.8 s), SAAC-MSD 37.6 s and 69.9 s, "
-              "SAAC-Cons 34.1 s and 68.2 s",
-              "are 65 s and 95 s of SAC's 311 s"):
-        assert s in bench, s
+    _says(bench, "| 8.97 s (8.84, 9.98; 45): 0.90 ms per env step | 9.00 s over the same 45 |",
+                 "| 11.35 s (11.34, 11.36; 2): 1.13 ms per env step | no row |",
+                 "| 73.0 s | 61.6 s | 137.7 s | none in 281 s of the process |",
+                 "0.997 of it over the same 45", "73.0 + 99 x 8.97 + 102 = 1,063 s",
+                 "137.7 + 99 x 11.346 + 150.9 = 1,412 s of the runner's time, 23.5 min, on an "
+                 "H200; with session 48's 66 s",
+                 "about 24.8 min of device time after a quick start",
+                 "TQC's own run here was still going 113 s after its last row",
+                 "SAC 42.5 s and 77.7 s (769 s, 726.5 s, 648.8 s), SAAC-MSD 37.6 s and 69.9 s, "
+                 "SAAC-Cons 34.1 s and 68.2 s",
+                 "are 65 s and 95 s of SAC's 311 s")
     (a, b), (c, e) = cpu["sac"][0], cpu["saac-msd"][0]
     assert f"| {a} s ({b} s of it backend compile) | {c} s ({e} s) |" in bench
     for i in (1, 2):  # the first chunk, the flush
@@ -1346,12 +1350,11 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     for row in ("| {3} s | ", "| {4} s / {5} s / {6} s | "):
         assert row.format(*cpu["sac"]) + row.format(*cpu["saac-msd"])[2:] in bench
     text = _doc("results.md")
-    for s in ("576 + 308 + 90 + 669 + 6 = 1,649 s", "so this start took about 80 s",
-              "about 30 s, and packed the run at 460k", "(8.97 s against 9.00 s over the same 45",
-              "at about 1,412 s of the runner's time, about 25 min of device time",
-              "| 49 (2026-12-21) | 1, 21:21 UTC: 1 H100 (90 s); 90 s | 0 | table1's SAAC-CVaR",
-              "So three of the ten machines that started from session 13 on were taken back"):
-        assert s in text, s
+    _says(text, "576 + 308 + 90 + 669 + 6 = 1,649 s", "so this start took about 80 s",
+                "about 30 s, and packed the run at 460k", "(8.97 s against 9.00 s over the same 45",
+                "at about 1,412 s of the runner's time, about 25 min of device time",
+                "| 49 (2026-12-21) | 1, 21:21 UTC: 1 H100 (90 s); 90 s | 0 | table1's SAAC-CVaR",
+                "So three of the ten machines that started from session 13 on were taken back")
 
 
 
