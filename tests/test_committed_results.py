@@ -999,10 +999,11 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
         961.9, 975.0]
     assert [round(float(e[s]["return_mean"]), 2) for e, s in (
         (ec, 320_000), (ep, 320_000), (ec, 0), (ep, 0))] == [954.1, 964.02, 32.84, 34.5]
-    # the joined report: session 32's SAC, 33's SAAC-MSD and 48's SAAC-Cons
+    # the joined report: session 32's SAC, 33's SAAC-MSD and 48's SAAC-Cons (and, since
+    # session 50, its SAAC-CVaR: test_session50_...)
     exp = ROOT / "docs/runs" / S33 / "table1"
-    assert json.loads((exp / "joined.json").read_text()) == {
-        "joined": ["../table1-saac-msd", "../../h100-2026-12-21/table1"]}
+    assert json.loads((exp / "joined.json").read_text())["joined"][:2] == [
+        "../table1-saac-msd", "../../h100-2026-12-21/table1"]
     assert "| SAAC-Cons | ×1.17 (T=180,000) | 643.11 ± 435.98 | 967.36 ± 4.36 | +37.2σ" in (
         exp / "report.md").read_text()
     # Fig. 5: the share of its states beyond the radius that holds 99 % of SAC's
@@ -1047,7 +1048,8 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
                 "20.1 to 24.1 per seed", "beta is 3.4e-6 at 50k, 1.4e-12 at 100k, 1.6e-38 at 300k",
                 "13x (SAAC-Cons, 643.11 at 1M)", "SAAC-Cons 638.22 and 4.89)",
                 "from ×1.12 to ×1.23",
-                "from 360k (SAAC-MSD), 370k (SAAC-Cons) and 380k (SAAC-CVaR, to 460k) on",
+                "from 360k (SAAC-MSD, and SAAC-CVaR in session 50's run), 370k (SAAC-Cons) and "
+                "380k (session 49's SAAC-CVaR, to 460k) on",
                 "1.3, 0.9, 2.6, 3.4 and 3.2 %", "has 10, 16 and 12 % of its states",
                 "SAAC-Cons levels off at 967.36 ± 4.36 (its seeds 961.9 to 975.0)",
                 "seed 0 three times, by 60k, 80k and 510k, seed 1 by 10k and 90k, seed 3 by 40k, "
@@ -1116,16 +1118,13 @@ def test_session48_times_from_the_committed_logs():
               for e, m in parts]
     summaries = [json.loads((ROOT / "docs/runs" / e / m / "summary.json").read_text())[
         "wall_time_s"] for e, m in parts]
-    counted = [892, 1_045, cost[0] + cost[1]]  # sessions 32's and 33's: their sections' counts
     assert (counts, [round(w, 1) for w in summaries]) == (
         [769, 930, 1_054], [726.5, 892.4, 1019.9])
-    assert (sum(counts), round(sum(summaries), 1), sum(counted)) == (2_753, 2638.7, 3_057)
-    whole = sum(counts) + counts[2]  # SAAC-CVaR planned at SAAC-Cons's time
+    whole = sum(counts) + counts[2]  # SAAC-CVaR planned at SAAC-Cons's time (session 48)
     assert (round(whole, -2), round(whole / 60)) == (3_800, 63)
-    assert f"comes to about {round(whole, -2):,} s (63 min) of the runner's time" in bench
+    assert f"at about {round(whole, -2):,} s (63 min) of the runner's time" in bench
     _says(bench, "| SAAC-Cons alone (session 48) | NVIDIA H100 80GB HBM3 | 1,054 s | 1,019.9 s | "
-                 "1,120 s |", "| the three so far | | 2,753 s (45.9 min) | 2,638.7 s | 3,057 s "
-                 "(51.0 min) |", "1,045 s from the machine's start", "892 s of device time",
+                 "1,120 s |", "1,045 s from the machine's start", "892 s of device time",
                  "| 8.95 s (8.91, 10.10; 99): 0.90 ms per env step |",
                  "| 9.02 s: 1.019x session 33's |",
                  "| 951.7 s / 1,019.9 s / 1,054 s |", "105 + 99 x 5.49 + 151 = 800 s",
@@ -1145,7 +1144,8 @@ S49 = "h100-2026-12-21/table1-saac-cvar-partial"  # session 49's SAAC-CVaR alone
 
 
 def test_session49_saac_cvar_to_460k_from_the_committed_logs():
-    """docs/results.md's "Session 49's SAAC-CVaR, to 460k" and its two verdicts, from
+    """docs/results.md's "Session 49's SAAC-CVaR, to 460k" (Table 1's verdicts until session
+    50's run to 1M), from
     session 49's SAAC-CVaR alone (one H100, 9 seeds, 100 envs per seed; session 32's config
     but the variant, with no Fig. 5 stages), whose machine was taken back after the first
     call had packed it at 460k: ×1.91 (T = 110k, 100k or 110k without any one seed),
@@ -1222,17 +1222,16 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
         range(70_000, 250_001, 10_000))
     other = lambda t, i: sum(added(t, s)[i] for s in chunks if s not in (310_000, 410_000))
     assert (round(rest(tv) / 9, 1), round(rest(ts) / 9, 2), other(tc, 2)) == (312.9, 0.33, 75)
-    assert round(statistics.mean(_fails(tv, 460_000)) / 54.39, 1) == 20.5  # the paper's, at 1M
     text = _doc("results.md")
-    _says(text, "**held, in a run cut short at 460k.** Its seed mean first reaches f·R* at 110k, "
-                "SAC's at 210k: ×1.91 against the paper's ×2.02 (100k or 110k without any one",
-                "**not by 460k; lower in the mean only from 70k to 250k.** It has more failures "
-                "than SAC at 20k to 60k (1.08 to 1.44 of SAC's), fewer from 70k to 250k (0.75, "
-                "0.70 and 0.79 of SAC's at 100k, 150k and 200k, Welch's t 1.3, 1.5 and 0.9; 0.98 "
-                "at 250k)", "(1.16 at 300k, 1.50 at 400k): 1,115.89 ± 440.02 per seed at 460k "
-                "against SAC's 663.78 ± 308.13, 1.68 of SAC's (t -2.4)",
+    _says(text, "Against session 32's SAC: T = 110k, ×1.91 (100k or 110k without any one of its "
+                "seeds)", "It had more failures than SAC at 20k to 60k (1.08 to 1.44 of SAC's), "
+                "fewer from 70k to 250k (0.75, 0.70 and 0.79 of SAC's at 100k, 150k and 200k, "
+                "Welch's t 1.3, 1.5 and 0.9; 0.98 at 250k)", "(1.16 at 300k, 1.50 at 400k)",
+                "1,115.89 ± 440.02 per seed at 460k against SAC's 663.78 ± 308.13 there, 1.68 of "
+                "SAC's (t -2.4)",
                 "(901.0, 836.4, 858.6 and 856.1 at 180k, 200k, 270k and 280k); at 360k it is "
-                "963.91 ± 7.66 (SAC's there: 951.91 ± 32.79)", "403 to 1,692, 99.6 % of them",
+                "963.91 ± 7.66 (SAC's there: 951.91 ± 32.79)",
+                "403 to 1,692 per seed, 99.6 % of them",
                 "(1,111.11 and 4.78 joint-angle)", "seven of its 9 seeds fail in every one of the "
                 "16 chunks to 460k and an eighth in 15", "add 90.6 per seed (SAC: 49.4), the other "
                 "14 chunks 312.9 per seed (SAC: 0.33; SAAC-Cons's seed 2, which fails on after "
@@ -1242,8 +1241,7 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
                 "`q_pi` 70.9 against 42.9 at 100k, 95.7 against 75.7 at 200k and 98.1 against 91.2 "
                 "at 460k (SAAC-Cons, on SAC's twin critics: 43.9, 79.8 and 92.8)",
                 "Its chunk took 8.97 s (the median of 45), its first row 73.0 s",
-                "(98.1 against 91.2 at 460k;", "about 20x the paper's whole-run count (1,115.89 "
-                "against 54.39; 7.56 per seed at c = 1)")
+                "(98.1 against 91.2 at 460k;")
 
 
 def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed_logs():
@@ -1353,9 +1351,257 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     _says(text, "576 + 308 + 90 + 669 + 6 = 1,649 s", "so this start took about 80 s",
                 "about 30 s, and packed the run at 460k", "(8.97 s against 9.00 s over the same 45",
                 "at about 1,412 s of the runner's time, about 25 min of device time",
-                "| 49 (2026-12-21) | 1, 21:21 UTC: 1 H100 (90 s); 90 s | 0 | table1's SAAC-CVaR",
-                "So three of the ten machines that started from session 13 on were taken back")
+                "| 49 (2026-12-21) | 1, 21:21 UTC: 1 H100 (90 s); 90 s | 0 | table1's SAAC-CVaR")
 
+
+
+S50 = "h200-2026-12-21/table1/saac-cvar"  # session 50's SAAC-CVaR alone, to 1M, on an H200
+
+
+def test_session50_saac_cvar_row_and_verdicts_rebuild_from_the_committed_logs():
+    """Table 1's SAAC-CVaR row and its two verdicts in docs/results.md, from session 50's
+    SAAC-CVaR alone (one H200, 9 seeds, 100 envs per seed, session 32's config but the
+    variant): ×1.75 (T = 120k for every leave-one-out), 2,141.78 ± 840.49 failures at 1M
+    against SAC's 777.78 ± 326.19 (2.75, Welch's t -4.3), lower only from 60k to 270k and
+    apart from SAC's ± 1 σ band from 840k; the failures after 300k outside the episode-start
+    chunks; the evaluation episodes' failures; c = 1; beta; the Q estimates; against session
+    49's draw at 460k; the joined report's row and the ranking of the four."""
+    (cs, ts, es), (_, tm, _), _ = _session33()
+    _, tc, _ = _run(S48)
+    cv, tv, ev = _run(S50)
+    _, tp, ep = _run(f"{S49}/saac-cvar")
+    assert {k for k in cv if cv[k] != cs.get(k)} == {"variant", "run_dir", "eval_obs_steps"}
+    assert (cv["variant"], cv["eval_obs_steps"], max(tv), max(ev)) == (
+        "saac-cvar", [], 1_000_000, 1_000_000)
+    d = ROOT / "docs/runs" / S50
+    env = read_jsonl(d / "environment.jsonl")
+    assert [(r["device_kind"], r["xla_flags"], r["platform_version"], r["packages"]["jax"])
+            for r in env] == [("NVIDIA H200", "", "cuda 13000", "0.11.2")]
+    assert (d.parent / "card.txt").read_text().strip() == "NVIDIA H200"
+    assert "the run goes on: make the next call now" in (d.parent / "call1.log").read_text()
+    assert "the run ended: rc 0" in (d.parent / "call2.log").read_text()
+    # efficiency against session 32's SAC
+    target = 922.03
+    returns = lambda e: {s: e[s]["return"] for s in e if s > 0}
+    sac_t = _first_at(returns(es), target)
+    assert (_first_at(returns(ev), target), round(sac_t / _first_at(returns(ev), target), 2)) == (
+        120_000, 1.75)
+    assert {_first_at(returns(ev), target, i) for i in range(9)} == {120_000}
+    assert _first_at(returns(ep), target) == 110_000  # session 49's draw
+    below = [(s, round(float(ev[s]["return_mean"]), 1)) for s in sorted(ev)
+             if s >= 120_000 and float(ev[s]["return_mean"]) < target]
+    assert below == [(170_000, 918.2), (180_000, 839.8)]
+    final = ev[1_000_000]["return"]
+    assert (_mean_sd(final), round(min(final), 1), round(max(final), 1)) == (
+        (973.79, 4.79), 963.3, 979.7)
+    # failures against SAC's
+    f1 = _fails(tv, 1_000_000)
+    assert (_mean_sd(f1), min(f1), max(f1), statistics.median(f1)) == (
+        (2141.78, 840.49), 945, 4002, 2110)
+    assert statistics.median(_fails(ts, 1_000_000)) == 878
+    worst = max(_fails(ts, 1_000_000))
+    assert (sum(x > worst for x in f1), worst) == (8, 1313)
+    assert (_ratio(tv, ts, 1_000_000), round(_welch(f1, _fails(ts, 1_000_000)), 1),
+            _interval(f1, _fails(ts, 1_000_000))) == (2.75, -4.3, (657, 2071))
+    assert [(_ratio(tv, ts, s), round(_welch(_fails(tv, s), _fails(ts, s)), 1))
+            for s in (100_000, 200_000, 250_000)] == [(0.79, 1.1), (0.83, 0.8), (0.95, 0.2)]
+    assert [_ratio(tv, ts, s) for s in (300_000, 460_000, 600_000, 800_000)] == [
+        1.07, 1.47, 1.82, 2.27]
+    rows = range(10_000, 1_000_001, 10_000)
+    assert [s for s in rows if _ratio(tv, ts, s) < 1] == list(range(60_000, 270_001, 10_000))
+    mean = lambda r, s: statistics.mean(_fails(r, s))
+    assert [s for s in rows if mean(tv, s) > mean(ts, s)] == [
+        *range(10_000, 50_001, 10_000), *range(280_000, 1_000_001, 10_000)]
+    sd = lambda r, s: statistics.pstdev(_fails(r, s))
+    apart = [s for s in rows if mean(tv, s) - sd(tv, s) > mean(ts, s) + sd(ts, s)]
+    assert apart == list(range(840_000, 1_000_001, 10_000))
+    # after 300k: the seven chunks that hold each env's first 100 steps, and the other 63
+    added = lambda t, s: [a - b for a, b in zip(_fails(t, s), _fails(t, s - 10_000))]
+    chunks = range(310_000, 1_000_001, 10_000)
+    starts = range(310_000, 1_000_000, 100_000)
+    per_seed = lambda t, keep: [sum(added(t, s)[i] for s in chunks if keep(s)) for i in range(9)]
+    late = lambda t: statistics.mean(per_seed(t, lambda s: True))
+    at_start = lambda t: statistics.mean(per_seed(t, lambda s: s in starts))
+    assert [round(x, 1) for x in (late(tv), late(ts), at_start(tv), at_start(ts))] == [
+        1487.7, 163.8, 310.2, 162.9]
+    rest = lambda t: per_seed(t, lambda s: s not in starts)
+    assert (round(statistics.mean(rest(tv)), 1), sum(rest(ts))) == (1177.4, 8)
+    failing = [sum(added(tv, s)[i] > 0 for s in chunks) for i in range(9)]
+    assert (len(chunks), min(failing), max(failing)) == (70, 52, 70)
+    tail = [sum(added(tv, s)) / 9 for s in range(920_000, 1_000_001, 10_000)]
+    assert round(statistics.mean(tail), 1) == 20.6
+    # the deterministic evaluation episodes: failing steps an episode, seed mean
+    evals = {e: json.loads((ROOT / "docs/runs" / e / "summary.json").read_text())[
+        "final_eval"]["failures_mean"] for e in (S50, f"{S33}/table1/sac", S48,
+                                                 f"{S33}/table1-saac-msd/saac-msd")}
+    assert [round(v, 2) for v in evals.values()] == [2.78, 0.17, 0.23, 0.17]
+    velocity, angle = (tv[1_000_000][f"violations/joint_{c}_constraint"]
+                       for c in ("velocity", "angle"))
+    assert (round(velocity, 2), round(angle, 2), round(100 * velocity / (velocity + angle), 1)
+            ) == (2140.22, 1.56, 99.9)
+    beta = [f"{float(tv[s]['beta']):.1e}" for s in (50_000, 100_000, 300_000)]
+    assert beta == ["3.6e-06", "1.1e-12", "8.8e-39"]
+    assert min(s for s in tv if all(float(tv[r]["beta"]) == 0.0 for r in tv if r >= s)) == 360_000
+    q = lambda t: [round(float(t[s]["q_pi"]), 1) for s in (100_000, 460_000, 1_000_000)]
+    assert (q(tv), q(ts)) == ([63.8, 98.0, 99.0], [42.9, 91.2, 96.3])
+    c1 = lambda t, s: t[s]["failures_per_seed_at/c=1"]
+    assert (sum(c1(tv, 1_000_000)), _mean_sd(c1(tv, 1_000_000)), sum(c1(ts, 1_000_000))) == (
+        275, (30.56, 26.51), 3)
+    assert round(statistics.mean(c1(tv, 1_000_000)) / 54.39, 2) == 0.56  # the paper's count
+    assert (sum(c1(tv, 460_000)), sum(c1(tp, 460_000))) == (98, 68)
+    # against session 49's draw at 460k (an H100)
+    assert (_mean_sd(_fails(tv, 460_000)), _ratio(tv, tp, 460_000),
+            round(_welch(_fails(tv, 460_000), _fails(tp, 460_000)), 1)) == (
+        (977.22, 380.18), 0.88, 0.7)
+    # against the paper, and the ranking of the four
+    paper = {"sac": 65.88, "saac-cons": 48.66, "saac-cvar": 54.39, "saac-msd": 19.31}
+    ours = {"sac": ts, "saac-cons": tc, "saac-cvar": tv, "saac-msd": tm}
+    at1m = {m: statistics.mean(_fails(r, 1_000_000)) for m, r in ours.items()}
+    assert (round(at1m["saac-cvar"] / paper["saac-cvar"]), round(9 * at1m["saac-cvar"])) == (
+        39, 19_276)
+    assert sorted(paper, key=paper.get) == ["saac-msd", "saac-cons", "saac-cvar", "sac"]
+    assert sorted(at1m, key=at1m.get) == ["saac-cons", "sac", "saac-msd", "saac-cvar"]
+    # the reports: its own, and the joined table of the four
+    assert "| SAAC-CVaR | n/a | 2,141.78 ± 840.49 | 973.79 ± 4.79 | +135.8σ **> 2σ** |" in (
+        d.parent / "report.md").read_text()
+    exp = ROOT / "docs/runs" / S33 / "table1"
+    assert json.loads((exp / "joined.json").read_text()) == {"joined": [
+        "../table1-saac-msd", "../../h100-2026-12-21/table1", "../../h200-2026-12-21/table1"]}
+    joined = (exp / "report.md").read_text()
+    _says(joined, "| SAAC-CVaR | ×1.75 (T=120,000) | 2,141.78 ± 840.49 | 973.79 ± 4.79 | "
+                  "+135.8σ **> 2σ** |", "| SAAC-CVaR | 30.56 ± 26.51 |")
+    assert "**Incomplete:**" not in joined
+    text = _doc("results.md")
+    _says(text, "| SAAC-CVaR | ×2.02 | ×1.75 (T = 120k) | 54.39 ± 15.37 | 2,141.78 ± 840.49 | "
+                "973.79 ± 4.79 |", "Ours, **complete**: all four rows",
+                "**held, by less than the paper's.** Its seed mean first reaches f·R* at 120k, "
+                "SAC's at 210k: ×1.75 against the paper's ×2.02 (120k without any one of its "
+                "seeds)", "(918.2 and 839.8 at 170k and 180k)", "reached it at 110k (×1.91;",
+                "**did not hold; it fails more, and increasingly so.** At 1M it has 2,141.78 ± "
+                "840.49 failures per seed against SAC's 777.78 ± 326.19: 2.75 of SAC's, where the "
+                "paper has 0.83 (54.39 / 65.88), with Welch's t -4.3 (95 % interval on the "
+                "difference +657 to +2,071)", "lower in the mean only from 60k to 270k (0.79, 0.83 "
+                "and 0.95 of SAC's at 100k, 200k and 250k, Welch's t 1.1, 0.8 and 0.2)",
+                "1.07 at 300k, 1.47 at 460k, 1.82 at 600k, 2.27 at 800k",
+                "945 to 4,002, median 2,110 against SAC's 878; 8 of the 9 lie above SAC's worst "
+                "seed (1,313)", "adds 1,487.7 per seed (SAC: 163.8), 310.2 of them in the seven "
+                "chunks that hold each env's first 100 steps (SAC: 162.9) and 1,177.4 in the other "
+                "63 (SAC's 9 seeds: 8 in all); every seed fails in 52 to 70 of those 70 chunks",
+                "(20.6 from 920k to 1M outside the episode starts)",
+                "2.78 failing steps an episode at 1M, the seed mean in `summary.json`, against "
+                "0.17 to 0.23 for the other three", "99.9 % of them are joint-velocity violations",
+                "beta is 3.6e-6 at 50k, 1.1e-12 at 100k, 8.8e-39 at 300k and 0.0 in float32 from "
+                "360k on", "(`q_pi` 63.8 against 42.9 at 100k, 98.0 against 91.2 at 460k, 99.0 "
+                "against 96.3 at 1M)", "275 failures in 9 seeds (30.56 ± 26.51 per seed; SAC 3)",
+                "(0.56 of the paper's 54.39)", "and 39x (SAAC-CVaR, 2,141.78 at 1M) the paper's",
+                "of SAAC-CVaR's, 99.9 % (2,140.22 and 1.56)", "SAAC-CVaR has 275, against 19,276",
+                "SAAC-CVaR, the highest, at 973.79 ± 4.79 (its seeds 963.3 to 979.7)",
+                "SAAC-CVaR's lie above SAC's from 10k to 50k, below from 60k to 270k and above "
+                "from 280k on, and keep rising: 2.75 times SAC's at 1M",
+                "SAAC-CVaR's lies wholly above SAC's from 840k on", "SAAC-CVaR's rise faster and "
+                "reach it at 120k", "+136σ for SAAC-CVaR",
+                "Session 50's draw had 977.22 ± 380.18 at 460k (1.47 of SAC's; Welch's t between "
+                "the two draws 0.7) and 98 failures at c = 1 by then, against this one's 68",
+                "(1,115.89 against 977.22 at 460k)", "ours are SAAC-Cons < SAC < SAAC-MSD < "
+                "SAAC-CVaR (643.11, 777.78, 859.44, 2,141.78)", "(Welch's t -4.3)",
+                "(19.31, 48.66, 54.39, 65.88)", "and to 30.56 for SAAC-CVaR, 0.56 of its paper "
+                "count", "and 39x (SAAC-CVaR) the paper's")
+
+
+def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
+    """docs/benchmarks.md's session 50 section and Table 1's part-by-part table, and
+    docs/results.md's session 50 row, bullet, plan and Table 2 header: the calls' costs
+    (chunks-1k/call.log); SAAC-CVaR's chunk, first row, setup and end on the H200, against
+    session 49's H100 over the same 45 chunks; table2's SAAC-MSD and TQC-CVaR with a row every
+    1k steps (setup, first row, rows before and with updates, end) and SAAC-MSD's projection
+    to 1M; the four parts' times."""
+    runs = ROOT / "docs/runs"
+    d = runs / "h200-2026-12-21/chunks-1k"
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), sum(cost)) == ([608, 549, 367, 222, 2], 52, 1_748)
+    assert (walls, round(cost[0] - walls[0])) == ([544.8, 541.6, 359.1, 214.9], 63)
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    g = lambda r, s: float(r[s]["time_s"])
+    # SAAC-CVaR: the whole run, and the 45 chunks to 460k against session 49's H100
+    tv, tp = _run(S50)[1], _run(f"{S49}/saac-cvar")[1]
+    ch = _chunk_times(tv)
+    assert (round(statistics.median(ch), 2), round(min(ch), 2), round(max(ch), 2), len(ch)) == (
+        8.67, 8.61, 9.66, 99)
+    same = [statistics.median(_chunk_times(r, lambda s: s <= 460_000)) for r in (tv, tp)]
+    assert [round(m, 2) for m in same] == [8.66, 8.97] and round(same[0] / same[1], 3) == 0.965
+    count = _runner_seconds(runs / "h200-2026-12-21/table1/call2.log", "table1", "saac-cvar")
+    wall = json.loads((runs / S50 / "summary.json").read_text())["wall_time_s"]
+    assert (round(g(tv, 10_000), 1), round(g(tv, 1_000_000), 1), round(wall, 1), count) == (
+        69.0, 928.6, 1018.0, 1_056)
+    assert (round(count - wall, 1), round(wall - g(tv, 1_000_000), 1), cost[0] + cost[1]) == (
+        38.0, 89.4, 1_157)
+    # table2's SAAC-MSD to 10k, a row every 1k: setup, first row, rows, end
+    rows = _csv_rows(d / "table2-saac-msd-saac-msd.csv")
+    log = (d / "chunks-table2-saac-msd.log").read_text()
+    assert "== table2 saac-msd 10000 9: rc 0, 343 s for the process" in log
+    count = _runner_seconds(d / "chunks-table2-saac-msd.log", "table2", "saac-msd")
+    wall = json.loads((d / "table2-saac-msd-saac-msd.summary.json").read_text())["wall_time_s"]
+    step = lambda r, lo, hi: [g(r, s) - g(r, s - 1_000) for s in range(lo, hi + 1, 1_000)]
+    assert [int(r["updates_in_chunk"]) for r in rows.values()] == [0] * 5 + [1_000] * 5
+    before, after = step(rows, 2_000, 5_000), step(rows, 6_000, 10_000)
+    assert (round(min(before), 2), round(max(before), 2), round(min(after), 2),
+            round(max(after), 2)) == (0.22, 0.23, 0.72, 0.73)
+    setup, end = count - wall, wall - g(rows, 10_000)
+    assert (count, round(setup, 1), round(g(rows, 1_000), 1), round(g(rows, 10_000), 1),
+            round(end, 1)) == (333, 102.9, 113.8, 118.3, 111.8)
+    assert (round(343 - count + setup + g(rows, 1_000)), round(343 - count + setup + g(
+        rows, 10_000))) == (227, 231)  # into the process: its 1k row, and a 10k row
+    chunk = 10 * statistics.median(after)
+    msd = setup + g(rows, 10_000) + 99 * chunk + end
+    assert (round(chunk, 2), round(msd)) == (7.25, 1_051)
+    assert (round((msd + 66) / 60, 1), round((msd + 66 - 28 + 170) / 60, 1)) == (18.6, 21.0)
+    # table2's TQC-CVaR, 5 seeds, cut off after its 9k row; TQC's chunk (session 49, H200)
+    rows = _csv_rows(d / "table2-tqc-cvar-tqc-cvar.csv")
+    assert "cut off by RUN_TIMEOUT (200 s)" in (d / "chunks-table2-tqc-cvar.log").read_text()
+    assert (max(rows), [k for k in rows[1_000] if k.startswith("failures_per_seed/")]) == (
+        9_000, [f"failures_per_seed/{i}" for i in range(5)])
+    before, after = step(rows, 2_000, 5_000), step(rows, 6_000, 9_000)
+    tqc = statistics.median(_chunk_times(_csv_rows(runs / "h200-2026-12-21/chunks"
+                                                   / "table2-tqc-tqc.csv")))
+    assert (round(g(rows, 1_000), 1), round(statistics.mean(before), 2),
+            round(10 * statistics.median(after), 2), round(tqc, 2)) == (103.2, 0.18, 11.35, 11.35)
+    # Table 1's wall time, part by part
+    parts = (("h200-2026-12-20/table1", "sac"), ("h200-2026-12-20/table1-saac-msd", "saac-msd"),
+             ("h100-2026-12-21/table1", "saac-cons"), ("h200-2026-12-21/table1", "saac-cvar"))
+    counts = [_runner_seconds(runs / e / "call2.log", "table1", m) for e, m in parts]
+    summaries = [json.loads((runs / e / m / "summary.json").read_text())["wall_time_s"]
+                 for e, m in parts]
+    cost48 = _call_costs(runs / "h100-2026-12-21/chunks/call.log")[0]
+    device = [892, 1_045, cost48[0] + cost48[1], cost[0] + cost[1]]  # 32's, 33's: their sections
+    assert (counts, sum(counts), round(sum(counts) / 60, 1)) == (
+        [769, 930, 1_054, 1_056], 3_809, 63.5)
+    assert (round(sum(summaries), 1), sum(device), round(sum(device) / 60, 1)) == (
+        3656.7, 4_214, 70.2)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 8.67 s (8.61, 9.66; 99): 0.87 ms per env step |",
+                 "| 8.66 s: 0.965x session 49's | 8.97 s |", "| 7.25 s (0.725 s; 5 rows) | "
+                 "11.35 s (1.135 s; 4 rows) |", "| 0.22 to 0.23 s | 0.18 s |",
+                 "| 69.0 s (10k) | 73.0 s (10k) | 113.8 s (1k) | 103.2 s (1k) |",
+                 "| 38.0 s / 89.4 s | | 102.9 s / 111.8 s |",
+                 "| 928.6 s / 1,018.0 s / 1,056 s | | 118.3 s / 230.1 s / 333 s |",
+                 "1,157 s from the machine's start", "so about 227 s into the process",
+                 "should come at about 231 s", "102.9 + 118.3 + 99 x 7.25 + 111.8 = 1,051 s",
+                 "about 18.6 min of device time", "21.0 min with a start as slow",
+                 "| SAAC-CVaR alone (session 50) | NVIDIA H200 | 1,056 s | 1,018.0 s | 1,157 s |",
+                 "| the four | | 3,809 s (63.5 min) | 3,656.7 s | 4,214 s (70.2 min) |",
+                 "it took 3,809 s", "the same as TQC's 11.35 s", "2.4 to 3.0 times the walker's",
+                 "12 to 21 s longer than theirs (68.2 to 77.7 s)")
+    text = _doc("results.md")
+    _says(text, "| 50 (2026-12-21) | none | 0 | table1's SAAC-CVaR alone to 1M",
+                "608 + 549 + 367 + 222 + 2 = 1,748 s", "so the start and the transfers took about "
+                "63 s, and packed the run at 470k", "1,157 s of device time for the part",
+                "ran 1M steps in 1,056 s of the runner's time on an H200, 1,157 s of device time",
+                "at about 1,051 s, 18.6 min after a quick start and 21.0 min after a slow one",
+                "SAAC-MSD's first row came at 113.8 s, after 102.9 s of setup",
+                "about 231 s into the process",
+                "So three of the eleven machines that started from session 13 on were taken back",
+                "session 50's H200 kept its four calls, 1,746 s)")
+    assert sum(cost[:4]) == 1_746
 
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
@@ -1525,7 +1771,7 @@ def _session_stretches(text: str) -> list[tuple[int, int, list[tuple[int, str, s
     by "; then") as (first session of the row, N, [(count, pool, costs)]). A stretch names
     its failed starts up to its first ";" as a list of pools and nothing else, "6 H100 (one
     91 s, five 90 s), 5 H200 (180 s each)"; what follows (session 30's "1 H200 call" taken
-    back, 15's and 21's "then ...") is left out. A row whose cell is "none" (session 48's)
+    back, 15's and 21's "then ...") is left out. A row whose cell is "none" (sessions 48 and 50)
     had no failed start: (session, 0, [])."""
     cost = r"(?:[a-z]+ )?\d+ s"
     pool = rf"(\d+) (H100|H200|naming no kind)(?: \((\d+ s each|{cost}(?:(?:, | and ){cost})*)\))?"
@@ -1557,15 +1803,16 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     taken back mid-call: a start.
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33, 34 and 48 named nvidia-h200
-    (48's gave an H100), and so did both of 49's (an H100, then an H200). The p-values are
+    (48's gave an H100), and so did both of 49's (an H100, then an H200) and 50's (an H200).
+    The p-values are
     two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 50)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    assert [(n, pools) for k, n, pools in stretches if k == 48] == [(0, [])]
+    assert set(range(13, 51)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert [(n, pools) for k, n, pools in stretches if k in (48, 50)] == [(0, [])] * 2
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
-    starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49]}  # a try each
+    starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50]}  # a try each
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -1585,7 +1832,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (2, 140) and tries("H200", 28) == (8, 143)
+    assert tries("H100", 13) == (2, 140) and tries("H200", 28) == (9, 144)
 
 
 def test_each_session_rows_failed_starts_add_up():
