@@ -360,11 +360,16 @@ def _ratio(a: dict[int, dict], b: dict[int, dict], step: int) -> float:
     return round(statistics.mean(_fails(a, step)) / statistics.mean(_fails(b, step)), 2)
 
 
-def _chunk_times(rows: dict[int, dict], keep=lambda s: True) -> list[float]:
-    """The wall time of each logged 10k-step chunk ending at a kept step (time_s
+def _chunk_times(rows: dict[int, dict], keep=lambda s: True, width: int = 10_000) -> list[float]:
+    """The wall time of each logged chunk of ``width`` env steps ending at a kept step (time_s
     differences of consecutive rows)."""
-    return [float(rows[s]["time_s"]) - float(rows[s - 10_000]["time_s"])
-            for s in sorted(rows) if s - 10_000 in rows and keep(s)]
+    return [float(rows[s]["time_s"]) - float(rows[s - width]["time_s"])
+            for s in sorted(rows) if s - width in rows and keep(s)]
+
+
+def _added(rows: dict[int, dict], step: int) -> list:
+    """Each seed's training failures in the 10k-step chunk that ends at ``step``."""
+    return [a - b for a, b in zip(_fails(rows, step), _fails(rows, step - 10_000))]
 
 
 def test_sac_to_1m_rebuilds_from_the_committed_logs():
@@ -554,6 +559,12 @@ def _first_at(returns: dict[int, list[float]], target: float, leave_out=None) ->
     return next((s for s in sorted(returns) if mean(returns[s]) >= target), None)
 
 
+def _returns(evals: dict[int, dict]) -> dict[int, list[float]]:
+    """Each evaluation's per-seed returns by env step, without the step-0 evaluation (as the
+    report's T)."""
+    return {s: evals[s]["return"] for s in evals if s > 0}
+
+
 def _beyond(sac_dir: str, other_dir: str, stage: int):
     """Which of other_dir's visited evaluation states at ``stage`` lie beyond the radius that
     holds 99 % of sac_dir's, in a PCA fit on the two runs' states pooled (docs/runs paths):
@@ -602,6 +613,23 @@ def _csv_rows(path: pathlib.Path) -> dict[int, dict[str, str]]:
         return {int(r["env_steps"]): r for r in csv.DictReader(f)}
 
 
+T1_PARTS = (("h200-2026-12-20/table1", "sac"), ("h200-2026-12-20/table1-saac-msd", "saac-msd"),
+            ("h100-2026-12-21/table1", "saac-cons"), ("h200-2026-12-21/table1", "saac-cvar"))
+"""Table 1's parts, one method alone to 1M each (sessions 32, 33, 48 and 50): (experiment
+directory under docs/runs, method); each directory has the call2.log that saw its run end."""
+
+
+def _part_times(parts=T1_PARTS) -> tuple[list[int], list[float], list[float]]:
+    """Each part's runner count (experiments.run's line in its call2.log), summary.json's
+    wall time and its last train row's time_s: the runner's count less the wall time is the
+    setup before the trainer's clock, the wall time less the last row the run's end."""
+    counts = [_runner_seconds(ROOT / "docs/runs" / e / "call2.log", "table1", m) for e, m in parts]
+    walls = [json.loads((ROOT / "docs/runs" / e / m / "summary.json").read_text())["wall_time_s"]
+             for e, m in parts]
+    lasts = [float(_run(f"{e}/{m}")[1][1_000_000]["time_s"]) for e, m in parts]
+    return counts, walls, lasts
+
+
 S33 = "h200-2026-12-20"  # session 32's SAC, 33's SAAC-MSD and SAAC-Cons, 34's repeat-partial
 
 
@@ -629,8 +657,7 @@ def test_session33_table1_rows_and_efficiency_rebuild_from_the_committed_logs():
     assert _run(f"{S33}/table1-partial/saac-msd")[0] == cm  # session 32's: the same
     target = round(0.95 * max(float(e["return_mean"]) for e in es.values()), 2)
     assert target == 922.03
-    returns = lambda e: {s: e[s]["return"] for s in e if s > 0}
-    assert [_first_at(returns(e), target) for e in (es, em, ec)] == [210_000, 220_000, 180_000]
+    assert [_first_at(_returns(e), target) for e in (es, em, ec)] == [210_000, 220_000, 180_000]
     assert [round(210 / t, 2) for t in (220, 180)] == [0.95, 1.17]
     assert _mean_sd(_fails(tm, 1_000_000)) == (859.44, 1037.79)
     assert _mean_sd(_fails(tc, 420_000)) == (608.0, 422.05)
@@ -652,10 +679,10 @@ def test_session33_table1_rows_and_efficiency_rebuild_from_the_committed_logs():
     seed1 = lambda s: round(em[s]["return"][1])
     assert [seed1(s) for s in (100_000, 500_000, 700_000, 750_000)] == [607, 815, 850, 945]
     assert max(em[s]["return"][1] for s in em if s < 750_000) < 900
-    left = [_first_at(returns(em), target, i) for i in range(9)]
+    left = [_first_at(_returns(em), target, i) for i in range(9)]
     assert left[1] == 130_000 and (min(left[:1] + left[2:]), max(left)) == (220_000, 310_000)
-    assert {_first_at(returns(es), target, i) for i in range(9)} == {210_000}
-    cons_left = [_first_at(returns(ec), target, i) for i in range(9)]
+    assert {_first_at(_returns(es), target, i) for i in range(9)} == {210_000}
+    cons_left = [_first_at(_returns(ec), target, i) for i in range(9)]
     assert (min(cons_left), max(cons_left)) == (150_000, 210_000)
     seeds_1m = [round(x, 1) for x in em[1_000_000]["return"]]
     assert (seeds_1m[4], seeds_1m[7]) == (944.2, 932.2)
@@ -928,10 +955,9 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     env = read_jsonl(ROOT / "docs/runs" / S48 / "environment.jsonl")
     assert [(r["device_kind"], r["xla_flags"]) for r in env] == [("NVIDIA H100 80GB HBM3", "")]
     # efficiency
-    returns = lambda e: {s: e[s]["return"] for s in e if s > 0}
-    t_sac, t_cons = _first_at(returns(es), 922.03), _first_at(returns(ec), 922.03)
+    t_sac, t_cons = _first_at(_returns(es), 922.03), _first_at(_returns(ec), 922.03)
     assert (t_sac, t_cons, round(t_sac / t_cons, 2)) == (210_000, 180_000, 1.17)
-    left = [_first_at(returns(ec), 922.03, i) for i in range(9)]
+    left = [_first_at(_returns(ec), 922.03, i) for i in range(9)]
     assert (min(left), max(left)) == (150_000, 180_000)
     # failures, over the run and at the end
     f = _fails
@@ -1035,7 +1061,7 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     at_c1 = {n: statistics.mean(r[1_000_000]["failures_per_seed_at/c=1"])
              for n, r in (("sac", ts), ("saac-cons", tc), ("saac-msd", tm))}
     assert [round(paper[n] / at_c1[n]) for n in at_c1] == [198, 55, 22]
-    assert [_first_at(returns(e), 922.03) for e in (es, ec, em)] == [210_000, 180_000, 220_000]
+    assert [_first_at(_returns(e), 922.03) for e in (es, ec, em)] == [210_000, 180_000, 220_000]
     # what docs/results.md says of it
     text = _doc("results.md")
     _says(text, "| SAAC-Cons | ×1.33 | ×1.17 (T = 180k) | 48.66 ± 15.99 | 643.11 ± 435.98 | "
@@ -1112,12 +1138,7 @@ def test_session48_times_from_the_committed_logs():
     # what the docs say of it
     bench = _doc("benchmarks.md")
     # Table 1's wall time, part by part: the runners' lines and the summaries
-    parts = (("h200-2026-12-20/table1", "sac"), ("h200-2026-12-20/table1-saac-msd", "saac-msd"),
-             ("h100-2026-12-21/table1", "saac-cons"))
-    counts = [_runner_seconds(ROOT / "docs/runs" / e / "call2.log", "table1", m)
-              for e, m in parts]
-    summaries = [json.loads((ROOT / "docs/runs" / e / m / "summary.json").read_text())[
-        "wall_time_s"] for e, m in parts]
+    counts, summaries, _ = _part_times(T1_PARTS[:3])
     assert (counts, [round(w, 1) for w in summaries]) == (
         [769, 930, 1_054], [726.5, 892.4, 1019.9])
     whole = sum(counts) + counts[2]  # SAAC-CVaR planned at SAAC-Cons's time (session 48)
@@ -1192,12 +1213,11 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     assert (round(velocity, 2), round(angle, 2), round(100 * velocity / (velocity + angle), 1)
             ) == (1111.11, 4.78, 99.6)
     # after 300k: in every chunk, not only in the two that hold each env's first 100 steps
-    added = lambda t, s: [a - b for a, b in zip(_fails(t, s), _fails(t, s - 10_000))]
     chunks = range(310_000, 460_001, 10_000)
-    failing = [sum(added(tv, s)[i] > 0 for s in chunks) for i in range(9)]
+    failing = [sum(_added(tv, s)[i] > 0 for s in chunks) for i in range(9)]
     assert (len(chunks), failing) == (16, [6, 16, 16, 15, 16, 16, 16, 16, 16])
-    start = lambda t: statistics.mean(a + b for a, b in zip(added(t, 310_000), added(t, 410_000)))
-    rest = lambda t: sum(sum(added(t, s)) for s in chunks if s not in (310_000, 410_000))
+    start = lambda t: statistics.mean(a + b for a, b in zip(_added(t, 310_000), _added(t, 410_000)))
+    rest = lambda t: sum(sum(_added(t, s)) for s in chunks if s not in (310_000, 410_000))
     assert (round(start(tv), 1), round(start(ts), 1), rest(tv), rest(ts)) == (90.6, 49.4, 2816, 3)
     late = lambda t: [a - b for a, b in zip(_fails(t, 460_000), _fails(t, 360_000))]
     assert (min(late(tv)[1:]), max(late(tv)), late(tv)[0]) == (180, 386, 34)
@@ -1220,7 +1240,7 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     assert (min(early), max(early)) == (1.08, 1.44)
     assert [s for s in range(20_000, 460_001, 10_000) if _ratio(tv, ts, s) < 1] == list(
         range(70_000, 250_001, 10_000))
-    other = lambda t, i: sum(added(t, s)[i] for s in chunks if s not in (310_000, 410_000))
+    other = lambda t, i: sum(_added(t, s)[i] for s in chunks if s not in (310_000, 410_000))
     assert (round(rest(tv) / 9, 1), round(rest(ts) / 9, 2), other(tc, 2)) == (312.9, 0.33, 75)
     text = _doc("results.md")
     _says(text, "Against session 32's SAC: T = 110k, ×1.91 (100k or 110k without any one of its "
@@ -1286,13 +1306,8 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     assert (round(cons_tail), round(cvar)) == (102, 1_063)
     # the walker's 1M runs: setup (the runner's count less wall_time_s), end (wall_time_s
     # less the last row)
-    split = []
-    for e, m in (("h200-2026-12-20/table1", "sac"), ("h200-2026-12-20/table1-saac-msd", "saac-msd"),
-                 ("h100-2026-12-21/table1", "saac-cons")):
-        wall = json.loads((runs / e / m / "summary.json").read_text())["wall_time_s"]
-        last = g(_run(f"{e}/{m}")[1], 1_000_000)
-        count = _runner_seconds(runs / e / "call2.log", "table1", m)
-        split.append((round(count - wall, 1), round(wall - last, 1)))
+    split = [(round(c - w, 1), round(w - last, 1))
+             for c, w, last in zip(*_part_times(T1_PARTS[:3]))]
     assert split == [(42.5, 77.7), (37.6, 69.9), (34.1, 68.2)]
     # this CPU: tools/phase_times.py on table2's SAC and SAAC-MSD
     cpu = {}
@@ -1382,12 +1397,11 @@ def test_session50_saac_cvar_row_and_verdicts_rebuild_from_the_committed_logs():
     assert "the run ended: rc 0" in (d.parent / "call2.log").read_text()
     # efficiency against session 32's SAC
     target = 922.03
-    returns = lambda e: {s: e[s]["return"] for s in e if s > 0}
-    sac_t = _first_at(returns(es), target)
-    assert (_first_at(returns(ev), target), round(sac_t / _first_at(returns(ev), target), 2)) == (
+    sac_t = _first_at(_returns(es), target)
+    assert (_first_at(_returns(ev), target), round(sac_t / _first_at(_returns(ev), target), 2)) == (
         120_000, 1.75)
-    assert {_first_at(returns(ev), target, i) for i in range(9)} == {120_000}
-    assert _first_at(returns(ep), target) == 110_000  # session 49's draw
+    assert {_first_at(_returns(ev), target, i) for i in range(9)} == {120_000}
+    assert _first_at(_returns(ep), target) == 110_000  # session 49's draw
     below = [(s, round(float(ev[s]["return_mean"]), 1)) for s in sorted(ev)
              if s >= 120_000 and float(ev[s]["return_mean"]) < target]
     assert below == [(170_000, 918.2), (180_000, 839.8)]
@@ -1416,19 +1430,18 @@ def test_session50_saac_cvar_row_and_verdicts_rebuild_from_the_committed_logs():
     apart = [s for s in rows if mean(tv, s) - sd(tv, s) > mean(ts, s) + sd(ts, s)]
     assert apart == list(range(840_000, 1_000_001, 10_000))
     # after 300k: the seven chunks that hold each env's first 100 steps, and the other 63
-    added = lambda t, s: [a - b for a, b in zip(_fails(t, s), _fails(t, s - 10_000))]
     chunks = range(310_000, 1_000_001, 10_000)
     starts = range(310_000, 1_000_000, 100_000)
-    per_seed = lambda t, keep: [sum(added(t, s)[i] for s in chunks if keep(s)) for i in range(9)]
+    per_seed = lambda t, keep: [sum(_added(t, s)[i] for s in chunks if keep(s)) for i in range(9)]
     late = lambda t: statistics.mean(per_seed(t, lambda s: True))
     at_start = lambda t: statistics.mean(per_seed(t, lambda s: s in starts))
     assert [round(x, 1) for x in (late(tv), late(ts), at_start(tv), at_start(ts))] == [
         1487.7, 163.8, 310.2, 162.9]
     rest = lambda t: per_seed(t, lambda s: s not in starts)
     assert (round(statistics.mean(rest(tv)), 1), sum(rest(ts))) == (1177.4, 8)
-    failing = [sum(added(tv, s)[i] > 0 for s in chunks) for i in range(9)]
+    failing = [sum(_added(tv, s)[i] > 0 for s in chunks) for i in range(9)]
     assert (len(chunks), min(failing), max(failing)) == (70, 52, 70)
-    tail = [sum(added(tv, s)) / 9 for s in range(920_000, 1_000_001, 10_000)]
+    tail = [sum(_added(tv, s)) / 9 for s in range(920_000, 1_000_001, 10_000)]
     assert round(statistics.mean(tail), 1) == 20.6
     # the deterministic evaluation episodes: failing steps an episode, seed mean
     evals = {e: json.loads((ROOT / "docs/runs" / e / "summary.json").read_text())[
@@ -1447,14 +1460,14 @@ def test_session50_saac_cvar_row_and_verdicts_rebuild_from_the_committed_logs():
     c1 = lambda t, s: t[s]["failures_per_seed_at/c=1"]
     assert (sum(c1(tv, 1_000_000)), _mean_sd(c1(tv, 1_000_000)), sum(c1(ts, 1_000_000))) == (
         275, (30.56, 26.51), 3)
-    assert round(statistics.mean(c1(tv, 1_000_000)) / 54.39, 2) == 0.56  # the paper's count
+    paper = {m: fails for m, (_, fails, _) in PROTOCOLS["table1"].paper_rows().items()}
+    assert round(statistics.mean(c1(tv, 1_000_000)) / paper["saac-cvar"], 2) == 0.56
     assert (sum(c1(tv, 460_000)), sum(c1(tp, 460_000))) == (98, 68)
     # against session 49's draw at 460k (an H100)
     assert (_mean_sd(_fails(tv, 460_000)), _ratio(tv, tp, 460_000),
             round(_welch(_fails(tv, 460_000), _fails(tp, 460_000)), 1)) == (
         (977.22, 380.18), 0.88, 0.7)
     # against the paper, and the ranking of the four
-    paper = {"sac": 65.88, "saac-cons": 48.66, "saac-cvar": 54.39, "saac-msd": 19.31}
     ours = {"sac": ts, "saac-cons": tc, "saac-cvar": tv, "saac-msd": tm}
     at1m = {m: statistics.mean(_fails(r, 1_000_000)) for m, r in ours.items()}
     assert (round(at1m["saac-cvar"] / paper["saac-cvar"]), round(9 * at1m["saac-cvar"])) == (
@@ -1541,7 +1554,7 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     assert "== table2 saac-msd 10000 9: rc 0, 343 s for the process" in log
     count = _runner_seconds(d / "chunks-table2-saac-msd.log", "table2", "saac-msd")
     wall = json.loads((d / "table2-saac-msd-saac-msd.summary.json").read_text())["wall_time_s"]
-    step = lambda r, lo, hi: [g(r, s) - g(r, s - 1_000) for s in range(lo, hi + 1, 1_000)]
+    step = lambda r, lo, hi: _chunk_times(r, lambda s: lo <= s <= hi, width=1_000)
     assert [int(r["updates_in_chunk"]) for r in rows.values()] == [0] * 5 + [1_000] * 5
     before, after = step(rows, 2_000, 5_000), step(rows, 6_000, 10_000)
     assert (round(min(before), 2), round(max(before), 2), round(min(after), 2),
@@ -1549,33 +1562,46 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     setup, end = count - wall, wall - g(rows, 10_000)
     assert (count, round(setup, 1), round(g(rows, 1_000), 1), round(g(rows, 10_000), 1),
             round(end, 1)) == (333, 102.9, 113.8, 118.3, 111.8)
-    assert (round(343 - count + setup + g(rows, 1_000)), round(343 - count + setup + g(
-        rows, 10_000))) == (227, 231)  # into the process: its 1k row, and a 10k row
+    # into the process, whose 10 s beyond the runner's count came before its clock or after:
+    # its 1k row, and where a 10k row would come
+    assert [round(x + setup + g(rows, s)) for s in (1_000, 10_000) for x in (0, 343 - count)] == [
+        217, 227, 221, 231]
     chunk = 10 * statistics.median(after)
     msd = setup + g(rows, 10_000) + 99 * chunk + end
     assert (round(chunk, 2), round(msd)) == (7.25, 1_051)
-    assert (round((msd + 66) / 60, 1), round((msd + 66 - 28 + 170) / 60, 1)) == (18.6, 21.0)
+    d48 = runs / "h100-2026-12-21"  # session 48's start and calls: a quick start
+    cost48, walls48 = _call_costs(d48 / "chunks/call.log")
+    extra = cost48[0] + cost48[1] - _runner_seconds(d48 / "table1/call2.log", "table1", "saac-cons")
+    quick = cost48[0] - walls48[0]
+    assert (extra, round(quick)) == (66, 28)
+    device = lambda runner, calls=0: (round((runner + extra + calls) / 60, 1),
+                                      round((runner + extra + calls - quick + 170) / 60, 1))
+    assert device(msd) == (18.6, 21.0)  # after a quick start, and one as slow as session 34's
+    # a 5-seed TQC block (session 49's rows) with this time beyond the last row, a third call
+    tqc_rows = _csv_rows(runs / "h200-2026-12-21/chunks/table2-tqc-tqc.csv")
+    tqc = statistics.median(_chunk_times(tqc_rows))
+    block = g(tqc_rows, 10_000) + 99 * tqc + count - g(rows, 10_000)
+    assert (round(count - g(rows, 10_000), 1), round(block), device(block, 10)) == (
+        214.7, 1_476, (25.9, 28.2))
+    # the quadruped's setup and SAAC-CVaR's end beside the walker's other runs
+    counts, summaries, lasts = _part_times()
+    setups = [c - w for c, w in zip(counts, summaries)]
+    ends = [w - last for w, last in zip(summaries, lasts)]
+    assert (round(setup / max(setups[:3]), 1), round(setup / min(setups[:3]), 1)) == (2.4, 3.0)
+    assert (round(ends[3] - max(ends[:3])), round(ends[3] - min(ends[:3]))) == (12, 21)
     # table2's TQC-CVaR, 5 seeds, cut off after its 9k row; TQC's chunk (session 49, H200)
     rows = _csv_rows(d / "table2-tqc-cvar-tqc-cvar.csv")
     assert "cut off by RUN_TIMEOUT (200 s)" in (d / "chunks-table2-tqc-cvar.log").read_text()
     assert (max(rows), [k for k in rows[1_000] if k.startswith("failures_per_seed/")]) == (
         9_000, [f"failures_per_seed/{i}" for i in range(5)])
     before, after = step(rows, 2_000, 5_000), step(rows, 6_000, 9_000)
-    tqc = statistics.median(_chunk_times(_csv_rows(runs / "h200-2026-12-21/chunks"
-                                                   / "table2-tqc-tqc.csv")))
     assert (round(g(rows, 1_000), 1), round(statistics.mean(before), 2),
             round(10 * statistics.median(after), 2), round(tqc, 2)) == (103.2, 0.18, 11.35, 11.35)
     # Table 1's wall time, part by part
-    parts = (("h200-2026-12-20/table1", "sac"), ("h200-2026-12-20/table1-saac-msd", "saac-msd"),
-             ("h100-2026-12-21/table1", "saac-cons"), ("h200-2026-12-21/table1", "saac-cvar"))
-    counts = [_runner_seconds(runs / e / "call2.log", "table1", m) for e, m in parts]
-    summaries = [json.loads((runs / e / m / "summary.json").read_text())["wall_time_s"]
-                 for e, m in parts]
-    cost48 = _call_costs(runs / "h100-2026-12-21/chunks/call.log")[0]
-    device = [892, 1_045, cost48[0] + cost48[1], cost[0] + cost[1]]  # 32's, 33's: their sections
+    held = [892, 1_045, cost48[0] + cost48[1], cost[0] + cost[1]]  # 32's, 33's: their sections
     assert (counts, sum(counts), round(sum(counts) / 60, 1)) == (
         [769, 930, 1_054, 1_056], 3_809, 63.5)
-    assert (round(sum(summaries), 1), sum(device), round(sum(device) / 60, 1)) == (
+    assert (round(sum(summaries), 1), sum(held), round(sum(held) / 60, 1)) == (
         3656.7, 4_214, 70.2)
     bench = _doc("benchmarks.md")
     _says(bench, "| 8.67 s (8.61, 9.66; 99): 0.87 ms per env step |",
@@ -1584,12 +1610,14 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
                  "| 69.0 s (10k) | 73.0 s (10k) | 113.8 s (1k) | 103.2 s (1k) |",
                  "| 38.0 s / 89.4 s | | 102.9 s / 111.8 s |",
                  "| 928.6 s / 1,018.0 s / 1,056 s | | 118.3 s / 230.1 s / 333 s |",
-                 "1,157 s from the machine's start", "so about 227 s into the process",
-                 "should come at about 231 s", "102.9 + 118.3 + 99 x 7.25 + 111.8 = 1,051 s",
+                 "1,157 s from the machine's start", "so 217 to 227 s into the process",
+                 "should come at 221 to 231 s", "102.9 + 118.3 + 99 x 7.25 + 111.8 = 1,051 s",
                  "about 18.6 min of device time", "21.0 min with a start as slow",
                  "| SAAC-CVaR alone (session 50) | NVIDIA H200 | 1,056 s | 1,018.0 s | 1,157 s |",
                  "| the four | | 3,809 s (63.5 min) | 3,656.7 s | 4,214 s (70.2 min) |",
-                 "it took 3,809 s", "the same as TQC's 11.35 s", "2.4 to 3.0 times the walker's",
+                 "it took 3,809 s", "where TQC took 11.35 s a 10k chunk",
+                 "137.7 + 99 x 11.346 + 214.7 = 1,476 s", "about 25.9 min of device time after a "
+                 "quick start and 28.2 min after a slow one", "2.4 to 3.0 times the walker's",
                  "12 to 21 s longer than theirs (68.2 to 77.7 s)")
     text = _doc("results.md")
     _says(text, "| 50 (2026-12-21) | none | 0 | table1's SAAC-CVaR alone to 1M",
@@ -1598,7 +1626,9 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
                 "ran 1M steps in 1,056 s of the runner's time on an H200, 1,157 s of device time",
                 "at about 1,051 s, 18.6 min after a quick start and 21.0 min after a slow one",
                 "SAAC-MSD's first row came at 113.8 s, after 102.9 s of setup",
-                "about 231 s into the process",
+                "at most 231 s into the process", "at 1,476 s, 25.9 min after a quick start and "
+                "28.2 min after a slow one", "with 28.5 min or more (a session's first try), a "
+                "5-seed TQC block", "with 21 to 28.5 min, table2's SAAC-MSD;",
                 "So three of the eleven machines that started from session 13 on were taken back",
                 "session 50's H200 kept its four calls, 1,746 s)")
     assert sum(cost[:4]) == 1_746
