@@ -607,6 +607,19 @@ def _call_costs(log: pathlib.Path) -> tuple[list[int], list[float]]:
     return [a - b for a, b in left], [float(w) for w in re.findall(r"wall_s ([\d.]+)", text)]
 
 
+PHASES = (r"< saacjax\.trainer\._restore", r"Program\.chunk call 1", r"Program\.flush call 1")
+"""tools/phase_times.py's lines for the init (the setup before the clock), the first chunk
+and the flush (the run's end)."""
+
+
+def _phase(log: str, what: str) -> tuple[float, float]:
+    """tools/phase_times.py's line for ``what`` (a regex, e.g. one of PHASES) in a log's text:
+    its seconds and the backend compile inside them, to 0.1 s."""
+    m = re.search(rf"{what}: ([\d.]+) s \(backend compile ([\d.]+) s", log)
+    assert m, what
+    return round(float(m[1]), 1), round(float(m[2]), 1)
+
+
 def _csv_rows(path: pathlib.Path) -> dict[int, dict[str, str]]:
     """A train.csv-like file's rows by env step (the cells as strings)."""
     with open(path, newline="") as f:
@@ -1314,16 +1327,13 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     for m in ("sac", "saac-msd"):
         p = runs / "cpu-2026-12-21/phases" / m
         text = (p / "phases.log").read_text()
-        phase = lambda what: tuple(round(float(x), 1) for x in re.search(
-            rf"{what}: ([\d.]+) s \(backend compile ([\d.]+) s", text).groups())
         cfg = json.loads((p / "config.json").read_text())
         assert (cfg["variant"], cfg["task"], cfg["num_envs"], cfg["total_steps"],
                 cfg["eval_mode"], cfg["eval_episodes"]) == (
             m, "quadruped_upright_walk", 10, 2_000, "chunk", 2)
         rows = _csv_rows(p / "train.csv")
         assert [int(r["updates_in_chunk"]) for r in rows.values()] == [0, 1_000]
-        cpu[m] = (phase(r"< saacjax\.trainer\._restore"), phase(r"Program\.chunk call 1"),
-                  phase(r"Program\.flush call 1"),
+        cpu[m] = (*(_phase(text, what) for what in PHASES),
                   round(float(re.search(r"< _Run\.checkpoint: ([\d.]+) s", text)[1]), 2),
                   _runner_seconds(p / "phases.log", "table2", m),
                   round(json.loads((p / "summary.json").read_text())["wall_time_s"], 1),
@@ -1597,6 +1607,17 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     before, after = step(rows, 2_000, 5_000), step(rows, 6_000, 9_000)
     assert (round(g(rows, 1_000), 1), round(statistics.mean(before), 2),
             round(10 * statistics.median(after), 2), round(tqc, 2)) == (103.2, 0.18, 11.35, 11.35)
+    # this CPU: table2's SAAC-MSD program with a row every 10k and every 1k (phase_times.py)
+    compiles = {}
+    for li in (10_000, 1_000):
+        p = runs / f"cpu-2026-12-21/phases/table2-saac-msd-rows-{li}"
+        cfg = json.loads((p / "config.json").read_text())
+        assert (cfg["log_interval"], cfg["eval_mode"], cfg["num_envs"], cfg["seeds"],
+                cfg["total_steps"], cfg["eval_interval"]) == (li, "chunk", 10, 1, 10_000, 10_000)
+        assert len(_csv_rows(p / "train.csv")) == 10_000 // li
+        log_text = (p / "phases.log").read_text()
+        compiles[li] = [_phase(log_text, what)[1] for what in PHASES]
+    assert compiles == {10_000: [43.0, 62.1, 54.7], 1_000: [45.7, 65.0, 53.8]}
     # Table 1's wall time, part by part
     held = [892, 1_045, cost48[0] + cost48[1], cost[0] + cost[1]]  # 32's, 33's: their sections
     assert (counts, sum(counts), round(sum(counts) / 60, 1)) == (
@@ -1618,7 +1639,9 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
                  "it took 3,809 s", "where TQC took 11.35 s a 10k chunk",
                  "137.7 + 99 x 11.346 + 214.7 = 1,476 s", "about 25.9 min of device time after a "
                  "quick start and 28.2 min after a slow one", "2.4 to 3.0 times the walker's",
-                 "12 to 21 s longer than theirs (68.2 to 77.7 s)")
+                 "12 to 21 s longer than theirs (68.2 to 77.7 s)",
+                 "62.1 s of backend compile for the 10k-row chunk and 65.0 s for the 1k-row one "
+                 "(the init 43.0 and 45.7 s, the flush 54.7 and 53.8 s)")
     text = _doc("results.md")
     _says(text, "| 50 (2026-12-21) | none | 0 | table1's SAAC-CVaR alone to 1M",
                 "608 + 549 + 367 + 222 + 2 = 1,748 s", "so the start and the transfers took about "
