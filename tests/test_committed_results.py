@@ -355,6 +355,16 @@ def _fails(rows: dict[int, dict], step: int) -> list:
     return rows[step]["failures_per_seed"]
 
 
+def _fails_at_c1(rows: dict[int, dict], step: int) -> list:
+    """Each seed's cumulative training failures at ``step``, counted at RWRL's c = 1."""
+    return rows[step]["failures_per_seed_at/c=1"]
+
+
+def _time_s(rows: dict[int, dict], step: int) -> float:
+    """The trainer's clock at the row of ``step`` (its time_s)."""
+    return float(rows[step]["time_s"])
+
+
 def _ratio(a: dict[int, dict], b: dict[int, dict], step: int) -> float:
     """a's seed-mean failures at ``step`` over b's, to 2 places."""
     return round(statistics.mean(_fails(a, step)) / statistics.mean(_fails(b, step)), 2)
@@ -363,7 +373,7 @@ def _ratio(a: dict[int, dict], b: dict[int, dict], step: int) -> float:
 def _chunk_times(rows: dict[int, dict], keep=lambda s: True, width: int = 10_000) -> list[float]:
     """The wall time of each logged chunk of ``width`` env steps ending at a kept step (time_s
     differences of consecutive rows)."""
-    return [float(rows[s]["time_s"]) - float(rows[s - width]["time_s"])
+    return [_time_s(rows, s) - _time_s(rows, s - width)
             for s in sorted(rows) if s - width in rows and keep(s)]
 
 
@@ -639,7 +649,7 @@ def _part_times(parts=T1_PARTS) -> tuple[list[int], list[float], list[float]]:
     counts = [_runner_seconds(ROOT / "docs/runs" / e / "call2.log", "table1", m) for e, m in parts]
     walls = [json.loads((ROOT / "docs/runs" / e / m / "summary.json").read_text())["wall_time_s"]
              for e, m in parts]
-    lasts = [float(_run(f"{e}/{m}")[1][1_000_000]["time_s"]) for e, m in parts]
+    lasts = [_time_s(_run(f"{e}/{m}")[1], 1_000_000) for e, m in parts]
     return counts, walls, lasts
 
 
@@ -749,16 +759,15 @@ def test_session33_failures_rebuild_from_the_committed_logs():
     viol = lambda r, s: [round(float(r[s][f"violations/joint_{k}_constraint"]), 2)
                          for k in ("velocity", "angle")]
     assert (viol(tm, 1_000_000), viol(tc, 420_000)) == ([858.0, 1.44], [607.56, 0.44])
-    at1 = lambda r, s: r[s]["failures_per_seed_at/c=1"]
-    assert at1(tm, 1_000_000) == [0, 3, 2, 1, 1, 1, 0, 0, 0] and sum(last) == 7735
-    assert _mean_sd(at1(tm, 1_000_000)) == (0.89, 0.99)
-    assert at1(tm, 90_000) == [0, 2, 2, 1, 1, 0, 0, 0, 0]  # 6 of the 8 by 90k
-    assert min(s for s in tm if at1(tm, s)[5]) == 310_000  # episode-start chunks
-    assert min(s for s in tm if at1(tm, s)[1] == 3) == 410_000
-    assert at1(tc, 420_000) == [0, 1, 0, 0, 0, 0, 0, 1, 1]
-    assert [min(s for s in tc if at1(tc, s)[i]) for i in (1, 7, 8)] == [
+    assert _fails_at_c1(tm, 1_000_000) == [0, 3, 2, 1, 1, 1, 0, 0, 0] and sum(last) == 7735
+    assert _mean_sd(_fails_at_c1(tm, 1_000_000)) == (0.89, 0.99)
+    assert _fails_at_c1(tm, 90_000) == [0, 2, 2, 1, 1, 0, 0, 0, 0]  # 6 of the 8 by 90k
+    assert min(s for s in tm if _fails_at_c1(tm, s)[5]) == 310_000  # episode-start chunks
+    assert min(s for s in tm if _fails_at_c1(tm, s)[1] == 3) == 410_000
+    assert _fails_at_c1(tc, 420_000) == [0, 1, 0, 0, 0, 0, 0, 1, 1]
+    assert [min(s for s in tc if _fails_at_c1(tc, s)[i]) for i in (1, 7, 8)] == [
         10_000, 110_000, 210_000]
-    assert sum(at1(ts, 420_000)) == 2
+    assert sum(_fails_at_c1(ts, 420_000)) == 2
 
 
 def test_gpu_runs_of_one_config_differ_in_the_committed_logs():
@@ -1024,7 +1033,7 @@ def test_session48_saac_cons_row_rebuilds_from_the_committed_logs():
     # constraints; c = 1
     assert [round(float(tc[1_000_000][f"violations/joint_{k}_constraint"]), 2)
             for k in ("velocity", "angle")] == [638.22, 4.89]
-    at1 = lambda s: tc[s]["failures_per_seed_at/c=1"]
+    at1 = lambda s: _fails_at_c1(tc, s)
     assert at1(1_000_000) == [3, 2, 1, 1, 0, 0, 0, 1, 0]
     assert _mean_sd(at1(1_000_000)) == (0.89, 0.99)
     new = lambda i: [s for s in sorted(tc) if s - 10_000 in tc and at1(s)[i] > at1(s - 10_000)[i]]
@@ -1110,14 +1119,13 @@ def test_session48_times_from_the_committed_logs():
     two chunks, the process, the runner's tail), their projections to 1M (runner and
     device, docs/results.md's plan too); the calls' costs in its call log."""
     tp, tc = _session33()[2][1], _run(S48)[1]
-    g = lambda r, s: float(r[s]["time_s"])
     stats = lambda c: (round(statistics.median(c), 2), round(min(c), 2), round(max(c), 2), len(c))
     assert stats(_chunk_times(tc)) == (8.95, 8.91, 10.1, 99)
     upto = [statistics.median(_chunk_times(r, lambda s: s <= 420_000)) for r in (tc, tp)]
     assert [round(m, 2) for m in upto] == [9.02, 8.85] and round(upto[0] / upto[1], 3) == 1.019
     summary = json.loads((ROOT / "docs/runs" / S48 / "summary.json").read_text())
-    assert [round(x, 1) for x in (g(tc, 10_000), g(tc, 1_000_000), summary["wall_time_s"])] == [
-        61.6, 951.7, 1019.9]
+    assert [round(x, 1) for x in (_time_s(tc, 10_000), _time_s(tc, 1_000_000),
+                                  summary["wall_time_s"])] == [61.6, 951.7, 1019.9]
     d = ROOT / "docs/runs/h100-2026-12-21"
     assert "[table1] saac-cons: 1054 s" in (d / "table1/call2.log").read_text()
     for card in (d / "table1/card.txt", d / "chunks/card.txt"):
@@ -1129,20 +1137,21 @@ def test_session48_times_from_the_committed_logs():
     runner = _runner_seconds(d / "table1/call2.log", "table1", "saac-cons")
     extra = cost[0] + cost[1] - runner  # device time beyond the runner's count
     assert (runner, cost[0] + cost[1], extra) == (1_054, 1_120, 66)
-    assert (round(runner - g(tc, 1_000_000)), round(summary["wall_time_s"] - g(tc, 1_000_000)),
+    last = _time_s(tc, 1_000_000)
+    assert (round(runner - last), round(summary["wall_time_s"] - last),
             1_170 - (cost[0] + cost[1])) == (102, 68, 50)  # 1,170: session 33's projection
     projected = {}
     for proto, first, chunks, proc, count in (("table2", 105.1, [5.47, 5.51], 274, 267),
                                               ("table3", 98.9, [5.42, 5.44], 263, 256)):
         rows = _csv_rows(d / f"chunks/{proto}-sac-sac.csv")
-        assert round(g(rows, 10_000), 1) == first
+        assert round(_time_s(rows, 10_000), 1) == first
         assert [round(c, 2) for c in _chunk_times(rows)] == chunks
         assert {int(r["updates_in_chunk"]) for s, r in rows.items() if s > 10_000} == {10_000}
         chunk_log = (d / f"chunks/chunks-{proto}-sac.log").read_text()
         assert f"rc 0, {proc} s for the process" in chunk_log
         assert f"[{proto}] sac: {count} s" in chunk_log
-        tail = count - g(rows, 30_000)
-        projected[proto] = g(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + tail
+        tail = count - _time_s(rows, 30_000)
+        projected[proto] = _time_s(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + tail
         assert round(tail) == {"table2": 151, "table3": 146}[proto]
     assert {k: round(v) for k, v in projected.items()} == {"table2": 800, "table3": 783}
     device = projected["table2"] + extra  # with a start and calls as quick as this session's
@@ -1235,9 +1244,9 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     late = lambda t: [a - b for a, b in zip(_fails(t, 460_000), _fails(t, 360_000))]
     assert (min(late(tv)[1:]), max(late(tv)), late(tv)[0]) == (180, 386, 34)
     assert (min(late(ts)), max(late(ts))) == (7, 42)
-    c1 = lambda t, s: t[s]["failures_per_seed_at/c=1"]
-    assert [sum(c1(tv, s)) for s in (100_000, 300_000, 460_000)] == [4, 34, 68]
-    assert (_mean_sd(c1(tv, 460_000)), sum(c1(ts, 460_000))) == ((7.56, 4.62), 2)
+    assert [sum(_fails_at_c1(tv, s)) for s in (100_000, 300_000, 460_000)] == [4, 34, 68]
+    assert (_mean_sd(_fails_at_c1(tv, 460_000)), sum(_fails_at_c1(ts, 460_000))) == (
+        (7.56, 4.62), 2)
     beta = [float(tv[s]["beta"]) for s in (50_000, 100_000)]
     assert [f"{b:.1e}" for b in beta] == ["3.1e-06", "9.3e-13"]
     assert min(s for s in tv if all(tv[r]["beta"] == 0 for r in tv if r >= s)) == 380_000
@@ -1295,27 +1304,26 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     assert "-- no train.csv under /tmp/chunks/table2-saac-msd/table2: no chunk was logged" in (
         chunk_log)
     rows = _csv_rows(d / "table2-tqc-tqc.csv")
-    g = lambda r, s: float(r[s]["time_s"])
-    assert (round(g(rows, 10_000), 1), round(g(rows, 30_000), 1)) == (137.7, 160.4)
+    assert (round(_time_s(rows, 10_000), 1), round(_time_s(rows, 30_000), 1)) == (137.7, 160.4)
     assert [round(c, 2) for c in _chunk_times(rows)] == [11.34, 11.36]
     assert [k for k in rows[10_000] if k.startswith("failures_per_seed/")] == [
         f"failures_per_seed/{i}" for i in range(5)]  # a block of 5 seeds
     d48 = runs / "h100-2026-12-21"  # session 48: table2's SAC tail, the calls' extra time
     tail = (_runner_seconds(d48 / "chunks/chunks-table2-sac.log", "table2", "sac")
-            - g(_csv_rows(d48 / "chunks/table2-sac-sac.csv"), 30_000))
+            - _time_s(_csv_rows(d48 / "chunks/table2-sac-sac.csv"), 30_000))
     cost48 = _call_costs(d48 / "chunks/call.log")[0]
     extra = cost48[0] + cost48[1] - _runner_seconds(d48 / "table1/call2.log", "table1", "saac-cons")
-    tqc = g(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + tail
+    tqc = _time_s(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + tail
     assert (round(tail), extra, round(tqc), round(tqc / 60, 1)) == (151, 66, 1_412, 23.5)
-    assert round(280 - 7 - g(rows, 30_000)) == 113  # TQC still running after its last row
+    assert round(280 - 7 - _time_s(rows, 30_000)) == 113  # TQC still running after its last row
     assert (round((tqc + extra) / 60, 1), round((tqc + extra + 10) / 60, 1)) == (24.6, 24.8)
     # SAAC-CVaR's chunk beside SAAC-Cons's, over the same 45 chunks (20k to 460k)
     tv, tc = _run(f"{S49}/saac-cvar")[1], _run(S48)[1]
     same = [statistics.median(_chunk_times(r, lambda s: s <= 460_000)) for r in (tv, tc)]
     assert [round(m, 2) for m in same] == [8.97, 9.0] and round(same[0] / same[1], 3) == 0.997
     cons_tail = _runner_seconds(runs / "h100-2026-12-21/table1/call2.log", "table1",
-                                "saac-cons") - g(tc, 1_000_000)
-    cvar = g(tv, 10_000) + 99 * statistics.median(_chunk_times(tv)) + round(cons_tail)
+                                "saac-cons") - _time_s(tc, 1_000_000)
+    cvar = _time_s(tv, 10_000) + 99 * statistics.median(_chunk_times(tv)) + round(cons_tail)
     assert (round(cons_tail), round(cvar)) == (102, 1_063)
     # the walker's 1M runs: setup (the runner's count less wall_time_s), end (wall_time_s
     # less the last row)
@@ -1337,7 +1345,7 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
                   round(float(re.search(r"< _Run\.checkpoint: ([\d.]+) s", text)[1]), 2),
                   _runner_seconds(p / "phases.log", "table2", m),
                   round(json.loads((p / "summary.json").read_text())["wall_time_s"], 1),
-                  round(g(rows, 2_000), 1))
+                  round(_time_s(rows, 2_000), 1))
     assert cpu == {"sac": ((63.7, 45.3), (138.5, 103.0), (92.4, 61.1), 1.96, 311, 245.6, 150.5),
                    "saac-msd": ((62.2, 44.0), (140.1, 104.6), (87.9, 57.2), 1.78, 310, 246.3,
                                 155.8)}
@@ -1467,12 +1475,11 @@ def test_session50_saac_cvar_row_and_verdicts_rebuild_from_the_committed_logs():
     assert min(s for s in tv if all(float(tv[r]["beta"]) == 0.0 for r in tv if r >= s)) == 360_000
     q = lambda t: [round(float(t[s]["q_pi"]), 1) for s in (100_000, 460_000, 1_000_000)]
     assert (q(tv), q(ts)) == ([63.8, 98.0, 99.0], [42.9, 91.2, 96.3])
-    c1 = lambda t, s: t[s]["failures_per_seed_at/c=1"]
-    assert (sum(c1(tv, 1_000_000)), _mean_sd(c1(tv, 1_000_000)), sum(c1(ts, 1_000_000))) == (
-        275, (30.56, 26.51), 3)
+    c1 = _fails_at_c1(tv, 1_000_000)
+    assert (sum(c1), _mean_sd(c1), sum(_fails_at_c1(ts, 1_000_000))) == (275, (30.56, 26.51), 3)
     paper = {m: fails for m, (_, fails, _) in PROTOCOLS["table1"].paper_rows().items()}
-    assert round(statistics.mean(c1(tv, 1_000_000)) / paper["saac-cvar"], 2) == 0.56
-    assert (sum(c1(tv, 460_000)), sum(c1(tp, 460_000))) == (98, 68)
+    assert round(statistics.mean(_fails_at_c1(tv, 1_000_000)) / paper["saac-cvar"], 2) == 0.56
+    assert (sum(_fails_at_c1(tv, 460_000)), sum(_fails_at_c1(tp, 460_000))) == (98, 68)
     # against session 49's draw at 460k (an H100)
     assert (_mean_sd(_fails(tv, 460_000)), _ratio(tv, tp, 460_000),
             round(_welch(_fails(tv, 460_000), _fails(tp, 460_000)), 1)) == (
@@ -1544,7 +1551,6 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost), sum(cost)) == ([608, 549, 367, 222, 2], 52, 1_748)
     assert (walls, round(cost[0] - walls[0])) == ([544.8, 541.6, 359.1, 214.9], 63)
     assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
-    g = lambda r, s: float(r[s]["time_s"])
     # SAAC-CVaR: the whole run, and the 45 chunks to 460k against session 49's H100
     tv, tp = _run(S50)[1], _run(f"{S49}/saac-cvar")[1]
     ch = _chunk_times(tv)
@@ -1554,9 +1560,9 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     assert [round(m, 2) for m in same] == [8.66, 8.97] and round(same[0] / same[1], 3) == 0.965
     count = _runner_seconds(runs / "h200-2026-12-21/table1/call2.log", "table1", "saac-cvar")
     wall = json.loads((runs / S50 / "summary.json").read_text())["wall_time_s"]
-    assert (round(g(tv, 10_000), 1), round(g(tv, 1_000_000), 1), round(wall, 1), count) == (
-        69.0, 928.6, 1018.0, 1_056)
-    assert (round(count - wall, 1), round(wall - g(tv, 1_000_000), 1), cost[0] + cost[1]) == (
+    assert (round(_time_s(tv, 10_000), 1), round(_time_s(tv, 1_000_000), 1), round(wall, 1),
+            count) == (69.0, 928.6, 1018.0, 1_056)
+    assert (round(count - wall, 1), round(wall - _time_s(tv, 1_000_000), 1), cost[0] + cost[1]) == (
         38.0, 89.4, 1_157)
     # table2's SAAC-MSD to 10k, a row every 1k: setup, first row, rows, end
     rows = _csv_rows(d / "table2-saac-msd-saac-msd.csv")
@@ -1569,15 +1575,15 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     before, after = step(rows, 2_000, 5_000), step(rows, 6_000, 10_000)
     assert (round(min(before), 2), round(max(before), 2), round(min(after), 2),
             round(max(after), 2)) == (0.22, 0.23, 0.72, 0.73)
-    setup, end = count - wall, wall - g(rows, 10_000)
-    assert (count, round(setup, 1), round(g(rows, 1_000), 1), round(g(rows, 10_000), 1),
+    setup, end = count - wall, wall - _time_s(rows, 10_000)
+    assert (count, round(setup, 1), round(_time_s(rows, 1_000), 1), round(_time_s(rows, 10_000), 1),
             round(end, 1)) == (333, 102.9, 113.8, 118.3, 111.8)
     # into the process, whose 10 s beyond the runner's count came before its clock or after:
     # its 1k row, and where a 10k row would come
-    assert [round(x + setup + g(rows, s)) for s in (1_000, 10_000) for x in (0, 343 - count)] == [
-        217, 227, 221, 231]
+    assert [round(x + setup + _time_s(rows, s)) for s in (1_000, 10_000)
+            for x in (0, 343 - count)] == [217, 227, 221, 231]
     chunk = 10 * statistics.median(after)
-    msd = setup + g(rows, 10_000) + 99 * chunk + end
+    msd = setup + _time_s(rows, 10_000) + 99 * chunk + end
     assert (round(chunk, 2), round(msd)) == (7.25, 1_051)
     d48 = runs / "h100-2026-12-21"  # session 48's start and calls: a quick start
     cost48, walls48 = _call_costs(d48 / "chunks/call.log")
@@ -1590,8 +1596,8 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     # a 5-seed TQC block (session 49's rows) with this time beyond the last row, a third call
     tqc_rows = _csv_rows(runs / "h200-2026-12-21/chunks/table2-tqc-tqc.csv")
     tqc = statistics.median(_chunk_times(tqc_rows))
-    block = g(tqc_rows, 10_000) + 99 * tqc + count - g(rows, 10_000)
-    assert (round(count - g(rows, 10_000), 1), round(block), device(block, 10)) == (
+    block = _time_s(tqc_rows, 10_000) + 99 * tqc + count - _time_s(rows, 10_000)
+    assert (round(count - _time_s(rows, 10_000), 1), round(block), device(block, 10)) == (
         214.7, 1_476, (25.9, 28.2))
     # the quadruped's setup and SAAC-CVaR's end beside the walker's other runs
     counts, summaries, lasts = _part_times()
@@ -1605,7 +1611,7 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     assert (max(rows), [k for k in rows[1_000] if k.startswith("failures_per_seed/")]) == (
         9_000, [f"failures_per_seed/{i}" for i in range(5)])
     before, after = step(rows, 2_000, 5_000), step(rows, 6_000, 9_000)
-    assert (round(g(rows, 1_000), 1), round(statistics.mean(before), 2),
+    assert (round(_time_s(rows, 1_000), 1), round(statistics.mean(before), 2),
             round(10 * statistics.median(after), 2), round(tqc, 2)) == (103.2, 0.18, 11.35, 11.35)
     # this CPU: table2's SAAC-MSD program with a row every 10k and every 1k (phase_times.py)
     compiles = {}
