@@ -5,6 +5,7 @@ cite. A report changed by hand, logs changed after the report, or report code th
 longer reads old logs fails here.
 """
 import csv
+import dataclasses
 import functools
 import json
 import math
@@ -1656,11 +1657,180 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
                 "at about 1,051 s, 18.6 min after a quick start and 21.0 min after a slow one",
                 "SAAC-MSD's first row came at 113.8 s, after 102.9 s of setup",
                 "at most 231 s into the process", "at 1,476 s, 25.9 min after a quick start and "
-                "28.2 min after a slow one", "with 28.5 min or more (a session's first try), a "
-                "5-seed TQC block", "with 21 to 28.5 min, table2's SAAC-MSD;",
-                "So three of the eleven machines that started from session 13 on were taken back",
-                "session 50's H200 kept its four calls, 1,746 s)")
+                "28.2 min after a slow one", "with 21 to 28.5 min, table2's SAAC-MSD;",
+                "session 50's H200 kept its four calls, 1,746 s")
     assert sum(cost[:4]) == 1_746
+
+
+S51 = "h200-2026-12-22/table2"  # session 51's TQC block of seeds 0-4, to 1M, on an H200
+
+
+def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
+    """docs/results.md's Table 2 TQC row (seeds 0-4 of 9, one H200, 100 envs per seed, the
+    protocol's config): 70,827.80 ± 44,402.28 failures at c = 0.7 (22,082 to 140,502; 7.1 %
+    of the training steps, all upright-constraint ones), 8.5x the paper's; their bursts (by
+    100k, 300k, 400k, 610k; the chunks of seeds 0, 2 and 4 over 5,000 and at 10,000; seeds 1
+    and 3 at most 2,500 a chunk; the rate after 610k against the paper's whole run); c = 1;
+    the evaluation return's course and the final return; the evaluation episodes' failures;
+    the report's row; no efficiency without SAC."""
+    from experiments import protocols
+    d = ROOT / "docs/runs" / S51
+    cfg, train, ev = _run(f"{S51}/tqc/seeds-0-4")
+    want = json.loads(json.dumps(dataclasses.asdict(protocols.configs(
+        "table2", methods=["tqc"], seeds=5, first_seed=0, results="/tmp/res")["tqc"])))
+    assert {k for k in cfg if cfg[k] != want[k]} == {"checkpoint_interval", "env_overrides"}
+    assert (cfg["checkpoint_interval"], cfg["env_overrides"], want["env_overrides"]) == (
+        1_000_000, {}, [])  # gpu_detached.sh's end-only checkpoint; {} written as JSON
+    assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["num_envs"], cfg["task"]) == (
+        "tqc", 0, 5, 100, "quadruped_upright_walk")
+    assert (max(train), max(ev), min(ev)) == (1_000_000, 1_000_000, 10_000)
+    env = read_jsonl(d / "tqc/seeds-0-4/environment.jsonl")
+    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
+        ("NVIDIA H200", "cuda 13000", "0.11.2")]
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
+    # failures at c = 0.7, against the paper
+    last = train[1_000_000]
+    f = _fails(train, 1_000_000)
+    assert (_mean_sd(f), min(f), max(f)) == ((70827.8, 44402.28), 22082, 140502)
+    assert float(last["violations/upright_constraint"]) == statistics.mean(f)
+    assert [k for k in last if k.startswith("violations/")] == ["violations/upright_constraint"]
+    assert round(100 * statistics.mean(f) / 1_000_000, 1) == 7.1
+    paper = {m: fails for m, (_, fails, _) in PROTOCOLS["table2"].paper_rows().items()}
+    assert round(statistics.mean(f) / paper["tqc"], 1) == 8.5
+    mean = lambda s: statistics.mean(_fails(train, s)) if s else 0.0
+    added = lambda a, b: round(mean(b) - mean(a), 1)
+    share = lambda a, b: round(100 * (mean(b) - mean(a)) / (b - a), 2)
+    assert [added(0, 100_000), round(mean(300_000), 1), added(300_000, 400_000),
+            added(400_000, 610_000), added(610_000, 1_000_000)] == [
+        9158.2, 14147.4, 9518.4, 43977.8, 3184.2]
+    assert [share(0, 100_000), share(400_000, 610_000), share(610_000, 1_000_000),
+            round(100 * paper["tqc"] / 1_000_000, 2)] == [9.16, 20.94, 0.82, 0.83]
+    chunks = {i: {s: _fails(train, s)[i] - (_fails(train, s - 10_000)[i] if s > 10_000 else 0)
+                  for s in train} for i in range(5)}
+    assert [sum(x > 5_000 for x in chunks[i].values()) for i in range(5)] == [5, 0, 8, 0, 13]
+    full = {i: [s for s, x in chunks[i].items() if x == 10_000] for i in range(5)}
+    assert full == {0: [590_000, 600_000], 1: [], 2: [390_000, 400_000], 3: [], 4: [500_000]}
+    assert round(100 * 10_000 * 5 / sum(f)) == 14
+    assert [max(chunks[i].values()) for i in (1, 3)] == [1_000, 2_500]
+    c1 = _fails_at_c1(train, 1_000_000)
+    assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((69345.6, 43504.39), 0.979)
+    # the evaluation return
+    m = {s: float(ev[s]["return_mean"]) for s in ev}
+    assert [min(s for s in m if m[s] >= x) for x in (950, 990)] == [120_000, 220_000]
+    low = min(m[s] for s in m if 300_000 <= s <= 620_000)
+    assert (round(low, 1), [s for s in m if m[s] == low]) == (616.8, [380_000])
+    assert round(max(m[s] for s in m if 380_000 < s < 620_000), 1) == 998.1
+    assert round(min(m[s] for s in m if s >= 630_000), 1) == 941.0
+    assert (round(max(m.values()), 2), max(m, key=m.get)) == (998.84, 970_000)
+    final = ev[1_000_000]["return"]
+    assert _mean_sd(final) == (973.19, 50.9)
+    assert [round(x, 1) for x in final] == [998.6, 871.4, 998.2, 998.8, 999.0]
+    summary = json.loads((d / "tqc/seeds-0-4/summary.json").read_text())["final_eval"]
+    assert ([round(x, 1) for x in summary["failures"]], round(summary["failures_mean"], 2)) == (
+        [0.0, 143.1, 0.0, 0.0, 0.0], 28.62)
+    # the report: the row, its flag and no efficiency without SAC
+    rep = (d / "report.md").read_text()
+    _says(rep, "| TQC | n/a | 70,827.80 ± 44,402.28 | 973.19 ± 50.90 | +89.6σ **> 2σ** |",
+               "| TQC | 69,345.60 ± 43,504.39 |", "Efficiency not computed: efficiency is "
+               "relative to 'sac', which is not among the methods ['tqc'].")
+    assert round((statistics.mean(f) - paper["tqc"]) / 697.88, 1) == 89.6
+    text = _doc("results.md")
+    _says(text, "| TQC (seeds 0-4 of 9) | ×0.97 | n/a (SAC not run) | 8297.63 ± 697.88 | "
+                "70,827.80 ± 44,402.28 | 973.19 ± 50.90 |", "Ours, **partial**: one part of six, "
+                "TQC's seeds 0 to 4 of 9", "8.5 times the paper's 8,297.63 ± 697.88 (the report "
+                "flags the row at +89.6σ), its seeds 22,082 to 140,502: 7.1 % of its training "
+                "steps",
+                "By 100k each seed has 9,158.2 on average (9.2 % of those steps) and by 300k "
+                "14,147.4; from 300k to 400k 9,518.4 more, and from 400k to 610k 43,977.8 more "
+                "(20.9 % of those steps)", "26 of their 10k chunks add over 5,000, and 5 of them "
+                "add 10,000", "(seed 2 at 390k and 400k, seed 4 at 500k, seed 0 at 590k and 600k; "
+                "14 % of all the failures); seeds 1 and 3 never add more than 2,500 in a chunk",
+                "From 610k to 1M they add 3,184.2 (0.82 % of those steps, about the paper's rate "
+                "over its whole run, 0.83 %)", "give 69,345.60 ± 43,504.39, 0.979 of the count at "
+                "0.7", "first passes 950 at 120k and 990 at 220k, falls to 616.8 at 380k and "
+                "swings "
+                "between there and 998.1 until 620k, then stays at 941.0 or more (998.84 at its "
+                "best, 970k)", "seeds 0, 2, 3 and 4 at 998.2 to 999.0, seed 1 at 871.4, whose "
+                "deterministic evaluation episodes fail in 143.1 steps each at 1M (the seed mean "
+                "in `summary.json`, 28.62)", "Table 2 has only TQC's seeds 0 to 4: 70,827.80 "
+                "failures per seed, 8.5x the paper's TQC")
+
+
+def test_session51_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 51 section and Table 2's part-by-part table, and
+    docs/results.md's session 51 row, bullet, pool and plan: the calls' costs
+    (table2/call.log); the block's chunk against session 49's, its first row, setup and end
+    against session 50's plan (1,476 s), the 93 s over it split three ways; its device time
+    from the start, and after a start as slow as session 34's."""
+    runs = ROOT / "docs/runs"
+    d = runs / S51
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), sum(cost)) == ([619, 583, 481, 2], 115, 1_685)
+    assert (walls, round(cost[0] - walls[0])) == ([545.7, 576.7, 471.6], 73)
+    assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
+    assert "the run goes on" in (d / "call2.log").read_text()
+    assert "the run ended: rc 0" in (d / "call3.log").read_text()
+    count = _runner_seconds(d / "call3.log", "table2", "tqc")
+    wall = json.loads((d / "tqc/seeds-0-4/summary.json").read_text())["wall_time_s"]
+    train = _run(f"{S51}/tqc/seeds-0-4")[1]
+    ch = _chunk_times(train)
+    assert (round(statistics.median(ch), 2), round(min(ch), 2), round(max(ch), 2), len(ch)) == (
+        11.79, 11.76, 13.17, 99)
+    assert sorted(round(x, 2) for x in ch if x > 11.91) == [12.04, 13.17]
+    assert round(statistics.median(ch) / 10_000 * 1e3, 2) == 1.18  # ms per env step
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    setup, end = count - wall, wall - lastrow
+    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
+            round(end, 1)) == (160.5, 1331.1, 1472.8, 1_569, 96.2, 141.7)
+    # against session 50's plan: session 49's chunk and first row, session 50's 214.7 s
+    tqc49 = _csv_rows(runs / "h200-2026-12-21/chunks/table2-tqc-tqc.csv")
+    chunk49, first49 = statistics.median(_chunk_times(tqc49)), _time_s(tqc49, 10_000)
+    plan = first49 + 99 * chunk49 + 214.7
+    assert (round(plan), count - round(plan), round(statistics.median(ch) / chunk49, 3)) == (
+        1_476, 93, 1.039)
+    assert [round(99 * (statistics.median(ch) - chunk49)), round(first - first49),
+            round(setup + end - 214.7)] == [44, 23, 23]
+    held = sum(cost[:3])
+    assert (held, round(held / 60, 2), round(count / 60, 2)) == (1_683, 28.05, 26.15)
+    slow = held - (cost[0] - walls[0]) + 170  # a start as slow as session 34's
+    assert (round(slow, -1), round(1_800 - slow, -1)) == (1_780, 20)
+    assert [round(w) for w in walls[1:]] == [577, 472]
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 11.79 s (11.76, 13.17; 99): 1.18 ms per env step | 11.35 s (2 chunks) |",
+                 "| 160.5 s | 137.7 s |", "| 96.2 s / 141.7 s | 214.7 s together |",
+                 "| 1,331.1 s / 1,472.8 s / 1,569 s | 1,476 s |",
+                 "| 1,683 s (28.1 min), after a start of about 73 s |",
+                 "26.15 min, 93 s more than the plan's 1,476 s", "The chunk gives 44 s of it (99 x "
+                 "0.446 s", "1.039 times that; only two took more than 11.91 s, 12.04 s at 570k "
+                 "and "
+                 "13.17 s at 120k), the first row 23 s (160.5 s against 137.7 s) and "
+                 "the time outside the rows 23 s (96.2 + 141.7 = 237.9 s against 214.7 s",
+                 "The device counted 619 s for the first call's 546 s of command, so the start and "
+                 "the transfers took about 73 s, then 583 s and 481 s for the others' 577 s and "
+                 "472 s: 1,683 s from the machine's start, 28.05 min",
+                 "would take about 1,780 s, 20 s under a session's 1,800 s",
+                 "| TQC, seeds 0-4 (session 51) | NVIDIA H200 | 1,569 s | 1,472.8 s | 1,683 s |")
+    text = _doc("results.md")
+    _says(text, "| 51 (2026-12-22) | none | 0 | table2's TQC, a block of seeds 0 to 4, to 1M",
+                "three calls, 1,683 s); 115 s left |", "619 + 583 + 481 + 2 = 1,685 s",
+                "it cost 619 s for its 546 s of command, so the start and the transfers took about "
+                "73 s, and packed the run at 220k", "by the runner's count in 1,569 s, and cost "
+                "481 "
+                "s: 1,683 s of device time for the part", "So three of the twelve machines that "
+                "started from session 13 on were taken back",
+                "and session 51's its three, 1,683 s)",
+                "Session 51's block took 1,569 s of the runner's time and 1,683 s (28.1 min) of "
+                "device time after a start of about 73 s (its chunk 11.79 s, 1.039 times session "
+                "49's", "about 1,780 s after a start as slow as session 34's",
+                "with 28.5 min or more (a session's first try), table2's next TQC block (`bash "
+                "tools/gpu_detached.sh table2 --methods tqc --seeds 4 --first-seed 5 --no-report`",
+                "The first tries of sessions 48 to 51 started",
+                "the first tries of sessions 48 to 51, at 30 min, started (two H100s, then two "
+                "H200s)",
+                "from session 28 on an H200 try started 6.9 % of the time against an H100 try's "
+                "1.4 %")
+    assert (round(100 * 10 / 145, 1), round(100 / 71, 1)) == (6.9, 1.4)
 
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
@@ -1862,16 +2032,16 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     taken back mid-call: a start.
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33, 34 and 48 named nvidia-h200
-    (48's gave an H100), and so did both of 49's (an H100, then an H200) and 50's (an H200).
-    The p-values are
-    two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
+    (48's gave an H100), and so did both of 49's (an H100, then an H200), 50's and 51's (an
+    H200 each). The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and
+    failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 51)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    assert [(n, pools) for k, n, pools in stretches if k in (48, 50)] == [(0, [])] * 2
+    assert set(range(13, 52)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51)] == [(0, [])] * 3
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
-    starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50]}  # a try each
+    starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51]}  # a try each
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -1891,7 +2061,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (2, 140) and tries("H200", 28) == (9, 144)
+    assert tries("H100", 13) == (2, 140) and tries("H200", 28) == (10, 145)
 
 
 def test_each_session_rows_failed_starts_add_up():
