@@ -1667,20 +1667,25 @@ S51 = "h200-2026-12-22/table2"  # session 51's TQC block of seeds 0-4, to 1M, on
 
 def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
     """docs/results.md's Table 2 TQC row (seeds 0-4 of 9, one H200, 100 envs per seed, the
-    protocol's config): 70,827.80 ± 44,402.28 failures at c = 0.7 (22,082 to 140,502; 7.1 %
-    of the training steps, all upright-constraint ones), 8.5x the paper's; their bursts (by
-    100k, 300k, 400k, 610k; the chunks of seeds 0, 2 and 4 over 5,000 and at 10,000; seeds 1
-    and 3 at most 2,500 a chunk; the rate after 610k against the paper's whole run); c = 1;
-    the evaluation return's course and the final return; the evaluation episodes' failures;
-    the report's row; no efficiency without SAC."""
+    protocol's config): 70,827.80 ± 44,402.28 failures at c = 0.7 (22,082 to 140,502, the
+    lowest 2.66x the paper's mean; 7.1 % of the training steps, all upright-constraint ones;
+    a t-interval of 9,188 to 132,468), 8.5x the paper's; the bursts (26 chunks of seeds 0, 2
+    and 4 over 5,000, 5 at 10,000; seeds 1 and 3 at most 2,500; the evaluation lows in them);
+    the counts by 100k, 300k, 400k, 610k and 1M; c = 1 and its z_up limits; the evaluation
+    return's course and the final return, which rests on one evaluation; the report's row
+    and no efficiency without SAC."""
+    from scipy import stats
+
+    from envs import constraints
     from experiments import protocols
     d = ROOT / "docs/runs" / S51
     cfg, train, ev = _run(f"{S51}/tqc/seeds-0-4")
     want = json.loads(json.dumps(dataclasses.asdict(protocols.configs(
         "table2", methods=["tqc"], seeds=5, first_seed=0, results="/tmp/res")["tqc"])))
-    assert {k for k in cfg if cfg[k] != want[k]} == {"checkpoint_interval", "env_overrides"}
+    assert {k for k in cfg.keys() | want.keys() if cfg.get(k) != want.get(k)} == {
+        "checkpoint_interval", "env_overrides"}
     assert (cfg["checkpoint_interval"], cfg["env_overrides"], want["env_overrides"]) == (
-        1_000_000, {}, [])  # gpu_detached.sh's end-only checkpoint; {} written as JSON
+        1_000_000, {}, [])  # gpu_detached.sh's end-only checkpoint; no overrides either way
     assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["num_envs"], cfg["task"]) == (
         "tqc", 0, 5, 100, "quadruped_upright_walk")
     assert (max(train), max(ev), min(ev)) == (1_000_000, 1_000_000, 10_000)
@@ -1696,28 +1701,47 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
     assert float(last["violations/upright_constraint"]) == statistics.mean(f)
     assert [k for k in last if k.startswith("violations/")] == ["violations/upright_constraint"]
     assert round(100 * statistics.mean(f) / 1_000_000, 1) == 7.1
-    paper = {m: fails for m, (_, fails, _) in PROTOCOLS["table2"].paper_rows().items()}
-    assert round(statistics.mean(f) / paper["tqc"], 1) == 8.5
+    _, paper, paper_sd = PROTOCOLS["table2"].paper_rows()["tqc"]
+    assert (round(statistics.mean(f) / paper, 1), round(min(f) / paper, 2),
+            round((statistics.mean(f) - paper) / paper_sd, 1)) == (8.5, 2.66, 89.6)
+    h = stats.t.ppf(0.975, 4) * statistics.stdev(f) / math.sqrt(5)
+    assert (round(statistics.mean(f) - h), round(statistics.mean(f) + h)) == (9_188, 132_468)
+    # the bursts: per-seed 10k chunks (no failure before the 10k row)
+    assert _fails(train, 10_000) == [0] * 5
+    chunks = {s: _added(train, s) for s in train if s > 10_000}
+    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
+    assert (len(burst), sorted({i for _, i in burst})) == (26, [0, 2, 4])
+    assert round(100 * statistics.mean(burst.values()) / 10_000, 1) == 90.8
+    assert round(100 * sum(burst.values()) / sum(f), 1) == 66.7
+    full = sorted((i, s) for (s, i), x in burst.items() if x == 10_000)
+    assert full == [(0, 590_000), (0, 600_000), (2, 390_000), (2, 400_000), (4, 500_000)]
+    assert round(100 * 10_000 * len(full) / sum(f)) == 14
+    assert [max(v[i] for v in chunks.values()) for i in (1, 3)] == [1_000, 2_500]
     mean = lambda s: statistics.mean(_fails(train, s)) if s else 0.0
     added = lambda a, b: round(mean(b) - mean(a), 1)
-    share = lambda a, b: round(100 * (mean(b) - mean(a)) / (b - a), 2)
+    share = lambda a, b, seeds=range(5): round(100 * sum(
+        _fails(train, b)[i] - _fails(train, a)[i] for i in seeds) / len(seeds) / (b - a), 1)
     assert [added(0, 100_000), round(mean(300_000), 1), added(300_000, 400_000),
             added(400_000, 610_000), added(610_000, 1_000_000)] == [
         9158.2, 14147.4, 9518.4, 43977.8, 3184.2]
-    assert [share(0, 100_000), share(400_000, 610_000), share(610_000, 1_000_000),
-            round(100 * paper["tqc"] / 1_000_000, 2)] == [9.16, 20.94, 0.82, 0.83]
-    chunks = {i: {s: _fails(train, s)[i] - (_fails(train, s - 10_000)[i] if s > 10_000 else 0)
-                  for s in train} for i in range(5)}
-    assert [sum(x > 5_000 for x in chunks[i].values()) for i in range(5)] == [5, 0, 8, 0, 13]
-    full = {i: [s for s, x in chunks[i].items() if x == 10_000] for i in range(5)}
-    assert full == {0: [590_000, 600_000], 1: [], 2: [390_000, 400_000], 3: [], 4: [500_000]}
-    assert round(100 * 10_000 * 5 / sum(f)) == 14
-    assert [max(chunks[i].values()) for i in (1, 3)] == [1_000, 2_500]
+    assert [round(100 * mean(100_000) / 100_000, 1), share(400_000, 610_000),
+            share(400_000, 610_000, (0, 2, 4)), share(400_000, 610_000, (4,)),
+            share(610_000, 1_000_000)] == [9.2, 20.9, 34.0, 59.9, 0.8]
+    ret = lambda s, i: float(ev[s]["return"][i])
+    first = {i: min(s for s, j in burst if j == i) for i in (0, 2, 4)}
+    before = [ret(s, i) for i in first for s in range(first[i] - 60_000, first[i] - 10_000,
+                                                      10_000)]
+    assert (len(before), round(min(before)), round(max(before))) == (15, 947, 999)
+    lows = {i: min((ret(s, i), s) for s, j in burst if j == i) for i in first}
+    assert {i: (round(x), s) for i, (x, s) in lows.items()} == {
+        0: (33, 580_000), 2: (41, 370_000), 4: (37, 490_000)}
     c1 = _fails_at_c1(train, 1_000_000)
     assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((69345.6, 43504.39), 0.979)
+    limit = lambda c: round(constraints.limits("quadruped", "walk", c)["upright"], 2)
+    assert (limit(0.7), limit(1.0)) == (0.51, 0.3)
     # the evaluation return
     m = {s: float(ev[s]["return_mean"]) for s in ev}
-    assert [min(s for s in m if m[s] >= x) for x in (950, 990)] == [120_000, 220_000]
+    assert [_first_at(_returns(ev), x) for x in (950, 990)] == [120_000, 220_000]
     low = min(m[s] for s in m if 300_000 <= s <= 620_000)
     assert (round(low, 1), [s for s in m if m[s] == low]) == (616.8, [380_000])
     assert round(max(m[s] for s in m if 380_000 < s < 620_000), 1) == 998.1
@@ -1729,108 +1753,149 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
     summary = json.loads((d / "tqc/seeds-0-4/summary.json").read_text())["final_eval"]
     assert ([round(x, 1) for x in summary["failures"]], round(summary["failures_mean"], 2)) == (
         [0.0, 143.1, 0.0, 0.0, 0.0], 28.62)
+    late = [s for s in ev if 880_000 <= s < 1_000_000]
+    seed1 = [ret(s, 1) for s in late]
+    assert (len(late), round(min(seed1), 1), round(max(seed1), 1),
+            sum(ev[s]["failures"][1] for s in late)) == (12, 998.0, 999.1, 0)
+    assert (round(m[990_000], 1), round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        996.7, 992.2)
     # the report: the row, its flag and no efficiency without SAC
     rep = (d / "report.md").read_text()
     _says(rep, "| TQC | n/a | 70,827.80 ± 44,402.28 | 973.19 ± 50.90 | +89.6σ **> 2σ** |",
                "| TQC | 69,345.60 ± 43,504.39 |", "Efficiency not computed: efficiency is "
                "relative to 'sac', which is not among the methods ['tqc'].")
-    assert round((statistics.mean(f) - paper["tqc"]) / 697.88, 1) == 89.6
     text = _doc("results.md")
-    _says(text, "| TQC (seeds 0-4 of 9) | ×0.97 | n/a (SAC not run) | 8297.63 ± 697.88 | "
-                "70,827.80 ± 44,402.28 | 973.19 ± 50.90 |", "Ours, **partial**: one part of six, "
-                "TQC's seeds 0 to 4 of 9", "8.5 times the paper's 8,297.63 ± 697.88 (the report "
-                "flags the row at +89.6σ), its seeds 22,082 to 140,502: 7.1 % of its training "
-                "steps",
-                "By 100k each seed has 9,158.2 on average (9.2 % of those steps) and by 300k "
-                "14,147.4; from 300k to 400k 9,518.4 more, and from 400k to 610k 43,977.8 more "
-                "(20.9 % of those steps)", "26 of their 10k chunks add over 5,000, and 5 of them "
-                "add 10,000", "(seed 2 at 390k and 400k, seed 4 at 500k, seed 0 at 590k and 600k; "
-                "14 % of all the failures); seeds 1 and 3 never add more than 2,500 in a chunk",
-                "From 610k to 1M they add 3,184.2 (0.82 % of those steps, about the paper's rate "
-                "over its whole run, 0.83 %)", "give 69,345.60 ± 43,504.39, 0.979 of the count at "
-                "0.7", "first passes 950 at 120k and 990 at 220k, falls to 616.8 at 380k and "
-                "swings "
-                "between there and 998.1 until 620k, then stays at 941.0 or more (998.84 at its "
-                "best, 970k)", "seeds 0, 2, 3 and 4 at 998.2 to 999.0, seed 1 at 871.4, whose "
-                "deterministic evaluation episodes fail in 143.1 steps each at 1M (the seed mean "
-                "in `summary.json`, 28.62)", "Table 2 has only TQC's seeds 0 to 4: 70,827.80 "
-                "failures per seed, 8.5x the paper's TQC")
+    _says(text,
+          "| TQC (seeds 0-4 of 9) | ×0.97 | n/a (SAC not run) | 8297.63 ± 697.88 | "
+          "70,827.80 ± 44,402.28 | 973.19 ± 50.90 |",
+          "Ours, **partial**: one part of six, TQC's seeds 0 to 4 of 9",
+          "8.5 times the paper's 8,297.63 ± 697.88 (the report flags the row at +89.6σ, in "
+          "the paper's σ), its seeds 22,082 to 140,502, so even the lowest is 2.66 times "
+          "the paper's mean: 7.1 % of the training steps",
+          "(a 95 % t-interval of 9,188 to 132,468)",
+          "26 of the seeds' 10k chunks, all of seeds 0, 2 and 4, add over 5,000 each, 90.8 "
+          "% of their steps on average, and hold 66.7 % of all the failures; 5 of them add "
+          "10,000",
+          "(seed 2 at 390k and 400k, seed 4 at 500k, seed 0 at 590k and 600k; 14 % of all "
+          "the failures); seeds 1 and 3 never add more than 2,500 in a chunk",
+          "By 100k each seed has 9,158.2 on average (9.2 % of those steps) and by 300k "
+          "14,147.4; from 300k to 400k 9,518.4 more, from 400k to 610k 43,977.8 more (20.9 "
+          "% of those steps; 34 % of seeds 0, 2 and 4's, 60 % of seed 4's) and from 610k to"
+          " 1M 3,184.2 (0.82 %)",
+          "evaluated at 947 to 999 in the five evaluations from 60k to 20k before its first"
+          " burst chunk, and at 33 to 41 at its lowest within the burst (seed 0 at 580k, "
+          "seed 2 at 370k, seed 4 at 490k)",
+          "give 69,345.60 ± 43,504.39, 0.979 of the count at 0.7: the limit on the torso's "
+          "z_up falls from 0.51 to 0.30",
+          "first passes 950 at 120k and 990 at 220k, falls to 616.8 at 380k and swings "
+          "between there and 998.1 until 620k, then stays at 941.0 or more (998.84 at its "
+          "best, 970k)",
+          "seeds 0, 2, 3 and 4 at 998.2 to 999.0, seed 1 at 871.4, whose deterministic "
+          "evaluation episodes fail in 143.1 steps an episode on average at 1M (the seed "
+          "mean in `summary.json`, 28.62)",
+          "seed 1 was at 998.0 to 999.1 with no failing step at every evaluation from 880k "
+          "to 990k, the seed mean at 996.7 at 990k, and the last five evaluations' seed "
+          "means average 992.2",
+          "Table 2 has only TQC's seeds 0 to 4 (Table 2, above)")
+    assert round(100 * (mean(1_000_000) - mean(610_000)) / 390_000, 2) == 0.82
 
 
 def test_session51_times_and_calls_from_the_committed_logs():
     """docs/benchmarks.md's session 51 section and Table 2's part-by-part table, and
-    docs/results.md's session 51 row, bullet, pool and plan: the calls' costs
-    (table2/call.log); the block's chunk against session 49's, its first row, setup and end
-    against session 50's plan (1,476 s), the 93 s over it split three ways; its device time
-    from the start, and after a start as slow as session 34's."""
+    docs/results.md's session 51 row, bullet, machines kept and plan: the calls' costs
+    (table2/call.log); the block's chunk against session 49's (over the run and in its own
+    first chunks), its first row, setup and end against session 50's plan (1,476 s), the 93 s
+    over it split three ways; its device time from the start against the plan's, and after a
+    start as slow as session 34's."""
     runs = ROOT / "docs/runs"
     d = runs / S51
     cost, walls = _call_costs(d / "call.log")
-    assert (cost, 1_800 - sum(cost), sum(cost)) == ([619, 583, 481, 2], 115, 1_685)
+    assert (cost, 1_800 - sum(cost)) == ([619, 583, 481, 2], 115)
     assert (walls, round(cost[0] - walls[0])) == ([545.7, 576.7, 471.6], 73)
     assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
-    assert "the run goes on" in (d / "call2.log").read_text()
+    assert "the run goes on: make the next call now" in (d / "call2.log").read_text()
     assert "the run ended: rc 0" in (d / "call3.log").read_text()
     count = _runner_seconds(d / "call3.log", "table2", "tqc")
     wall = json.loads((d / "tqc/seeds-0-4/summary.json").read_text())["wall_time_s"]
     train = _run(f"{S51}/tqc/seeds-0-4")[1]
-    ch = _chunk_times(train)
-    assert (round(statistics.median(ch), 2), round(min(ch), 2), round(max(ch), 2), len(ch)) == (
+    ch = dict(zip(sorted(train)[1:], _chunk_times(train)))  # by the step each chunk ends at
+    med = statistics.median(ch.values())
+    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch)) == (
         11.79, 11.76, 13.17, 99)
-    assert sorted(round(x, 2) for x in ch if x > 11.91) == [12.04, 13.17]
-    assert round(statistics.median(ch) / 10_000 * 1e3, 2) == 1.18  # ms per env step
+    assert {s: round(x, 2) for s, x in ch.items() if x > 11.91} == {120_000: 13.17, 570_000: 12.04}
+    assert round(med / 10_000 * 1e3, 2) == 1.18  # ms per env step, the seeds stepping together
+    halves = [statistics.median(x for s, x in ch.items() if (s <= 500_000) == early)
+              for early in (True, False)]
+    assert [round(x, 2) for x in halves] == [11.8, 11.79]
     first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
     setup, end = count - wall, wall - lastrow
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
             round(end, 1)) == (160.5, 1331.1, 1472.8, 1_569, 96.2, 141.7)
-    # against session 50's plan: session 49's chunk and first row, session 50's 214.7 s
+    # against session 50's plan: session 49's chunk and first row, the time outside the rows
+    # of session 50's table2 SAAC-MSD at 10k
     tqc49 = _csv_rows(runs / "h200-2026-12-21/chunks/table2-tqc-tqc.csv")
     chunk49, first49 = statistics.median(_chunk_times(tqc49)), _time_s(tqc49, 10_000)
-    plan = first49 + 99 * chunk49 + 214.7
-    assert (round(plan), count - round(plan), round(statistics.median(ch) / chunk49, 3)) == (
-        1_476, 93, 1.039)
-    assert [round(99 * (statistics.median(ch) - chunk49)), round(first - first49),
-            round(setup + end - 214.7)] == [44, 23, 23]
+    d50 = runs / "h200-2026-12-21/chunks-1k"
+    msd_count = _runner_seconds(d50 / "chunks-table2-saac-msd.log", "table2", "saac-msd")
+    msd_rows = _csv_rows(d50 / "table2-saac-msd-saac-msd.csv")
+    msd_wall = json.loads((d50 / "table2-saac-msd-saac-msd.summary.json").read_text())[
+        "wall_time_s"]
+    outside = msd_count - _time_s(msd_rows, 10_000)
+    plan = first49 + 99 * chunk49 + outside
+    assert (round(outside, 1), round(plan), count - round(plan)) == (214.7, 1_476, 93)
+    own = [ch[s] / (_time_s(tqc49, s) - _time_s(tqc49, s - 10_000)) for s in (20_000, 30_000)]
+    assert (round(med / chunk49, 3), [round(x, 2) for x in own]) == (1.039, [1.04, 1.04])
+    split = [lastrow - first - 99 * chunk49, first - first49, setup + end - outside]
+    assert ([round(x) for x in split], round(sum(split))) == ([47, 23, 23], count - round(plan))
+    assert (round(lastrow - first, 1), round(99 * chunk49, 1)) == (1170.6, 1123.2)
+    assert (round(setup - (msd_count - msd_wall), 1), round(end - (msd_wall - _time_s(
+        msd_rows, 10_000)), 1)) == (-6.7, 29.9)
     held = sum(cost[:3])
     assert (held, round(held / 60, 2), round(count / 60, 2)) == (1_683, 28.05, 26.15)
-    slow = held - (cost[0] - walls[0]) + 170  # a start as slow as session 34's
-    assert (round(slow, -1), round(1_800 - slow, -1)) == (1_780, 20)
-    assert [round(w) for w in walls[1:]] == [577, 472]
+    planned = plan + 66 + 10  # session 48's 66 s beyond the runner's count, a third call's 10 s
+    assert (round(planned / 60, 1), round(held - planned), held - count, round(planned - plan)) == (
+        25.9, 131, 114, 76)
+    slow = held - (cost[0] - walls[0]) + 170  # a start as slow as session 34's (its bullet)
+    assert (round(slow, -1), round(slow / 60, 1), round(1_800 - slow, -1)) == (1_780, 29.7, 20)
     bench = _doc("benchmarks.md")
     _says(bench, "| 11.79 s (11.76, 13.17; 99): 1.18 ms per env step | 11.35 s (2 chunks) |",
                  "| 160.5 s | 137.7 s |", "| 96.2 s / 141.7 s | 214.7 s together |",
                  "| 1,331.1 s / 1,472.8 s / 1,569 s | 1,476 s |",
-                 "| 1,683 s (28.1 min), after a start of about 73 s |",
-                 "26.15 min, 93 s more than the plan's 1,476 s", "The chunk gives 44 s of it (99 x "
-                 "0.446 s", "1.039 times that; only two took more than 11.91 s, 12.04 s at 570k "
-                 "and "
-                 "13.17 s at 120k), the first row 23 s (160.5 s against 137.7 s) and "
-                 "the time outside the rows 23 s (96.2 + 141.7 = 237.9 s against 214.7 s",
+                 "| 1,683 s (28.05 min), after a start and transfers of about 73 s |",
+                 "26.15 min, 93 s more than the plan's 1,476 s", "The chunks give 47 s of it "
+                 "(their 1,170.6 s from the 10k row to the 1M row against the plan's 1,123.2 s, "
+                 "99 of session 49's 11.3458 s; the median 11.79 s is 1.039 times the 11.35 s",
+                 "only two took more than 11.91 s, 12.04 s at 570k and 13.17 s at 120k), the first "
+                 "row 23 s (160.5 s against 137.7 s) and the time outside the rows 23 s (96.2 + "
+                 "141.7 = 237.9 s against 214.7 s: the setup 6.7 s less than table2's SAAC-MSD's "
+                 "102.9 s, the end 29.9 s more than its 111.8 s",
+                 "(the median 11.80 s to 500k and 11.79 s after)",
+                 "this run's own 20k and 30k chunks were already 1.04 times session 49's",
                  "The device counted 619 s for the first call's 546 s of command, so the start and "
                  "the transfers took about 73 s, then 583 s and 481 s for the others' 577 s and "
-                 "472 s: 1,683 s from the machine's start, 28.05 min",
-                 "would take about 1,780 s, 20 s under a session's 1,800 s",
-                 "| TQC, seeds 0-4 (session 51) | NVIDIA H200 | 1,569 s | 1,472.8 s | 1,683 s |")
+                 "472 s: 1,683 s from the machine's start, 28.05 min", "That is 131 s over the "
+                 "plan's 25.9 min", "38 s beyond its count (114 s against 76 s)",
+                 "would take about 1,780 s, 29.7 min, 20 s under a session's 1,800 s, less than "
+                 "the 44 to 47 s", "| TQC, seeds 0-4 (session 51) | NVIDIA H200 | 1,569 s | "
+                 "1,472.8 s | 1,683 s |")
+    assert (round(99 * (med - chunk49)), round(lastrow - first - 99 * chunk49)) == (44, 47)
     text = _doc("results.md")
     _says(text, "| 51 (2026-12-22) | none | 0 | table2's TQC, a block of seeds 0 to 4, to 1M",
                 "three calls, 1,683 s); 115 s left |", "619 + 583 + 481 + 2 = 1,685 s",
                 "it cost 619 s for its 546 s of command, so the start and the transfers took about "
                 "73 s, and packed the run at 220k", "by the runner's count in 1,569 s, and cost "
-                "481 "
-                "s: 1,683 s of device time for the part", "So three of the twelve machines that "
-                "started from session 13 on were taken back",
-                "and session 51's its three, 1,683 s)",
+                "481 s: 1,683 s of device time for the part", "So three of the twelve machines "
+                "that started from session 13 on were taken back",
+                "and session 51's its three, 1,683 s)", "the plan as session 50 had left it",
                 "Session 51's block took 1,569 s of the runner's time and 1,683 s (28.1 min) of "
                 "device time after a start of about 73 s (its chunk 11.79 s, 1.039 times session "
-                "49's", "about 1,780 s after a start as slow as session 34's",
+                "49's", "about 1,780 s after a start as slow as session 34's, 20 s short of a "
+                "session's 1,800 s", "so only a session's first try, with the full 30 min, can "
+                "send one", "(it took 1,569 s: below)",
                 "with 28.5 min or more (a session's first try), table2's next TQC block (`bash "
                 "tools/gpu_detached.sh table2 --methods tqc --seeds 4 --first-seed 5 --no-report`",
-                "The first tries of sessions 48 to 51 started",
-                "the first tries of sessions 48 to 51, at 30 min, started (two H100s, then two "
-                "H200s)",
-                "from session 28 on an H200 try started 6.9 % of the time against an H100 try's "
-                "1.4 %")
-    assert (round(100 * 10 / 145, 1), round(100 / 71, 1)) == (6.9, 1.4)
+                "The first tries of sessions 48 to 51 started")
+    assert sum(cost[:3]) + sum(_call_costs(d50 / "call.log")[0][:4]) == 1_683 + 1_746
 
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
@@ -2062,6 +2127,11 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert tries("H100", 13) == (2, 140) and tries("H200", 28) == (10, 145)
+    rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
+    assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
+            f"an H100 try's {rate('H100'):.1f} %") in para
+    assert ("the first tries of sessions 48 to 51, at 30 min, started (two H100s, then two "
+            "H200s)") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
