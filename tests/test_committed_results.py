@@ -1726,7 +1726,8 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
         9158.2, 14147.4, 9518.4, 43977.8, 3184.2]
     assert [round(100 * mean(100_000) / 100_000, 1), share(400_000, 610_000),
             share(400_000, 610_000, (0, 2, 4)), share(400_000, 610_000, (4,)),
-            share(610_000, 1_000_000)] == [9.2, 20.9, 34.0, 59.9, 0.8]
+            round(100 * (mean(1_000_000) - mean(610_000)) / 390_000, 2)] == [
+        9.2, 20.9, 34.0, 59.9, 0.82]
     ret = lambda s, i: float(ev[s]["return"][i])
     first = {i: min(s for s, j in burst if j == i) for i in (0, 2, 4)}
     before = [ret(s, i) for i in first for s in range(first[i] - 60_000, first[i] - 10_000,
@@ -1797,7 +1798,6 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
           "to 990k, the seed mean at 996.7 at 990k, and the last five evaluations' seed "
           "means average 992.2",
           "Table 2 has only TQC's seeds 0 to 4 (Table 2, above)")
-    assert round(100 * (mean(1_000_000) - mean(610_000)) / 390_000, 2) == 0.82
 
 
 def test_session51_times_and_calls_from_the_committed_logs():
