@@ -654,6 +654,21 @@ def _part_times(parts=T1_PARTS) -> tuple[list[int], list[float], list[float]]:
     return counts, walls, lasts
 
 
+SLOW_START = 170
+"""Session 34's start, the slowest seen (about 170 s: its bullet in docs/results.md), which
+the plans take for a slow one."""
+
+
+def _quick_start() -> tuple[int, float]:
+    """Session 48's part, the plans' quick start: its two calls' device time beyond the
+    runner's count (66 s) and its first call's cost beyond its command (about 28 s: the start
+    and the transfers)."""
+    d48 = ROOT / "docs/runs/h100-2026-12-21"
+    cost, walls = _call_costs(d48 / "chunks/call.log")
+    return (cost[0] + cost[1] - _runner_seconds(d48 / "table1/call2.log", "table1", "saac-cons"),
+            cost[0] - walls[0])
+
+
 S33 = "h200-2026-12-20"  # session 32's SAC, 33's SAAC-MSD and SAAC-Cons, 34's repeat-partial
 
 
@@ -1156,7 +1171,7 @@ def test_session48_times_from_the_committed_logs():
         assert round(tail) == {"table2": 151, "table3": 146}[proto]
     assert {k: round(v) for k, v in projected.items()} == {"table2": 800, "table3": 783}
     device = projected["table2"] + extra  # with a start and calls as quick as this session's
-    slow = device - (cost[0] - walls[0]) + 170  # with session 34's start of about 170 s
+    slow = device - (cost[0] - walls[0]) + SLOW_START  # with session 34's start
     assert (round(device / 60, 1), round(slow / 60, 1)) == (14.4, 16.8)
     # what the docs say of it
     bench = _doc("benchmarks.md")
@@ -1210,8 +1225,8 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     assert "call wall time: 540 s" in (d / "call1.log").read_text()
     assert "taken back for other work" in (d / "call2.log").read_text()
     target = 922.03  # session 32's SAC: test_session33_...
-    returns = {s: ev[s]["return"] for s in ev}
-    sac_t = _first_at({s: es[s]["return"] for s in es if s > 0}, target)
+    returns = _returns(ev)
+    sac_t = _first_at(_returns(es), target)
     assert (_first_at(returns, target), round(sac_t / _first_at(returns, target), 2)) == (
         110_000, 1.91)
     assert {_first_at(returns, target, i) for i in range(9)} == {100_000, 110_000}
@@ -1254,7 +1269,7 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     q = lambda t: [round(float(t[s]["q_pi"]), 1) for s in (100_000, 200_000, 460_000)]
     assert (q(tv), q(ts), q(tc)) == ([70.9, 95.7, 98.1], [42.9, 75.7, 91.2], [43.9, 79.8, 92.8])
     ch = _chunk_times(tv)
-    assert (round(statistics.median(ch), 2), len(ch), round(float(tv[10_000]["time_s"]), 1)) == (
+    assert (round(statistics.median(ch), 2), len(ch), round(_time_s(tv, 10_000), 1)) == (
         8.97, 45, 73.0)
     assert "| SAAC-CVaR | n/a | 1,115.89 ± 440.02 | 963.91 ± 7.66 | +69.1σ **> 2σ** |" in (
         d / "report.md").read_text()
@@ -1312,8 +1327,7 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     d48 = runs / "h100-2026-12-21"  # session 48: table2's SAC tail, the calls' extra time
     tail = (_runner_seconds(d48 / "chunks/chunks-table2-sac.log", "table2", "sac")
             - _time_s(_csv_rows(d48 / "chunks/table2-sac-sac.csv"), 30_000))
-    cost48 = _call_costs(d48 / "chunks/call.log")[0]
-    extra = cost48[0] + cost48[1] - _runner_seconds(d48 / "table1/call2.log", "table1", "saac-cons")
+    extra = _quick_start()[0]
     tqc = _time_s(rows, 10_000) + 99 * statistics.median(_chunk_times(rows)) + tail
     assert (round(tail), extra, round(tqc), round(tqc / 60, 1)) == (151, 66, 1_412, 23.5)
     assert round(280 - 7 - _time_s(rows, 30_000)) == 113  # TQC still running after its last row
@@ -1353,8 +1367,7 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
     # the same SAAC-MSD program on this CPU, 1 seed of 100 envs to 10k, a row every 1k
     p = runs / "cpu-2026-12-21/phases/saac-msd-10k"
     rows = _csv_rows(p / "train.csv")
-    times = [float(rows[s]["time_s"]) - float(rows[s - 1_000]["time_s"]) for s in sorted(rows)
-             if s > 1_000]  # rows 2k to 5k: no update yet; 6k to 10k: 1,000 each
+    times = _chunk_times(rows, width=1_000)  # rows 2k to 5k: no update yet; 6k to 10k: 1,000
     assert [int(rows[s]["updates_in_chunk"]) for s in rows] == [0] * 5 + [1_000] * 5
     assert (round(min(times[:4]), 1), round(max(times[:4]), 1),
             round(min(times[4:]), 1), round(max(times[4:]), 1)) == (3.3, 3.4, 24.0, 27.3)
@@ -1586,13 +1599,10 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     chunk = 10 * statistics.median(after)
     msd = setup + _time_s(rows, 10_000) + 99 * chunk + end
     assert (round(chunk, 2), round(msd)) == (7.25, 1_051)
-    d48 = runs / "h100-2026-12-21"  # session 48's start and calls: a quick start
-    cost48, walls48 = _call_costs(d48 / "chunks/call.log")
-    extra = cost48[0] + cost48[1] - _runner_seconds(d48 / "table1/call2.log", "table1", "saac-cons")
-    quick = cost48[0] - walls48[0]
+    extra, quick = _quick_start()  # session 48's start and calls
     assert (extra, round(quick)) == (66, 28)
     device = lambda runner, calls=0: (round((runner + extra + calls) / 60, 1),
-                                      round((runner + extra + calls - quick + 170) / 60, 1))
+                                      round((runner + extra + calls - quick + SLOW_START) / 60, 1))
     assert device(msd) == (18.6, 21.0)  # after a quick start, and one as slow as session 34's
     # a 5-seed TQC block (session 49's rows) with this time beyond the last row, a third call
     tqc_rows = _csv_rows(runs / "h200-2026-12-21/chunks/table2-tqc-tqc.csv")
@@ -1626,7 +1636,8 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
         compiles[li] = [_phase(log_text, what)[1] for what in PHASES]
     assert compiles == {10_000: [43.0, 62.1, 54.7], 1_000: [45.7, 65.0, 53.8]}
     # Table 1's wall time, part by part
-    held = [892, 1_045, cost48[0] + cost48[1], cost[0] + cost[1]]  # 32's, 33's: their sections
+    # 32's and 33's from their sections; 48's, its two calls: its runner count and the extra
+    held = [892, 1_045, counts[2] + extra, cost[0] + cost[1]]
     assert (counts, sum(counts), round(sum(counts) / 60, 1)) == (
         [769, 930, 1_054, 1_056], 3_809, 63.5)
     assert (round(sum(summaries), 1), sum(held), round(sum(held) / 60, 1)) == (
@@ -1852,10 +1863,11 @@ def test_session51_times_and_calls_from_the_committed_logs():
         msd_rows, 10_000)), 1)) == (-6.7, 29.9)
     held = sum(cost[:3])
     assert (held, round(held / 60, 2), round(count / 60, 2)) == (1_683, 28.05, 26.15)
-    planned = plan + 66 + 10  # session 48's 66 s beyond the runner's count, a third call's 10 s
+    planned = plan + _quick_start()[0] + 10  # session 48's time beyond the runner's count, a
+    # third call's 10 s
     assert (round(planned / 60, 1), round(held - planned), held - count, round(planned - plan)) == (
         25.9, 131, 114, 76)
-    slow = held - (cost[0] - walls[0]) + 170  # a start as slow as session 34's (its bullet)
+    slow = held - (cost[0] - walls[0]) + SLOW_START
     assert (round(slow, -1), round(slow / 60, 1), round(1_800 - slow, -1)) == (1_780, 29.7, 20)
     bench = _doc("benchmarks.md")
     _says(bench, "| 11.79 s (11.76, 13.17; 99): 1.18 ms per env step | 11.35 s (2 chunks) |",
