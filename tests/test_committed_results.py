@@ -1910,6 +1910,41 @@ def test_session51_times_and_calls_from_the_committed_logs():
     assert sum(cost[:3]) + sum(_call_costs(d50 / "call.log")[0][:4]) == 1_683 + 1_746
 
 
+
+def test_session52_calls_replay_its_budget_and_its_row():
+    """Session 52 started no machine. Its bullet in docs/results.md lists each call in order:
+    the first try ("failed at 01:35 in 181 s"), then "hh:mm (N s, M min)" per failed start
+    and "a refusal at hh:mm (H100, told M min)" at 15 s. Replayed from the session's 1,800 s,
+    the costs must give the figures the bullet states where its plan steps down (1,259 s, a
+    second under 21 min; 14.7 min; 8.7 min; 344 s, 5.7 min), keep every try with 21 min or
+    more on `nvidia-h200` ("Which pool starts"), and add up per pool to the session's row."""
+    text = _doc("results.md")
+    bullet = text.split("- Session 52, with 30 min of its own")[1].split(
+        " The parts are one method each.")[0]
+    calls = []  # (pool, cost in s)
+    for m in re.finditer(r"(?:(H100|H200) at |failed at |\b)\d\d:\d\d (?:in (\d+) s|"
+                         r"\((\d+) s, \d+ min\)|\((H100), told \d+ min\))", bullet):
+        named, first, cost, refused = m.groups()
+        calls.append((refused or named or "H200", 15 if refused else int(first or cost)))
+    assert len(calls) == 13 and calls[0] == ("H200", 181), calls
+    left = [1_800]
+    for _, cost in calls:
+        left.append(left[-1] - cost)
+    assert left[5] == 1_259 == 21 * 60 - 1 and left[9] == 884 and left[12] == 524
+    assert left[-1] == 344 and (round(left[9] / 60, 1), round(left[12] / 60, 1)) == (14.7, 8.7)
+    assert {pool for (pool, _), before in zip(calls, left) if before >= 21 * 60} == {"H200"}
+    _says(bullet, "which left 1,259 s, a second under 21 min", "With 14.7 min and less",
+          "with 8.7 min, H200 at 02:47", "which left 344 s, 5.7 min",
+          f"1,441 + 15 = 1,456 = 1,800 - {left[-1]}")
+    starts = [call for call in calls if call != ("H100", 15)]  # the refusal left out
+    assert len(starts) == 12
+    costs = {pool: sorted(c for p, c in starts if p == pool) for pool in ("H100", "H200")}
+    assert costs == {"H100": [90] * 3, "H200": [90] * 5 + [180] * 3 + [181]}
+    assert sum(costs["H200"]) == 1_171 and sum(map(sum, costs.values())) == 1_441
+    _says(text, "| 52 (2026-12-22) | 12, 01:35-02:47 UTC: 9 H200 (one 181 s, five 90 s, three "
+                "180 s), 3 H100 (90 s each); 1,441 s | 1 | nothing (stopped at 5.7 min left) |",
+          "The nine H200 failures cost 1,171 of the 1,441 s")
+
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
     """tools/phase_times.py, which wrote the committed phases logs above: it wraps each of the
     trainer's functions it names at start (a name the trainer no longer has fails here, before
@@ -2110,13 +2145,15 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33, 34 and 48 named nvidia-h200
     (48's gave an H100), and so did both of 49's (an H100, then an H200), 50's and 51's (an
-    H200 each). The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and
-    failed."""
+    H200 each); session 52's thirteen calls started nothing. The p-values are two-sided Fisher
+    exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 52)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 53)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51)] == [(0, [])] * 3
+    assert [(n, pools) for k, n, pools in stretches if k == 52] == [
+        (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
     starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51]}  # a try each
 
@@ -2138,12 +2175,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (2, 140) and tries("H200", 28) == (10, 145)
+    assert tries("H100", 13) == (2, 143) and tries("H200", 28) == (10, 154)
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
             f"an H100 try's {rate('H100'):.1f} %") in para
     assert ("the first tries of sessions 48 to 51, at 30 min, started (two H100s, then two "
-            "H200s)") in para
+            "H200s), and session 52's five, the first of them at 30 min, did not") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
