@@ -1910,33 +1910,37 @@ def test_session51_times_and_calls_from_the_committed_logs():
     assert sum(cost[:3]) + sum(_call_costs(d50 / "call.log")[0][:4]) == 1_683 + 1_746
 
 
-
 def test_session52_calls_replay_its_budget_and_its_row():
     """Session 52 started no machine. Its bullet in docs/results.md lists each call in order:
     the first try ("failed at 01:35 in 181 s"), then "hh:mm (N s, M min)" per failed start
-    and "a refusal at hh:mm (H100, told M min)" at 15 s. Replayed from the session's 1,800 s,
-    the costs must give the figures the bullet states where its plan steps down (1,259 s, a
-    second under 21 min; 14.7 min; 8.7 min; 344 s, 5.7 min), keep every try with 21 min or
-    more on `nvidia-h200` ("Which pool starts"), and add up per pool to the session's row."""
+    (after "H100 at" or "H200 at", or unlabelled where the bullet says the tries "went to
+    `nvidia-h200`") and "a refusal at hh:mm (H100, told M min)" at 15 s. Replayed from the
+    session's 1,800 s, the costs must give the figures the bullet states where its plan steps
+    down (1,259 s, a second under 21 min; 14.7 min; 8.7 min; 344 s, 5.7 min), the tries made
+    with 21 min or more must be the unlabelled ones, all to `nvidia-h200` ("Which pool
+    starts"), and the failed starts must add up per pool to the session's row."""
     text = _doc("results.md")
     bullet = text.split("- Session 52, with 30 min of its own")[1].split(
         " The parts are one method each.")[0]
-    calls = []  # (pool, cost in s)
+    calls = []  # (pool as labelled, or None; cost in s; refused)
     for m in re.finditer(r"(?:(H100|H200) at |failed at |\b)\d\d:\d\d (?:in (\d+) s|"
                          r"\((\d+) s, \d+ min\)|\((H100), told \d+ min\))", bullet):
         named, first, cost, refused = m.groups()
-        calls.append((refused or named or "H200", 15 if refused else int(first or cost)))
-    assert len(calls) == 13 and calls[0] == ("H200", 181), calls
+        calls.append((refused or named, 15 if refused else int(first or cost), bool(refused)))
+    assert len(calls) == 13 and calls[0] == (None, 181, False), calls
     left = [1_800]
-    for _, cost in calls:
+    for _, cost, _ in calls:
         left.append(left[-1] - cost)
     assert left[5] == 1_259 == 21 * 60 - 1 and left[9] == 884 and left[12] == 524
     assert left[-1] == 344 and (round(left[9] / 60, 1), round(left[12] / 60, 1)) == (14.7, 8.7)
-    assert {pool for (pool, _), before in zip(calls, left) if before >= 21 * 60} == {"H200"}
+    at_21 = [i for i, before in enumerate(left[:-1]) if before >= 21 * 60]
+    assert at_21 == [i for i, (pool, _, _) in enumerate(calls) if pool is None] == [0, 1, 2, 3, 4]
+    first_five = bullet.split("With that and less")[0]
+    assert first_five.count("went to `nvidia-h200`") == 2 and "H100" not in first_five
     _says(bullet, "which left 1,259 s, a second under 21 min", "With 14.7 min and less",
           "with 8.7 min, H200 at 02:47", "which left 344 s, 5.7 min",
           f"1,441 + 15 = 1,456 = 1,800 - {left[-1]}")
-    starts = [call for call in calls if call != ("H100", 15)]  # the refusal left out
+    starts = [(pool or "H200", cost) for pool, cost, refused in calls if not refused]
     assert len(starts) == 12
     costs = {pool: sorted(c for p, c in starts if p == pool) for pool in ("H100", "H200")}
     assert costs == {"H100": [90] * 3, "H200": [90] * 5 + [180] * 3 + [181]}
@@ -1944,6 +1948,7 @@ def test_session52_calls_replay_its_budget_and_its_row():
     _says(text, "| 52 (2026-12-22) | 12, 01:35-02:47 UTC: 9 H200 (one 181 s, five 90 s, three "
                 "180 s), 3 H100 (90 s each); 1,441 s | 1 | nothing (stopped at 5.7 min left) |",
           "The nine H200 failures cost 1,171 of the 1,441 s")
+
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
     """tools/phase_times.py, which wrote the committed phases logs above: it wraps each of the
