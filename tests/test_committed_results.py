@@ -378,9 +378,10 @@ def _chunk_times(rows: dict[int, dict], keep=lambda s: True, width: int = 10_000
             for s in sorted(rows) if s - width in rows and keep(s)]
 
 
-def _added(rows: dict[int, dict], step: int) -> list:
-    """Each seed's training failures in the 10k-step chunk that ends at ``step``."""
-    return [a - b for a, b in zip(_fails(rows, step), _fails(rows, step - 10_000))]
+def _added(rows: dict[int, dict], step: int, width: int = 10_000) -> list:
+    """Each seed's training failures in the ``width`` env steps (a 10k-step chunk unless
+    told) that end at ``step``."""
+    return [a - b for a, b in zip(_fails(rows, step), _fails(rows, step - width))]
 
 
 def test_sac_to_1m_rebuilds_from_the_committed_logs():
@@ -667,6 +668,21 @@ def _quick_start() -> tuple[int, float]:
     cost, walls = _call_costs(d48 / "chunks/call.log")
     return (cost[0] + cost[1] - _runner_seconds(d48 / "table1/call2.log", "table1", "saac-cons"),
             cost[0] - walls[0])
+
+
+def _tqc_block_plan() -> tuple[float, list[float], float, float]:
+    """What session 50's plan for a 5-seed TQC block of table2 rests on (docs/results.md's
+    plan): session 49's table2 TQC to 30k on an H200 (its 10k row's time_s and its 10k
+    chunks) and session 50's table2 SAAC-MSD to 10k, a row every 1k (its setup, the runner's
+    count less summary.json's wall time, and its end, the wall time less the 10k row's
+    time_s). The plan is the first row + 99 median chunks + the setup + the end."""
+    d = ROOT / "docs/runs/h200-2026-12-21"
+    tqc = _csv_rows(d / "chunks/table2-tqc-tqc.csv")
+    msd = _csv_rows(d / "chunks-1k/table2-saac-msd-saac-msd.csv")
+    count = _runner_seconds(d / "chunks-1k/chunks-table2-saac-msd.log", "table2", "saac-msd")
+    wall = json.loads((d / "chunks-1k/table2-saac-msd-saac-msd.summary.json").read_text())[
+        "wall_time_s"]
+    return _time_s(tqc, 10_000), _chunk_times(tqc), count - wall, wall - _time_s(msd, 10_000)
 
 
 S33 = "h200-2026-12-20"  # session 32's SAC, 33's SAAC-MSD and SAAC-Cons, 34's repeat-partial
@@ -1257,7 +1273,7 @@ def test_session49_saac_cvar_to_460k_from_the_committed_logs():
     start = lambda t: statistics.mean(a + b for a, b in zip(_added(t, 310_000), _added(t, 410_000)))
     rest = lambda t: sum(sum(_added(t, s)) for s in chunks if s not in (310_000, 410_000))
     assert (round(start(tv), 1), round(start(ts), 1), rest(tv), rest(ts)) == (90.6, 49.4, 2816, 3)
-    late = lambda t: [a - b for a, b in zip(_fails(t, 460_000), _fails(t, 360_000))]
+    late = lambda t: _added(t, 460_000, 100_000)
     assert (min(late(tv)[1:]), max(late(tv)), late(tv)[0]) == (180, 386, 34)
     assert (min(late(ts)), max(late(ts))) == (7, 42)
     assert [sum(_fails_at_c1(tv, s)) for s in (100_000, 300_000, 460_000)] == [4, 34, 68]
@@ -1399,7 +1415,6 @@ def test_session49_times_calls_and_the_time_outside_the_clock_from_the_committed
                 "about 30 s, and packed the run at 460k", "(8.97 s against 9.00 s over the same 45",
                 "at about 1,412 s of the runner's time, about 25 min of device time",
                 "| 49 (2026-12-21) | 1, 21:21 UTC: 1 H100 (90 s); 90 s | 0 | table1's SAAC-CVaR")
-
 
 
 S50 = "h200-2026-12-21/table1/saac-cvar"  # session 50's SAAC-CVaR alone, to 1M, on an H200
@@ -1583,13 +1598,12 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     log = (d / "chunks-table2-saac-msd.log").read_text()
     assert "== table2 saac-msd 10000 9: rc 0, 343 s for the process" in log
     count = _runner_seconds(d / "chunks-table2-saac-msd.log", "table2", "saac-msd")
-    wall = json.loads((d / "table2-saac-msd-saac-msd.summary.json").read_text())["wall_time_s"]
+    first49, tqc_chunks, setup, end = _tqc_block_plan()
     step = lambda r, lo, hi: _chunk_times(r, lambda s: lo <= s <= hi, width=1_000)
     assert [int(r["updates_in_chunk"]) for r in rows.values()] == [0] * 5 + [1_000] * 5
     before, after = step(rows, 2_000, 5_000), step(rows, 6_000, 10_000)
     assert (round(min(before), 2), round(max(before), 2), round(min(after), 2),
             round(max(after), 2)) == (0.22, 0.23, 0.72, 0.73)
-    setup, end = count - wall, wall - _time_s(rows, 10_000)
     assert (count, round(setup, 1), round(_time_s(rows, 1_000), 1), round(_time_s(rows, 10_000), 1),
             round(end, 1)) == (333, 102.9, 113.8, 118.3, 111.8)
     # into the process, whose 10 s beyond the runner's count came before its clock or after:
@@ -1605,10 +1619,9 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
                                       round((runner + extra + calls - quick + SLOW_START) / 60, 1))
     assert device(msd) == (18.6, 21.0)  # after a quick start, and one as slow as session 34's
     # a 5-seed TQC block (session 49's rows) with this time beyond the last row, a third call
-    tqc_rows = _csv_rows(runs / "h200-2026-12-21/chunks/table2-tqc-tqc.csv")
-    tqc = statistics.median(_chunk_times(tqc_rows))
-    block = _time_s(tqc_rows, 10_000) + 99 * tqc + count - _time_s(rows, 10_000)
-    assert (round(count - _time_s(rows, 10_000), 1), round(block), device(block, 10)) == (
+    tqc = statistics.median(tqc_chunks)
+    block = first49 + 99 * tqc + setup + end
+    assert (round(setup + end, 1), round(block), device(block, 10)) == (
         214.7, 1_476, (25.9, 28.2))
     # the quadruped's setup and SAAC-CVaR's end beside the walker's other runs
     counts, summaries, lasts = _part_times()
@@ -1729,11 +1742,11 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
     assert round(100 * 10_000 * len(full) / sum(f)) == 14
     assert [max(v[i] for v in chunks.values()) for i in (1, 3)] == [1_000, 2_500]
     mean = lambda s: statistics.mean(_fails(train, s)) if s else 0.0
-    added = lambda a, b: round(mean(b) - mean(a), 1)
+    gain = lambda a, b: round(mean(b) - mean(a), 1)  # the seed mean's, from a to b
     share = lambda a, b, seeds=range(5): round(100 * sum(
-        _fails(train, b)[i] - _fails(train, a)[i] for i in seeds) / len(seeds) / (b - a), 1)
-    assert [added(0, 100_000), round(mean(300_000), 1), added(300_000, 400_000),
-            added(400_000, 610_000), added(610_000, 1_000_000)] == [
+        _added(train, b, b - a)[i] for i in seeds) / len(seeds) / (b - a), 1)
+    assert [gain(0, 100_000), round(mean(300_000), 1), gain(300_000, 400_000),
+            gain(400_000, 610_000), gain(610_000, 1_000_000)] == [
         9158.2, 14147.4, 9518.4, 43977.8, 3184.2]
     assert [round(100 * mean(100_000) / 100_000, 1), share(400_000, 610_000),
             share(400_000, 610_000, (0, 2, 4)), share(400_000, 610_000, (4,)),
@@ -1844,23 +1857,16 @@ def test_session51_times_and_calls_from_the_committed_logs():
             round(end, 1)) == (160.5, 1331.1, 1472.8, 1_569, 96.2, 141.7)
     # against session 50's plan: session 49's chunk and first row, the time outside the rows
     # of session 50's table2 SAAC-MSD at 10k
-    tqc49 = _csv_rows(runs / "h200-2026-12-21/chunks/table2-tqc-tqc.csv")
-    chunk49, first49 = statistics.median(_chunk_times(tqc49)), _time_s(tqc49, 10_000)
-    d50 = runs / "h200-2026-12-21/chunks-1k"
-    msd_count = _runner_seconds(d50 / "chunks-table2-saac-msd.log", "table2", "saac-msd")
-    msd_rows = _csv_rows(d50 / "table2-saac-msd-saac-msd.csv")
-    msd_wall = json.loads((d50 / "table2-saac-msd-saac-msd.summary.json").read_text())[
-        "wall_time_s"]
-    outside = msd_count - _time_s(msd_rows, 10_000)
+    first49, chunks49, msd_setup, msd_end = _tqc_block_plan()
+    chunk49, outside = statistics.median(chunks49), msd_setup + msd_end
     plan = first49 + 99 * chunk49 + outside
     assert (round(outside, 1), round(plan), count - round(plan)) == (214.7, 1_476, 93)
-    own = [ch[s] / (_time_s(tqc49, s) - _time_s(tqc49, s - 10_000)) for s in (20_000, 30_000)]
+    own = [ch[s] / c for s, c in zip((20_000, 30_000), chunks49)]
     assert (round(med / chunk49, 3), [round(x, 2) for x in own]) == (1.039, [1.04, 1.04])
     split = [lastrow - first - 99 * chunk49, first - first49, setup + end - outside]
     assert ([round(x) for x in split], round(sum(split))) == ([47, 23, 23], count - round(plan))
     assert (round(lastrow - first, 1), round(99 * chunk49, 1)) == (1170.6, 1123.2)
-    assert (round(setup - (msd_count - msd_wall), 1), round(end - (msd_wall - _time_s(
-        msd_rows, 10_000)), 1)) == (-6.7, 29.9)
+    assert (round(setup - msd_setup, 1), round(end - msd_end, 1)) == (-6.7, 29.9)
     held = sum(cost[:3])
     assert (held, round(held / 60, 2), round(count / 60, 2)) == (1_683, 28.05, 26.15)
     planned = plan + _quick_start()[0] + 10  # session 48's time beyond the runner's count, a
@@ -1907,7 +1913,8 @@ def test_session51_times_and_calls_from_the_committed_logs():
                 "with 28.5 min or more (a session's first try), table2's next TQC block (`bash "
                 "tools/gpu_detached.sh table2 --methods tqc --seeds 4 --first-seed 5 --no-report`",
                 "The first tries of sessions 48 to 51 started")
-    assert sum(cost[:3]) + sum(_call_costs(d50 / "call.log")[0][:4]) == 1_683 + 1_746
+    assert sum(cost[:3]) + sum(_call_costs(runs / "h200-2026-12-21/chunks-1k/call.log")[0][:4]) == (
+        1_683 + 1_746)
 
 
 def test_session52_calls_replay_its_budget_and_its_row():
