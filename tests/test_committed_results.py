@@ -6,6 +6,7 @@ longer reads old logs fails here.
 """
 import csv
 import dataclasses
+import datetime
 import functools
 import json
 import math
@@ -1902,8 +1903,7 @@ def test_session51_times_and_calls_from_the_committed_logs():
                 "three calls, 1,683 s); 115 s left |", "619 + 583 + 481 + 2 = 1,685 s",
                 "it cost 619 s for its 546 s of command, so the start and the transfers took about "
                 "73 s, and packed the run at 220k", "by the runner's count in 1,569 s, and cost "
-                "481 s: 1,683 s of device time for the part", "So three of the twelve machines "
-                "that started from session 13 on were taken back",
+                "481 s: 1,683 s of device time for the part",
                 "and session 51's its three, 1,683 s)", "the plan as session 50 had left it",
                 "Session 51's block took 1,569 s of the runner's time and 1,683 s (28.1 min) of "
                 "device time after a start of about 73 s (its chunk 11.79 s, 1.039 times session "
@@ -1928,7 +1928,7 @@ def test_session52_calls_replay_its_budget_and_its_row():
     starts"), and the failed starts must add up per pool to the session's row."""
     text = _doc("results.md")
     bullet = text.split("- Session 52, with 30 min of its own")[1].split(
-        " The parts are one method each.")[0]
+        " - Session 53, with 30 min of its own")[0]
     calls = []  # (pool as labelled, or None; cost in s; refused)
     for m in re.finditer(r"(?:(H100|H200) at |failed at |\b)\d\d:\d\d (?:in (\d+) s|"
                          r"\((\d+) s, \d+ min\)|\((H100), told \d+ min\))", bullet):
@@ -1955,6 +1955,135 @@ def test_session52_calls_replay_its_budget_and_its_row():
     _says(text, "| 52 (2026-12-22) | 12, 01:35-02:47 UTC: 9 H200 (one 181 s, five 90 s, three "
                 "180 s), 3 H100 (90 s each); 1,441 s | 1 | nothing (stopped at 5.7 min left) |",
           "The nine H200 failures cost 1,171 of the 1,441 s")
+
+
+S53 = "h200-2026-12-24/table2-tqc-partial"  # session 53's TQC block of seeds 5-8, to 310k, lost
+
+
+def test_session53_lost_tqc_block_from_the_committed_logs():
+    """docs/results.md's "TQC's seeds 5 to 8, to 310k, lost": session 51's config but for the
+    seeds, one H200, packed at 310k (evaluations to 210k) before the machine was taken back;
+    17,365.75 ± 15,735.91 failures by 300k (3,971 to 43,301) against seeds 0-4's 14,147.4 ±
+    3,634.06 (10,565 to 21,020); seed 8's 25,665 by 100k, more than any of seeds 0-4 had by
+    300k, from chunks of 2,859 to 4,379 between 50k and 100k; the other three within or under
+    seeds 0-4's range; the seed-mean evaluation return at 210k; its own report, incomplete."""
+    d = ROOT / "docs/runs" / S53
+    cfg, train, ev = _run(f"{S53}/tqc/seeds-5-8")
+    cfg51, train51, ev51 = _run(f"{S51}/tqc/seeds-0-4")
+    assert {k: (cfg[k], cfg51[k]) for k in cfg.keys() | cfg51.keys()
+            if cfg.get(k) != cfg51.get(k)} == {
+        "run_dir": ("/tmp/res/table2/tqc/seeds-5-8", "/tmp/res/table2/tqc/seeds-0-4"),
+        "seed": (5, 0), "seeds": (4, 5)}
+    assert (max(train), max(ev), min(ev), len(train)) == (310_000, 210_000, 10_000, 31)
+    env = read_jsonl(d / "tqc/seeds-5-8/environment.jsonl")
+    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
+        ("NVIDIA H200", "cuda 13000", "0.11.2")]
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[5, 4]]
+    assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
+    assert "taken back for other work before the call finished" in (d / "call2.log").read_text()
+    f, f51 = _fails(train, 300_000), _fails(train51, 300_000)
+    assert (_mean_sd(f), min(f), max(f)) == ((17365.75, 15735.91), 3_971, 43_301)
+    assert (_mean_sd(f51), min(f51), max(f51)) == ((14147.4, 3634.06), 10_565, 21_020)
+    seed8 = [x[3] for x in (_fails(train, 100_000), f)]
+    grew = [_added(train, s)[3] for s in range(50_000, 100_001, 10_000)]
+    assert (seed8, min(grew), max(grew)) == ([25_665, 43_301], 2_859, 4_379)
+    assert seed8[0] > max(f51) and max(f[:3]) <= max(f51) and min(f[:3]) == 3_971
+    assert sorted(f[:3]) == [3_971, 5_628, 16_563] and 16_563 >= min(f51)
+    assert [round(float(e[210_000]["return_mean"]), 1) for e in (ev, ev51)] == [918.8, 970.5]
+    rep = (d / "report.md").read_text()
+    _says(rep, "**Incomplete:** TQC (310,000 of 1,000,000 steps)",
+               "| TQC | n/a | 17,372.50 ± 15,735.57 | 918.79 ± 54.56 |")
+    text = _doc("results.md")
+    _says(text, "By 300k its seeds had 17,365.75 ± 15,735.91 failures on average (3,971 to "
+                "43,301), where seeds 0 to 4 had 14,147.4 ± 3,634.06 (10,565 to 21,020)",
+          "25,665 in its first 100k steps (its chunks from 50k to 100k add 2,859 to 4,379 "
+          "each) and 43,301 by 300k", "The other three, 3,971 to 16,563, are within seeds 0 "
+          "to 4's range or under it", "918.8 at 210k, its last evaluation (seeds 0 to 4: "
+          "970.5)", "TQC's seeds 5 to 8 (run to 310k by session 53, then lost with its "
+          "machine: below)", "table2's TQC, the next block of 4 seeds (5 to 8), to 310,000 on "
+          "an H200 that was then taken back mid-run (2026-12-24, session 53;")
+
+
+def test_session53_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 53 section and docs/results.md's session 53 row, bullet
+    and plan: the calls' costs (call.log: 720 + 69 on the machine, six failed tries, 201 s
+    left), the start of about 172 s; the 4-seed block's chunk against session 51's 5-seed
+    one over the same 30 chunks (0.872), its first and 310k rows, the driver-to-record
+    stamps; the block projected with session 51's time outside the rows and beyond the
+    runner's count (1,387 s; 25.0 min) and after this start (26.7 min, 3.3 min to spare; 19 s
+    for a second try after a 181-s failure)."""
+    d = ROOT / "docs/runs" / S53
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost)) == ([720, 69, 90, 180, 90, 180, 90, 180], 201)
+    start = cost[0] - walls[0]
+    assert (walls, round(start)) == ([547.7], 172)
+    train, train51 = _run(f"{S53}/tqc/seeds-5-8")[1], _run(f"{S51}/tqc/seeds-0-4")[1]
+    ch = dict(zip(sorted(train)[1:], _chunk_times(train)))
+    med = statistics.median(ch.values())
+    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
+            max(ch, key=ch.get)) == (10.27, 10.23, 11.63, 30, 120_000)
+    assert round(med / 10_000 * 1e3, 2) == 1.03
+    ch51 = dict(zip(sorted(train51)[1:], _chunk_times(train51)))
+    same = statistics.median(ch51[s] for s in ch)
+    assert (round(same, 2), round(med / same, 3), max(ch51, key=ch51.get)) == (
+        11.78, 0.872, 120_000)
+    rows = [(_time_s(t, 10_000), _time_s(t, 310_000)) for t in (train, train51)]
+    assert [tuple(round(x, 1) for x in r) for r in rows] == [(132.6, 442.1), (160.5, 515.3)]
+    stamp = lambda p: datetime.datetime.strptime(  # the run's environment record
+        read_jsonl(p)[0]["started"], "%Y-%m-%dT%H:%M:%SZ")
+    driver = lambda log: datetime.datetime.strptime(  # the date from the record, the time
+        re.search(r"the driver started the run at (\d\d:\d\d:\d\d)", log.read_text())[1],
+        "%H:%M:%S").time()
+    waits = [(stamp(e) - datetime.datetime.combine(stamp(e).date(), driver(c))).seconds
+             for e, c in ((d / "tqc/seeds-5-8/environment.jsonl", d / "call.log"),
+                          (ROOT / "docs/runs" / S51 / "tqc/seeds-0-4/environment.jsonl",
+                           ROOT / "docs/runs" / S51 / "call.log"))]
+    assert waits == [91, 116]
+    # the projection: session 51's time outside the rows and its device time beyond the
+    # runner's count (and its start), with this block's first row and chunk
+    d51 = ROOT / "docs/runs" / S51
+    cost51, walls51 = _call_costs(d51 / "call.log")
+    count51 = _runner_seconds(d51 / "call3.log", "table2", "tqc")
+    outside = count51 - _time_s(train51, 1_000_000)
+    runner = _time_s(train, 10_000) + 99 * med + outside
+    quick = runner + sum(cost51[:3]) - count51
+    slow = quick - (cost51[0] - walls51[0]) + start
+    assert (round(outside, 1), round(runner), round(runner / 60, 1), round(quick),
+            round(quick / 60, 1)) == (237.9, 1_387, 23.1, 1_501, 25.0)
+    assert (round(slow), round(slow / 60, 1), round((1_800 - slow) / 60, 1),
+            round(1_800 - 181 - slow)) == (1_600, 26.7, 3.3, 19)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 10.27 s (10.23, 11.63; 30): 1.03 ms per env step | 11.78 s over the same "
+                 "30 chunks (11.79 s over 99) |", "| 132.6 s | 160.5 s |",
+          "| 91 s (18:33:05 to 18:34:36) | 116 s (00:18:58 to 00:20:54) |",
+          "| 442.1 s | 515.3 s |", "0.872 times the 5-seed block's",
+          "132.6 + 99 x 10.27 + 237.9 = 1,387 s of the runner's time, 23.1 min",
+          "1,501 s, 25.0 min", "about 1,600 s, 26.7 min", "3.3 min to spare after a slow one",
+          "the call cost 720 s for its 547.7 s of command",
+          "720 s of device time for the first call, 69 s for the second")
+    text = _doc("results.md")
+    _says(text, "| 53 (2026-12-24) | 6, 18:45-19:18 UTC: 3 H100 (90 s each), 3 H200 (180 s "
+                "each); 810 s | 0 | table2's TQC, a block of seeds 5 to 8, to 310k",
+          "one call of 720 s, then a second that the device took back after 69 s", "201 s left |",
+          "it cost 720 s for its 547.7 s of command, so the start and the transfers took "
+          "about 172 s", "720 + 69 + 810 = 1,599 = 1,800 - 201, as `status` gave",
+          "The three H200 failures cost 540 of the 810 s", "(its chunk 10.27 s on an H200, "
+          "0.872 times the 5-seed block's), comes to about 1,387 s of the runner's time, 25.0 "
+          "min", "26.7 min after one as slow as session 53's (about 172 s)",
+          "with 3.3 min to spare even after a slow start", "would have 19 s to spare",
+          "So four of the thirteen machines that started from session 13 on were taken back",
+          "so was session 53's with 6.35 min left (381 s), leaving 201 s")
+    # the bullet's failed tries, in order: pool, the answer's time and cost, as call.log has them
+    bullet = text.split("- Session 53, with 30 min of its own")[1].split(
+        " The parts are one method each.")[0]
+    tries = re.findall(r"(H100|H200) at (?:once, at )?(\d\d:\d\d) \((\d+) s", bullet)
+    answered = re.findall(r"(?:failed|answered) at (\d\d:\d\d)", (d / "call.log").read_text())
+    assert [(p, int(c)) for p, _, c in tries] == [(p, c) for p, c in zip(
+        ["H100", "H200"] * 3, cost[2:])] and [a for _, a, _ in tries] == answered
+    assert (cost[2:] == [90, 180] * 3 and sum(cost[2:]) == 810 and sum(cost[3::2]) == 540
+            and round((1_800 - sum(cost[:2])) / 60, 1) == 16.9 and 1_800 - sum(cost[:4]) == 741
+            and 1_800 - sum(cost[:7]) == 381)
 
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
@@ -2157,17 +2286,20 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33, 34 and 48 named nvidia-h200
     (48's gave an H100), and so did both of 49's (an H100, then an H200), 50's and 51's (an
-    H200 each); session 52's thirteen calls started nothing. The p-values are two-sided Fisher
-    exact tests on the 2 x 2 table of started and failed."""
+    H200 each); session 52's thirteen calls started nothing, and of session 53's eight its
+    first started an H200 (taken back in its second call, on the warm machine: not a try).
+    The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 53)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 54)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51)] == [(0, [])] * 3
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
         (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
-    starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51]}  # a try each
+    assert [(n, pools) for k, n, pools in stretches if k == 53] == [
+        (6, [(3, "H100", "90 s each"), (3, "H200", "180 s each")])]
+    starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53]}  # a try each
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -2187,12 +2319,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (2, 143) and tries("H200", 28) == (10, 154)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (11, 158)
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
             f"an H100 try's {rate('H100'):.1f} %") in para
     assert ("the first tries of sessions 48 to 51, at 30 min, started (two H100s, then two "
-            "H200s), and session 52's five, the first of them at 30 min, did not") in para
+            "H200s), and session 52's five, the first of them at 30 min, did not, and session "
+            "53's first, at 30 min, started an H200") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
