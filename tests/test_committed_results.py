@@ -6,7 +6,6 @@ longer reads old logs fails here.
 """
 import csv
 import dataclasses
-import datetime
 import functools
 import json
 import math
@@ -657,8 +656,8 @@ def _part_times(parts=T1_PARTS) -> tuple[list[int], list[float], list[float]]:
 
 
 SLOW_START = 170
-"""Session 34's start, the slowest seen (about 170 s: its bullet in docs/results.md), which
-the plans take for a slow one."""
+"""Session 34's start (about 170 s: its bullet in docs/results.md), which the plans take for
+a slow one; session 53's, about 172 s, was as slow (its test takes its own)."""
 
 
 def _quick_start() -> tuple[int, float]:
@@ -1965,8 +1964,9 @@ def test_session53_lost_tqc_block_from_the_committed_logs():
     seeds, one H200, packed at 310k (evaluations to 210k) before the machine was taken back;
     17,365.75 ± 15,735.91 failures by 300k (3,971 to 43,301) against seeds 0-4's 14,147.4 ±
     3,634.06 (10,565 to 21,020); seed 8's 25,665 by 100k, more than any of seeds 0-4 had by
-    300k, from chunks of 2,859 to 4,379 between 50k and 100k; the other three within or under
-    seeds 0-4's range; the seed-mean evaluation return at 210k; its own report, incomplete."""
+    300k, from six chunks of 2,859 to 4,379 between 40k and 100k; the other three within or
+    under seeds 0-4's range; the seed-mean evaluation return at 210k; its own report, whose
+    row is the 310k row and the 210k evaluation, marked incomplete."""
     d = ROOT / "docs/runs" / S53
     cfg, train, ev = _run(f"{S53}/tqc/seeds-5-8")
     cfg51, train51, ev51 = _run(f"{S51}/tqc/seeds-0-4")
@@ -1985,19 +1985,19 @@ def test_session53_lost_tqc_block_from_the_committed_logs():
     f, f51 = _fails(train, 300_000), _fails(train51, 300_000)
     assert (_mean_sd(f), min(f), max(f)) == ((17365.75, 15735.91), 3_971, 43_301)
     assert (_mean_sd(f51), min(f51), max(f51)) == ((14147.4, 3634.06), 10_565, 21_020)
-    seed8 = [x[3] for x in (_fails(train, 100_000), f)]
-    grew = [_added(train, s)[3] for s in range(50_000, 100_001, 10_000)]
-    assert (seed8, min(grew), max(grew)) == ([25_665, 43_301], 2_859, 4_379)
-    assert seed8[0] > max(f51) and max(f[:3]) <= max(f51) and min(f[:3]) == 3_971
-    assert sorted(f[:3]) == [3_971, 5_628, 16_563] and 16_563 >= min(f51)
+    seed8 = [_fails(train, 100_000)[3], f[3]]  # PRNG seed 5 + 3
+    grew = [_added(train, s)[3] for s in range(50_000, 100_001, 10_000)]  # 40k-50k to 90k-100k
+    assert (seed8, len(grew), min(grew), max(grew)) == ([25_665, 43_301], 6, 2_859, 4_379)
+    assert seed8[0] > max(f51) and max(f[:3]) <= max(f51)
+    assert sorted(f[:3]) == [3_971, 5_628, 16_563] and min(f51) <= 16_563
     assert [round(float(e[210_000]["return_mean"]), 1) for e in (ev, ev51)] == [918.8, 970.5]
-    rep = (d / "report.md").read_text()
-    _says(rep, "**Incomplete:** TQC (310,000 of 1,000,000 steps)",
-               "| TQC | n/a | 17,372.50 ± 15,735.57 | 918.79 ± 54.56 |")
+    fails, ret = _mean_sd(_fails(train, 310_000)), _mean_sd(ev[210_000]["return"])
+    _says((d / "report.md").read_text(), "**Incomplete:** TQC (310,000 of 1,000,000 steps)",
+          f"| TQC | n/a | {fails[0]:,.2f} ± {fails[1]:,.2f} | {ret[0]:,.2f} ± {ret[1]:,.2f} |")
     text = _doc("results.md")
     _says(text, "By 300k its seeds had 17,365.75 ± 15,735.91 failures on average (3,971 to "
                 "43,301), where seeds 0 to 4 had 14,147.4 ± 3,634.06 (10,565 to 21,020)",
-          "25,665 in its first 100k steps (its chunks from 50k to 100k add 2,859 to 4,379 "
+          "25,665 in its first 100k steps (its six chunks from 40k to 100k add 2,859 to 4,379 "
           "each) and 43,301 by 300k", "The other three, 3,971 to 16,563, are within seeds 0 "
           "to 4's range or under it", "918.8 at 210k, its last evaluation (seeds 0 to 4: "
           "970.5)", "TQC's seeds 5 to 8 (run to 310k by session 53, then lost with its "
@@ -2005,15 +2005,28 @@ def test_session53_lost_tqc_block_from_the_committed_logs():
           "an H200 that was then taken back mid-run (2026-12-24, session 53;")
 
 
+def _clock(hms: str) -> int:
+    """An "hh:mm:ss" (or "hh:mm") time of day in seconds."""
+    return sum(int(x) * 60 ** (2 - i) for i, x in enumerate(hms.split(":")))
+
+
+FIRST_FAIL = 181
+"""What a session's first try costs when both of its legs fail (session 52's, and 38 to
+46's): a second try then has 1,800 - 181 s; after a first that fails in 90 s, 1,710 s."""
+
+
 def test_session53_times_and_calls_from_the_committed_logs():
     """docs/benchmarks.md's session 53 section and docs/results.md's session 53 row, bullet
     and plan: the calls' costs (call.log: 720 + 69 on the machine, six failed tries, 201 s
-    left), the start of about 172 s; the 4-seed block's chunk against session 51's 5-seed
-    one over the same 30 chunks (0.872), its first and 310k rows, the driver-to-record
-    stamps; the block projected with session 51's time outside the rows and beyond the
-    runner's count (1,387 s; 25.0 min) and after this start (26.7 min, 3.3 min to spare; 19 s
-    for a second try after a 181-s failure)."""
+    left), the start of about 172 s; the bullet's tries (pool, answer, cost; the budget
+    before them; how long after the windows that held the H100 pool its tries went) against
+    call.log; the 4-seed block's chunk against session 51's 5-seed one over the same 30
+    chunks (0.872), its first and 310k rows, the driver-to-record stamps; the block
+    projected with session 51's time outside the rows and beyond the runner's count (1,387
+    s; 25.0 min) and after this start (26.7 min, 3.3 min to spare; 19 s for a second try
+    after a 181-s failure, about 110 s after a 90-s one)."""
     d = ROOT / "docs/runs" / S53
+    log = (d / "call.log").read_text()
     cost, walls = _call_costs(d / "call.log")
     assert (cost, 1_800 - sum(cost)) == ([720, 69, 90, 180, 90, 180, 90, 180], 201)
     start = cost[0] - walls[0]
@@ -2030,15 +2043,12 @@ def test_session53_times_and_calls_from_the_committed_logs():
         11.78, 0.872, 120_000)
     rows = [(_time_s(t, 10_000), _time_s(t, 310_000)) for t in (train, train51)]
     assert [tuple(round(x, 1) for x in r) for r in rows] == [(132.6, 442.1), (160.5, 515.3)]
-    stamp = lambda p: datetime.datetime.strptime(  # the run's environment record
-        read_jsonl(p)[0]["started"], "%Y-%m-%dT%H:%M:%SZ")
-    driver = lambda log: datetime.datetime.strptime(  # the date from the record, the time
-        re.search(r"the driver started the run at (\d\d:\d\d:\d\d)", log.read_text())[1],
-        "%H:%M:%S").time()
-    waits = [(stamp(e) - datetime.datetime.combine(stamp(e).date(), driver(c))).seconds
-             for e, c in ((d / "tqc/seeds-5-8/environment.jsonl", d / "call.log"),
-                          (ROOT / "docs/runs" / S51 / "tqc/seeds-0-4/environment.jsonl",
-                           ROOT / "docs/runs" / S51 / "call.log"))]
+    stamps = []  # the driver's start (call.log) and the run's environment record, hh:mm:ss
+    for run, part in ((d, "seeds-5-8"), (ROOT / "docs/runs" / S51, "seeds-0-4")):
+        started = read_jsonl(run / f"tqc/{part}/environment.jsonl")[0]["started"]
+        stamps.append((re.search(r"the driver started the run at ([\d:]+)",
+                                 (run / "call.log").read_text())[1], started[11:19]))
+    waits = [_clock(b) - _clock(a) for a, b in stamps]
     assert waits == [91, 116]
     # the projection: session 51's time outside the rows and its device time beyond the
     # runner's count (and its start), with this block's first row and chunk
@@ -2051,13 +2061,16 @@ def test_session53_times_and_calls_from_the_committed_logs():
     slow = quick - (cost51[0] - walls51[0]) + start
     assert (round(outside, 1), round(runner), round(runner / 60, 1), round(quick),
             round(quick / 60, 1)) == (237.9, 1_387, 23.1, 1_501, 25.0)
+    second = [1_800 - FIRST_FAIL, 1_800 - 90]
     assert (round(slow), round(slow / 60, 1), round((1_800 - slow) / 60, 1),
-            round(1_800 - 181 - slow)) == (1_600, 26.7, 3.3, 19)
+            [round(s - slow) for s in second],
+            round(second[0] / 60, 1), second[1] / 60) == (1_600, 26.7, 3.3, [19, 110], 27.0, 28.5)
     bench = _doc("benchmarks.md")
     _says(bench, "| 10.27 s (10.23, 11.63; 30): 1.03 ms per env step | 11.78 s over the same "
                  "30 chunks (11.79 s over 99) |", "| 132.6 s | 160.5 s |",
-          "| 91 s (18:33:05 to 18:34:36) | 116 s (00:18:58 to 00:20:54) |",
-          "| 442.1 s | 515.3 s |", "0.872 times the 5-seed block's",
+          "| {} s ({} to {}) | {} s ({} to {}) |".format(
+              waits[0], *stamps[0], waits[1], *stamps[1]),
+          "| 442.1 s | 515.3 s |", "0.872 times the 5-seed block's over the same chunks",
           "132.6 + 99 x 10.27 + 237.9 = 1,387 s of the runner's time, 23.1 min",
           "1,501 s, 25.0 min", "about 1,600 s, 26.7 min", "3.3 min to spare after a slow one",
           "the call cost 720 s for its 547.7 s of command",
@@ -2065,25 +2078,40 @@ def test_session53_times_and_calls_from_the_committed_logs():
     text = _doc("results.md")
     _says(text, "| 53 (2026-12-24) | 6, 18:45-19:18 UTC: 3 H100 (90 s each), 3 H200 (180 s "
                 "each); 810 s | 0 | table2's TQC, a block of seeds 5 to 8, to 310k",
-          "one call of 720 s, then a second that the device took back after 69 s", "201 s left |",
-          "it cost 720 s for its 547.7 s of command, so the start and the transfers took "
-          "about 172 s", "720 + 69 + 810 = 1,599 = 1,800 - 201, as `status` gave",
-          "The three H200 failures cost 540 of the 810 s", "(its chunk 10.27 s on an H200, "
-          "0.872 times the 5-seed block's), comes to about 1,387 s of the runner's time, 25.0 "
-          "min", "26.7 min after one as slow as session 53's (about 172 s)",
-          "with 3.3 min to spare even after a slow start", "would have 19 s to spare",
-          "So four of the thirteen machines that started from session 13 on were taken back",
+          "one call of 720 s, then a second that the device took back after 69 s of device "
+          "time", "201 s left |", "it cost 720 s for its 547.7 s of command, so the start and "
+          "the transfers took about 172 s", "The three H200 failures cost 540 of the 810 s",
+          "(its chunk 10.27 s on an H200, 0.872 times the 5-seed block's over the same 30 "
+          "chunks), is projected at about 1,387 s of the runner's time, 25.0 min",
+          "26.7 min after one as slow as session 53's (about 172 s)",
+          "with 3.3 min to spare even after a slow start, and a second try with 28.5 min "
+          "(after a first that failed in 90 s) with about 110 s; one with 27.0 min (after a "
+          "first that failed in 180 or 181 s) would have 19 s",
           "so was session 53's with 6.35 min left (381 s), leaving 201 s")
-    # the bullet's failed tries, in order: pool, the answer's time and cost, as call.log has them
+    # the bullet's failed tries, in order, against call.log: the pool each named, the
+    # answer's time, the cost, the budget each was sent with, the waits after the windows
     bullet = text.split("- Session 53, with 30 min of its own")[1].split(
         " The parts are one method each.")[0]
     tries = re.findall(r"(H100|H200) at (?:once, at )?(\d\d:\d\d) \((\d+) s", bullet)
-    answered = re.findall(r"(?:failed|answered) at (\d\d:\d\d)", (d / "call.log").read_text())
-    assert [(p, int(c)) for p, _, c in tries] == [(p, c) for p, c in zip(
-        ["H100", "H200"] * 3, cost[2:])] and [a for _, a, _ in tries] == answered
-    assert (cost[2:] == [90, 180] * 3 and sum(cost[2:]) == 810 and sum(cost[3::2]) == 540
-            and round((1_800 - sum(cost[:2])) / 60, 1) == 16.9 and 1_800 - sum(cost[:4]) == 741
-            and 1_800 - sum(cost[:7]) == 381)
+    pools = [p.upper() for p in re.findall(r"# Call [3-8], nvidia-(h100|h200)", log)]
+    answered = re.findall(r"(?:failed|answered) at (\d\d:\d\d)", log)
+    assert [(p, int(c)) for p, _, c in tries] == list(zip(pools, cost[2:]))
+    assert [a for _, a, _ in tries] == answered and len(tries) == 6
+    left = [1_800 - sum(cost[:i]) for i in range(2, len(cost) + 1)]
+    assert left == [1_011, 921, 741, 651, 471, 381, 201]
+    _says(bullet, f"With {left[0]:,} s ({left[0] / 60:.1f} min) left, table2's SAC alone",
+          f"With {left[2]} s and less", f"with {left[4]} s, the same cut",
+          f"with {left[5]} s, more than the 344 s", f"which left {left[6]} s",
+          f"The three H200 failures cost {sum(cost[3::2])} of the {sum(cost[2:])} s",
+          f"720 + 69 + {sum(cost[2:])} = {1_800 - left[6]:,} = 1,800 - {left[6]}")
+    assert f"with {left[5] / 60:.2f} min left ({left[5]} s), leaving {left[6]} s" in text
+    windows = re.findall(r"failed at (\d\d:\d\d:\d\d), told (\d+) min", log)
+    sent = re.findall(r"nvidia-h100-x1 \(sent (\d\d:\d\d:\d\d)\)", log)
+    after = [(_clock(s) - _clock(w) - 60 * int(m)) / 60 for s, (w, m) in zip(sent, windows[::2])]
+    assert (windows[::2], [round(x, 1) for x in after]) == (
+        [("18:48:11", "9"), ("19:02:58", "9")], [1.1, 1.2])  # the H200 windows before them
+    _says(bullet, "The two H100 tries after a named window went 1.1 and 1.2 min after the ends "
+                  "of the H200 windows that held their pool (sent at {} and {})".format(*sent))
 
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
@@ -2320,6 +2348,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (11, 158)
+    taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
+    # still be lost", and the bullets); session 49's was its first start, an H100
+    started = starts["H100"] + starts["H200"]
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 13)
+    assert ("So four of the thirteen machines that started from session 13 on were taken back "
+            "in a call (sessions 15, 30, 49 and 53;") in " ".join(text.split())
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
             f"an H100 try's {rate('H100'):.1f} %") in para
