@@ -371,11 +371,16 @@ def _ratio(a: dict[int, dict], b: dict[int, dict], step: int) -> float:
     return round(statistics.mean(_fails(a, step)) / statistics.mean(_fails(b, step)), 2)
 
 
+def _chunks_at(rows: dict[int, dict], width: int = 10_000) -> dict[int, float]:
+    """The wall time of each logged chunk of ``width`` env steps (time_s differences of rows
+    ``width`` apart), keyed by the env step it ends at, in step order."""
+    return {s: _time_s(rows, s) - _time_s(rows, s - width) for s in sorted(rows)
+            if s - width in rows}
+
+
 def _chunk_times(rows: dict[int, dict], keep=lambda s: True, width: int = 10_000) -> list[float]:
-    """The wall time of each logged chunk of ``width`` env steps ending at a kept step (time_s
-    differences of consecutive rows)."""
-    return [_time_s(rows, s) - _time_s(rows, s - width)
-            for s in sorted(rows) if s - width in rows and keep(s)]
+    """``_chunks_at``'s chunk times, of the chunks ending at a kept step."""
+    return [x for s, x in _chunks_at(rows, width).items() if keep(s)]
 
 
 def _added(rows: dict[int, dict], step: int, width: int = 10_000) -> list:
@@ -658,6 +663,11 @@ def _part_times(parts=T1_PARTS) -> tuple[list[int], list[float], list[float]]:
 SLOW_START = 170
 """Session 34's start (about 170 s: its bullet in docs/results.md), which the plans take for
 a slow one; session 53's, about 172 s, was as slow (its test takes its own)."""
+
+
+FIRST_FAIL = 181
+"""What a session's first try costs when both of its legs fail (session 52's, and 38 to
+46's): a second try then has 1,800 - 181 s; after a first that fails in 90 s, 1,710 s."""
 
 
 def _quick_start() -> tuple[int, float]:
@@ -1842,7 +1852,7 @@ def test_session51_times_and_calls_from_the_committed_logs():
     count = _runner_seconds(d / "call3.log", "table2", "tqc")
     wall = json.loads((d / "tqc/seeds-0-4/summary.json").read_text())["wall_time_s"]
     train = _run(f"{S51}/tqc/seeds-0-4")[1]
-    ch = dict(zip(sorted(train)[1:], _chunk_times(train)))  # by the step each chunk ends at
+    ch = _chunks_at(train)
     med = statistics.median(ch.values())
     assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch)) == (
         11.79, 11.76, 13.17, 99)
@@ -1933,7 +1943,7 @@ def test_session52_calls_replay_its_budget_and_its_row():
                          r"\((\d+) s, \d+ min\)|\((H100), told \d+ min\))", bullet):
         named, first, cost, refused = m.groups()
         calls.append((refused or named, 15 if refused else int(first or cost), bool(refused)))
-    assert len(calls) == 13 and calls[0] == (None, 181, False), calls
+    assert len(calls) == 13 and calls[0] == (None, FIRST_FAIL, False), calls
     left = [1_800]
     for _, cost, _ in calls:
         left.append(left[-1] - cost)
@@ -2010,11 +2020,6 @@ def _clock(hms: str) -> int:
     return sum(int(x) * 60 ** (2 - i) for i, x in enumerate(hms.split(":")))
 
 
-FIRST_FAIL = 181
-"""What a session's first try costs when both of its legs fail (session 52's, and 38 to
-46's): a second try then has 1,800 - 181 s; after a first that fails in 90 s, 1,710 s."""
-
-
 def test_session53_times_and_calls_from_the_committed_logs():
     """docs/benchmarks.md's session 53 section and docs/results.md's session 53 row, bullet
     and plan: the calls' costs (call.log: 720 + 69 on the machine, six failed tries, 201 s
@@ -2032,19 +2037,20 @@ def test_session53_times_and_calls_from_the_committed_logs():
     start = cost[0] - walls[0]
     assert (walls, round(start)) == ([547.7], 172)
     train, train51 = _run(f"{S53}/tqc/seeds-5-8")[1], _run(f"{S51}/tqc/seeds-0-4")[1]
-    ch = dict(zip(sorted(train)[1:], _chunk_times(train)))
+    ch = _chunks_at(train)
     med = statistics.median(ch.values())
     assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
             max(ch, key=ch.get)) == (10.27, 10.23, 11.63, 30, 120_000)
     assert round(med / 10_000 * 1e3, 2) == 1.03
-    ch51 = dict(zip(sorted(train51)[1:], _chunk_times(train51)))
+    ch51 = _chunks_at(train51)
     same = statistics.median(ch51[s] for s in ch)
     assert (round(same, 2), round(med / same, 3), max(ch51, key=ch51.get)) == (
         11.78, 0.872, 120_000)
     rows = [(_time_s(t, 10_000), _time_s(t, 310_000)) for t in (train, train51)]
     assert [tuple(round(x, 1) for x in r) for r in rows] == [(132.6, 442.1), (160.5, 515.3)]
     stamps = []  # the driver's start (call.log) and the run's environment record, hh:mm:ss
-    for run, part in ((d, "seeds-5-8"), (ROOT / "docs/runs" / S51, "seeds-0-4")):
+    d51 = ROOT / "docs/runs" / S51
+    for run, part in ((d, "seeds-5-8"), (d51, "seeds-0-4")):
         started = read_jsonl(run / f"tqc/{part}/environment.jsonl")[0]["started"]
         stamps.append((re.search(r"the driver started the run at ([\d:]+)",
                                  (run / "call.log").read_text())[1], started[11:19]))
@@ -2052,7 +2058,6 @@ def test_session53_times_and_calls_from_the_committed_logs():
     assert waits == [91, 116]
     # the projection: session 51's time outside the rows and its device time beyond the
     # runner's count (and its start), with this block's first row and chunk
-    d51 = ROOT / "docs/runs" / S51
     cost51, walls51 = _call_costs(d51 / "call.log")
     count51 = _runner_seconds(d51 / "call3.log", "table2", "tqc")
     outside = count51 - _time_s(train51, 1_000_000)
@@ -2353,7 +2358,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     started = starts["H100"] + starts["H200"]
     assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 13)
     assert ("So four of the thirteen machines that started from session 13 on were taken back "
-            "in a call (sessions 15, 30, 49 and 53;") in " ".join(text.split())
+            "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
             f"an H100 try's {rate('H100'):.1f} %") in para
