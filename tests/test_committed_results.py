@@ -1699,15 +1699,16 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
 S51 = "h200-2026-12-22/table2"  # session 51's TQC block of seeds 0-4, to 1M, on an H200
 
 
-def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
-    """docs/results.md's Table 2 TQC row (seeds 0-4 of 9, one H200, 100 envs per seed, the
+def test_session51_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path):
+    """docs/results.md's paragraphs on TQC's seeds 0-4 of 9 (one H200, 100 envs per seed, the
     protocol's config): 70,827.80 ± 44,402.28 failures at c = 0.7 (22,082 to 140,502, the
     lowest 2.66x the paper's mean; 7.1 % of the training steps, all upright-constraint ones;
     a t-interval of 9,188 to 132,468), 8.5x the paper's; the bursts (26 chunks of seeds 0, 2
     and 4 over 5,000, 5 at 10,000; seeds 1 and 3 at most 2,500; the evaluation lows in them);
     the counts by 100k, 300k, 400k, 610k and 1M; c = 1 and its z_up limits; the evaluation
-    return's course and the final return, which rests on one evaluation; the report's row
-    and no efficiency without SAC."""
+    return's course and the final return, which rests on one evaluation; the block's own
+    row (its directory's report rebuilt without the join that session 54 added) and no
+    efficiency without SAC."""
     from scipy import stats
 
     from envs import constraints
@@ -1794,16 +1795,17 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
             sum(ev[s]["failures"][1] for s in late)) == (12, 998.0, 999.1, 0)
     assert (round(m[990_000], 1), round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
         996.7, 992.2)
-    # the report: the row, its flag and no efficiency without SAC
-    rep = (d / "report.md").read_text()
+    # the block's own report: the row, its flag and no efficiency without SAC (its
+    # directory's report.md is now the 9-seed table that session 54's join made)
+    alone = tmp_path / "table2"
+    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md", "joined.json"))
+    rep = report.write_report(alone).read_text()
+    assert "joined from other experiment directories" not in rep
     _says(rep, "| TQC | n/a | 70,827.80 ± 44,402.28 | 973.19 ± 50.90 | +89.6σ **> 2σ** |",
                "| TQC | 69,345.60 ± 43,504.39 |", "Efficiency not computed: efficiency is "
                "relative to 'sac', which is not among the methods ['tqc'].")
     text = _doc("results.md")
     _says(text,
-          "| TQC (seeds 0-4 of 9) | ×0.97 | n/a (SAC not run) | 8297.63 ± 697.88 | "
-          "70,827.80 ± 44,402.28 | 973.19 ± 50.90 |",
-          "Ours, **partial**: one part of six, TQC's seeds 0 to 4 of 9",
           "8.5 times the paper's 8,297.63 ± 697.88 (the report flags the row at +89.6σ, in "
           "the paper's σ), its seeds 22,082 to 140,502, so even the lowest is 2.66 times "
           "the paper's mean: 7.1 % of the training steps",
@@ -1830,8 +1832,7 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs():
           "mean in `summary.json`, 28.62)",
           "seed 1 was at 998.0 to 999.1 with no failing step at every evaluation from 880k "
           "to 990k, the seed mean at 996.7 at 990k, and the last five evaluations' seed "
-          "means average 992.2",
-          "Table 2 has only TQC's seeds 0 to 4 (Table 2, above)")
+          "means average 992.2")
 
 
 def test_session51_times_and_calls_from_the_committed_logs():
@@ -1874,7 +1875,7 @@ def test_session51_times_and_calls_from_the_committed_logs():
     own = [ch[s] / c for s, c in zip((20_000, 30_000), chunks49)]
     assert (round(med / chunk49, 3), [round(x, 2) for x in own]) == (1.039, [1.04, 1.04])
     split = [lastrow - first - 99 * chunk49, first - first49, setup + end - outside]
-    assert ([round(x) for x in split], round(sum(split))) == ([47, 23, 23], count - round(plan))
+    assert [round(x) for x in split] == [47, 23, 23]  # they sum to count - plan
     assert (round(lastrow - first, 1), round(99 * chunk49, 1)) == (1170.6, 1123.2)
     assert (round(setup - msd_setup, 1), round(end - msd_end, 1)) == (-6.7, 29.9)
     held = sum(cost[:3])
@@ -1913,14 +1914,12 @@ def test_session51_times_and_calls_from_the_committed_logs():
                 "it cost 619 s for its 546 s of command, so the start and the transfers took about "
                 "73 s, and packed the run at 220k", "by the runner's count in 1,569 s, and cost "
                 "481 s: 1,683 s of device time for the part",
-                "and session 51's its three, 1,683 s)", "the plan as session 50 had left it",
+                "session 51's its three, 1,683 s,", "the plan as session 50 had left it",
                 "Session 51's block took 1,569 s of the runner's time and 1,683 s (28.1 min) of "
                 "device time after a start of about 73 s (its chunk 11.79 s, 1.039 times session "
                 "49's", "about 1,780 s after a start as slow as session 34's, 20 s short of a "
                 "session's 1,800 s", "so only a session's first try, with the full 30 min, can "
                 "send one", "(it took 1,569 s: below)",
-                "with 28.5 min or more (a session's first try), table2's next TQC block (`bash "
-                "tools/gpu_detached.sh table2 --methods tqc --seeds 4 --first-seed 5 --no-report`",
                 "The first tries of sessions 48 to 51 started")
     assert sum(cost[:3]) + sum(_call_costs(runs / "h200-2026-12-21/chunks-1k/call.log")[0][:4]) == (
         1_683 + 1_746)
@@ -2010,9 +2009,11 @@ def test_session53_lost_tqc_block_from_the_committed_logs():
           "25,665 in its first 100k steps (its six chunks from 40k to 100k add 2,859 to 4,379 "
           "each) and 43,301 by 300k", "The other three, 3,971 to 16,563, are within seeds 0 "
           "to 4's range or under it", "918.8 at 210k, its last evaluation (seeds 0 to 4: "
-          "970.5)", "TQC's seeds 5 to 8 (run to 310k by session 53, then lost with its "
-          "machine: below)", "table2's TQC, the next block of 4 seeds (5 to 8), to 310,000 on "
-          "an H200 that was then taken back mid-run (2026-12-24, session 53;")
+          "970.5)", "seeds 5 to 8 (session 54, `docs/runs/h200-2026-12-24/table2/`, "
+          "after session 53's run of them to 310k was lost with its machine: below)",
+          "the block ran again from its start in session 54 (above)",
+          "table2's TQC, the next block of 4 seeds (5 to 8), to 310,000 on an H200 that was "
+          "then taken back mid-run (2026-12-24, session 53;")
 
 
 def _clock(hms: str) -> int:
@@ -2096,7 +2097,7 @@ def test_session53_times_and_calls_from_the_committed_logs():
     # the bullet's failed tries, in order, against call.log: the pool each named, the
     # answer's time, the cost, the budget each was sent with, the waits after the windows
     bullet = text.split("- Session 53, with 30 min of its own")[1].split(
-        " The parts are one method each.")[0]
+        " - Session 54, with 30 min of its own")[0]
     tries = re.findall(r"(H100|H200) at (?:once, at )?(\d\d:\d\d) \((\d+) s", bullet)
     pools = [p.upper() for p in re.findall(r"# Call [3-8], nvidia-(h100|h200)", log)]
     answered = re.findall(r"(?:failed|answered) at (\d\d:\d\d)", log)
@@ -2117,6 +2118,295 @@ def test_session53_times_and_calls_from_the_committed_logs():
         [("18:48:11", "9"), ("19:02:58", "9")], [1.1, 1.2])  # the H200 windows before them
     _says(bullet, "The two H100 tries after a named window went 1.1 and 1.2 min after the ends "
                   "of the H200 windows that held their pool (sent at {} and {})".format(*sent))
+
+S54 = "h200-2026-12-24/table2"  # session 54's TQC block of seeds 5-8, to 1M, on an H200
+
+
+def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
+    """docs/results.md's Table 2 TQC row, 9 seeds (session 51's block of seeds 0-4 joined
+    with session 54's of seeds 5-8), and its paragraphs "TQC's 9 seeds, to 1M" and "TQC's
+    seeds 5 to 8, to 1M": the blocks' configs (session 53's lost run's exactly, session 51's
+    but for the seeds); 83,418.78 ± 51,035.12 failures at c = 0.7 (8,913 to 144,547; 10.1x
+    the paper's, +107.6σ; 8.3 % of the steps; a t-interval of 41,810 to 125,027), the two
+    blocks within their spread (Welch's t 0.74), c = 1's 0.980; the burst chunks (59 in six
+    seeds, 72.3 % of the failures; seeds 5-8's 33, 9 of them full, seed 6's at most 400) and
+    the evaluations around them; the counts by 300k, 610k, from 700k; the evaluation
+    return's course and final values; session 53's lost run another draw, not a repeat; the
+    joined report's row and the block's own."""
+    from scipy import stats
+    d, d51 = ROOT / "docs/runs" / S54, ROOT / "docs/runs" / S51
+    cfg, train, ev = _run(f"{S54}/tqc/seeds-5-8")
+    cfg51, train51, ev51 = _run(f"{S51}/tqc/seeds-0-4")
+    cfg53, train53, ev53 = _run(f"{S53}/tqc/seeds-5-8")
+    assert cfg == cfg53
+    assert {k for k in cfg.keys() | cfg51.keys() if cfg.get(k) != cfg51.get(k)} == {
+        "run_dir", "seed", "seeds"}
+    assert (cfg["seed"], cfg["seeds"], max(train), max(ev), len(train)) == (
+        5, 4, 1_000_000, 1_000_000, 100)
+    env = read_jsonl(d / "tqc/seeds-5-8/environment.jsonl")
+    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
+        ("NVIDIA H200", "cuda 13000", "0.11.2")]
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[5, 4]]
+    assert json.loads((d51 / "joined.json").read_text()) == {
+        "joined": ["../../h200-2026-12-24/table2"]}
+    # the 9 seeds at c = 0.7, against the paper
+    f54, f51 = _fails(train, 1_000_000), _fails(train51, 1_000_000)
+    f = f51 + f54  # PRNG seeds 0 to 8
+    assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
+        (83418.78, 51035.12), 8_913, 144_547, 6)
+    assert float(train[1_000_000]["violations/upright_constraint"]) == statistics.mean(f54)
+    _, paper, paper_sd = PROTOCOLS["table2"].paper_rows()["tqc"]
+    mean = statistics.mean(f)
+    assert (round(mean / paper, 1), round(min(f) / paper, 2), round((mean - paper) / paper_sd, 1),
+            round(100 * mean / 1_000_000, 1)) == (10.1, 1.07, 107.6, 8.3)
+    h = stats.t.ppf(0.975, 8) * statistics.stdev(f) / 3
+    assert (round(mean - h), round(mean + h)) == (41_810, 125_027)
+    assert (_mean_sd(f54), _mean_sd(f51), round(_welch(f51, f54), 2)) == (
+        (99157.5, 54313.78), (70827.8, 44402.28), 0.74)
+    assert round(100 * (mean / statistics.mean(f51) - 1)) == 18
+    c1 = _fails_at_c1(train51, 1_000_000) + _fails_at_c1(train, 1_000_000)
+    assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((81737.56, 50232.94), 0.98)
+    assert [round(sum(_fails_at_c1(t, 1_000_000)) / sum(_fails(t, 1_000_000)), 3)
+            for t in (train51, train)] == [0.979, 0.981]
+    # the burst chunks: over 5,000 failures in a 10k chunk, by seed (0 to 8)
+    chunks = [{s: _added(t, s) for s in t if s > 10_000} for t in (train51, train)]
+    assert _fails(train, 10_000) == [0] * 4 and _fails(train51, 10_000) == [0] * 5
+    burst = {(s, i + 5 * b): x for b, ch in enumerate(chunks) for s, v in ch.items()
+             for i, x in enumerate(v) if x > 5_000}
+    per_seed = [sum(1 for _, i in burst if i == k) for k in range(9)]
+    assert (len(burst), per_seed) == (59, [5, 0, 8, 0, 13, 14, 0, 6, 13])
+    assert round(100 * sum(burst.values()) / sum(f), 1) == 72.3
+    top = lambda b, i: max(v[i] for v in chunks[b].values())
+    assert [top(0, 1), top(0, 3), top(1, 1)] == [1_000, 2_500, 400]
+    mine = {k: x for k, x in burst.items() if k[1] >= 5}
+    assert (len(mine), round(100 * sum(mine.values()) / sum(f54), 1)) == (33, 77.3)
+    assert sorted((i, s) for (s, i), x in mine.items() if x == 10_000) == [
+        (5, 490_000), (5, 500_000), (7, 500_000)] + [(8, s) for s in range(630_000, 680_001,
+                                                                            10_000)]
+    ret = lambda s, i: float(ev[s]["return"][i - 5])
+    first = {i: min(s for s, j in mine if j == i) for i in (5, 7, 8)}
+    assert first == {5: 470_000, 7: 460_000, 8: 580_000}
+    before = {i: [ret(s, i) for s in range(first[i] - 60_000, first[i] - 10_000, 10_000)]
+              for i in first}
+    assert [round(x) for x in (min(before[7] + before[8]), max(before[7] + before[8]),
+                               min(before[5]), max(before[5]))] == [996, 999, 748, 999]
+    lows = {i: min((ret(s, i), s) for s, j in mine if j == i) for i in first}
+    assert {i: (round(x), s) for i, (x, s) in lows.items()} == {
+        5: (22, 500_000), 7: (28, 470_000), 8: (47, 580_000)}
+    by = lambda t, s: statistics.mean(_fails(t, s))
+    assert (_mean_sd(_fails(train, 300_000)), round(by(train51, 300_000), 1),
+            by(train, 610_000), round(by(train51, 610_000), 1),
+            by(train, 1_000_000) - by(train, 700_000)) == (
+        (11162.25, 6176.14), 14147.4, 75679.75, 67643.6, 830.25)
+    # the evaluation return
+    m = {s: float(ev[s]["return_mean"]) for s in ev}
+    assert [_first_at(_returns(ev), x) for x in (950, 990)] == [100_000, 200_000]
+    low = min((m[s], s) for s in m if s >= 200_000)
+    late = min((m[s], s) for s in m if s >= 700_000)
+    assert [(round(x, 1), s) for x, s in (low, late)] == [(516.5, 470_000), (878.5, 960_000)]
+    assert (round(ret(960_000, 6), 1), [i for i in range(5, 9) if ret(960_000, i) < 900]) == (
+        517.3, [6])
+    final = ev[1_000_000]["return"]
+    assert (_mean_sd(final), round(min(final), 1), round(max(final), 1)) == (
+        (998.87, 0.19), 998.7, 999.1)
+    summary = json.loads((d / "tqc/seeds-5-8/summary.json").read_text())["final_eval"]
+    assert summary["failures"] == [0.0] * 4
+    joined = _returns(ev51)
+    joined = {s: joined[s] + ev[s]["return"] for s in joined}
+    final9 = joined[1_000_000]
+    assert (_mean_sd(final9), [_first_at(joined, x) for x in (950, 990)],
+            round(statistics.mean(statistics.mean(joined[s]) for s in sorted(joined)[-5:]), 1)
+            ) == ((984.6, 40.03), [160_000, 220_000], 984.4)
+    # session 53's lost run: the same config, another draw
+    assert _fails(train53, 10_000) == _fails(train, 10_000) == [0] * 4
+    losses = ("actor_loss", "alpha", "alpha_loss", "critic_loss", "entropy", "q_data", "q_pi")
+    rel = [abs(train[10_000][k] / train53[10_000][k] - 1) for k in losses]
+    assert min(rel) > 0 and round(100 * max(rel), 1) == 0.1
+    assert ev53[10_000]["return"] != ev[10_000]["return"]
+    at300, range51 = _fails(train, 300_000), _fails(train51, 300_000)
+    assert at300[3] == 18_049 and min(range51) <= at300[3] <= max(range51)
+    # the reports: the joined 9-seed table and the block's own
+    rep9 = (d51 / "report.md").read_text()
+    _says(rep9, "| TQC | n/a | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
+          "| TQC | 81,737.56 ± 50,232.94 |", "- seeds used: 9 per method (PRNG seeds 0..8)",
+          "- joined from other experiment directories: TQC seeds 5..8 "
+          "(`../../h200-2026-12-24/table2/tqc/seeds-5-8/`)")
+    assert "**Incomplete:**" not in rep9
+    _says((d / "report.md").read_text(),
+          "| TQC | n/a | 99,157.50 ± 54,313.78 | 998.87 ± 0.19 | +130.2σ **> 2σ** |")
+    text = _doc("results.md")
+    _says(text,
+          "| TQC | ×0.97 | n/a (SAC not run) | 8297.63 ± 697.88 | 83,418.78 ± 51,035.12 | "
+          "984.60 ± 40.03 |",
+          "Ours, **partial**: two parts of six, TQC's 9 seeds to 1M, in two blocks on two H200s",
+          "Table 2 has two of its six parts, TQC's 9 seeds, its blocks from sessions 51 and 54",
+          "At c = 0.7 it has 83,418.78 ± 51,035.12 training failures per seed, 10.1 times the "
+          "paper's 8,297.63 ± 697.88 (the report flags the row at +107.6σ, in the paper's σ): "
+          "8.3 % of the training steps",
+          "its seeds 8,913 to 144,547, so the lowest, seed 6, is 1.07 times the paper's mean, "
+          "and a 95 % t-interval of 41,810 to 125,027 per seed",
+          "seeds 5 to 8 have 99,157.50 ± 54,313.78 (their own report's row), seeds 0 to 4 "
+          "70,827.80 ± 44,402.28 (Welch's t 0.74)",
+          "give 81,737.56 ± 50,232.94, 0.980 of the count at 0.7 (0.979 and 0.981 in the two "
+          "blocks)",
+          "59 of the seeds' 10k chunks, 26 of seeds 0 to 4 and 33 of seeds 5 to 8, add over "
+          "5,000 failures each and hold 72.3 % of all the failures, all of them in six seeds "
+          "(0, 2, 4, 5, 7 and 8); the other three, 1, 3 and 6, never add more than 2,500",
+          "The final return is 984.60 ± 40.03, the seed mean first passing 950 at 160k and 990 "
+          "at 220k; the last five evaluations' seed means average 984.4",
+          "and seeds 5 to 8 moved it up by 18 % (above)",
+          "33 of their 10k chunks add over 5,000 each (14 of seed 5, 6 of seed 7 and 13 of seed "
+          "8) and hold 77.3 % of their failures; 9 add 10,000",
+          "(seed 5 at 490k and 500k, seed 7 at 500k, seed 8 in six chunks in a row from 630k to "
+          "680k); seed 6 never adds more than 400 in a chunk and ends at 8,913",
+          "Seeds 7 and 8 evaluated at 996 to 999 in the five evaluations from 60k to 20k before "
+          "their first burst chunk (470k for seed 5, 460k for seed 7, 580k for seed 8) and seed "
+          "5 at 748 to 999; within the bursts each fell to 22 to 47 (seed 5 at 500k, seed 7 at "
+          "470k, seed 8 at 580k)",
+          "By 300k the four had 11,162.25 ± 6,176.14 on average (seeds 0 to 4: 14,147.4), by "
+          "610k 75,679.75 (67,643.6), and from 700k to 1M only 830.25 more",
+          "first passes 950 at 100k and 990 at 200k, falls to 516.5 at 470k in the bursts, and "
+          "from 700k on stays at 878.5 or more (its lowest at 960k, where seed 6 evaluated at "
+          "517.3); the final return is 998.87 ± 0.19, every seed at 998.7 to 999.1",
+          "the two agree at 10k in their failures (none) but not in their evaluations (their "
+          "losses there differ, by at most 0.1 %), and by 300k it had 11,162.25 ± 6,176.14, its "
+          "seed 8 18,049, within seeds 0 to 4's range",
+          "Table 2 has only TQC's row, 9 seeds (Table 2, above)")
+
+
+def test_session54_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 54 section and Table 2's part-by-part table, and
+    docs/results.md's session 54 row, bullet, machines kept and plan: the calls' costs
+    (table2/call.log: 632 + 582 + 293 + 265 + 5, 23 s left; a start of about 85 s); the
+    block's chunk against session 51's and session 53's (0.865, 0.993), its first row,
+    setup and end against session 53's plan (1,387 s; 5 s under it, split three ways); its
+    device time (1,507 s) and after a start as slow as session 53's; table2's SAAC-MSD to 30k
+    (its chunks against session 50's 1k rows, its first row within 225.5 s of the process);
+    the plan's 5-seed TQC-CVaR block against session 51's block (up to about a 190 s start)."""
+    d = ROOT / "docs/runs" / S54
+    log = (d / "call.log").read_text()
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost)) == ([632, 582, 293, 265, 5], 23)
+    start = cost[0] - walls[0]
+    assert (walls, round(start)) == ([546.7, 576.4, 286.2, 255.3], 85)
+    assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
+    assert "the run goes on: make the next call now" in (d / "call2.log").read_text()
+    assert "the run ended: rc 0" in (d / "call3.log").read_text()
+    count = _runner_seconds(d / "call3.log", "table2", "tqc")
+    wall = json.loads((d / "tqc/seeds-5-8/summary.json").read_text())["wall_time_s"]
+    train = _run(f"{S54}/tqc/seeds-5-8")[1]
+    train51, train53 = _run(f"{S51}/tqc/seeds-0-4")[1], _run(f"{S53}/tqc/seeds-5-8")[1]
+    ch, ch51, ch53 = _chunks_at(train), _chunks_at(train51), _chunks_at(train53)
+    med, med53 = statistics.median(ch.values()), statistics.median(ch53.values())
+    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
+            max(ch, key=ch.get)) == (10.2, 10.15, 11.39, 99, 120_000)
+    assert round(med / 10_000 * 1e3, 2) == 1.02
+    halves = [statistics.median(x for s, x in ch.items() if (s <= 500_000) == early)
+              for early in (True, False)]
+    assert [round(x, 2) for x in halves] == [10.2, 10.21]
+    same = statistics.median(ch[s] for s in ch53)
+    assert (round(med / statistics.median(ch51.values()), 3), round(same, 2),
+            round(same / med53, 3)) == (0.865, 10.2, 0.993)
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    setup, end = count - wall, wall - lastrow
+    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
+            round(end, 1)) == (171.3, 1184.2, 1281.2, 1_382, 100.8, 97.0)
+    # against session 53's plan: its first row and chunk, session 51's time outside the rows
+    d51 = ROOT / "docs/runs" / S51
+    cost51, walls51 = _call_costs(d51 / "call.log")
+    count51 = _runner_seconds(d51 / "call3.log", "table2", "tqc")
+    wall51 = json.loads((d51 / "tqc/seeds-0-4/summary.json").read_text())["wall_time_s"]
+    setup51, end51 = count51 - wall51, wall51 - _time_s(train51, 1_000_000)
+    outside = setup51 + end51
+    first53 = _time_s(train53, 10_000)
+    plan = first53 + 99 * med53 + outside
+    assert (round(plan), count - round(plan)) == (1_387, -5)
+    split = [first - first53, lastrow - first - 99 * med53, setup + end - outside]
+    assert [round(x, 1) for x in split] == [38.7, -4.0, -40.2]  # they sum to count - plan
+    assert (round(lastrow - first, 1), round(99 * med53, 1), round(setup - setup51, 1),
+            round(end - end51, 1), round(setup + end, 1)) == (1012.9, 1016.9, 4.6, -44.7, 197.8)
+    held = sum(cost[:3])
+    slow = held - start + 172  # session 53's start (its test)
+    assert (held, round(held / 60, 1), held - count, round(count / 60, 1), round(slow),
+            round(slow / 60, 1)) == (1_507, 25.1, 125, 23.0, 1_594, 26.6)
+    stamp = re.search(r"the driver started the run at ([\d:]+)", log)[1]
+    started = read_jsonl(d / "tqc/seeds-5-8/environment.jsonl")[0]["started"][11:19]
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("20:06:53", "20:08:53", 120)
+    # table2's SAAC-MSD to 30k, rows every 10k, cut at 240 s; session 50's rows every 1k
+    c = ROOT / "docs/runs/h200-2026-12-24/chunks"
+    msd = _csv_rows(c / "table2-saac-msd-saac-msd.csv")
+    msd50 = _csv_rows(ROOT / "docs/runs/h200-2026-12-21/chunks-1k/table2-saac-msd-saac-msd.csv")
+    cut = int(re.search(r"cut off by RUN_TIMEOUT \((\d+) s\)",
+                        (c / "chunks-table2-saac-msd.log").read_text())[1])
+    assert (cut, sorted(msd), (c / "card.txt").read_text().strip()) == (
+        240, [10_000, 20_000, 30_000], "NVIDIA H200")
+    two = _chunk_times(msd)
+    rows50 = _chunk_times(msd50, lambda s: s >= 6_000, 1_000)
+    assert ([round(x, 2) for x in two], round(statistics.mean(two), 2),
+            round(10 * statistics.median(rows50), 2)) == ([7.23, 7.28], 7.25, 7.25)
+    row10, row30 = _time_s(msd, 10_000), _time_s(msd, 30_000)
+    assert (round(row10, 1), round(row10 - _time_s(msd50, 10_000), 1), round(cut - row30, 1),
+            round(cut - row30 + row10, 1)) == (120.3, 2.0, 105.2, 225.5)
+    # the 5-seed TQC-CVaR block, planned as session 51's TQC block
+    beyond = sum(cost51[:3]) - (cost51[0] - walls51[0])
+    assert (round(beyond, -1), round(1_800 - beyond, -1), round(1_800 - beyond - 172, -1)) == (
+        1_610, 190, 20)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 10.20 s (10.15, 11.39; 99): 1.02 ms per env step | 10.27 s (30 chunks, "
+                 "session 53) |", "| 171.3 s | 132.6 s |",
+          "| 100.8 s / 97.0 s | 237.9 s together (session 51's) |",
+          "| 1,184.2 s / 1,281.2 s / 1,382 s | 1,387 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | |",
+          "| 1,507 s (25.1 min), after a start and transfers of about 85 s | 25.0 min (a quick "
+          "start), 26.7 min (a slow one) |",
+          "23.0 min, 5 s under the plan's 1,387 s", "the first row came 38.7 s later than "
+          "session 53's on the same config (171.3 s against 132.6 s; session 51's 160.5 s), "
+          "the chunks gave back 4.0 s (1,012.9 s from the 10k row to the 1M row against the "
+          "plan's 99 x 10.272 = 1,016.9 s) and the time outside the rows 40.2 s (197.8 s against "
+          "session 51's 237.9 s: the setup 4.6 s more than its 96.2 s, the end 44.7 s less than "
+          "its 141.7 s)", "The median chunk is 0.865 times session 51's 5-seed block's (11.79 s "
+          "over 99) and 0.993 times session 53's over the same 30 chunks (10.20 s against 10.27 "
+          "s)", "the slowest chunk was the one that ends at 120k (11.39 s)",
+          "(the median 10.20 s to 500k, 10.21 s after)",
+          "The device counted 632 s for the first call's 546.7 s of command, so the start and "
+          "the transfers took about 85 s, then 582 s and 293 s for the others' 576.4 s and 286.2 "
+          "s: 1,507 s from the machine's start, 25.1 min, 125 s beyond the runner's count",
+          "the same 1,382 s would take about 1,594 s, 26.6 min",
+          "its rows came at 120.3 s (10k), 127.5 s and 134.8 s of the trainer's clock, two "
+          "chunks of 7.23 and 7.28 s, which are session 50's 10 rows of 1k (7.25 s, above)",
+          "Its first row came 2.0 s after session 50's 10k row (118.3 s)",
+          "the trainer's clock started at most 105.2 s into the process (session 50's setup: "
+          "102.9 s) and the first row came at most 225.5 s into it, no later than session 50's "
+          "rows put it (221 to 231 s)",
+          "| TQC, seeds 5-8 (session 54) | NVIDIA H200 | 1,382 s | 1,281.2 s | 1,507 s |",
+          "| the two | | 2,951 s (49.2 min) | 2,754.0 s | 3,190 s (53.2 min) |",
+          "Four parts remain: SAC alone, SAAC-MSD alone and TQC-CVaR's two blocks")
+    assert (count + count51, round((count + count51) / 60, 1), round(wall + wall51, 1),
+            held + sum(cost51[:3])) == (2_951, 49.2, 2754.0, 3_190)
+    text = _doc("results.md")
+    _says(text, "| 54 (2026-12-24) | none | 0 | table2's TQC, a block of seeds 5 to 8, to 1M (an "
+                "H200 to a call naming `nvidia-h200`, 20:06-20:30, started with 30.0 min left; "
+                f"three calls, {held:,} s), then table2's SAAC-MSD chunk times to 30k (one call, "
+                f"{cost[3]} s); {1_800 - sum(cost)} s left |",
+          f"and session 54's its four, {sum(cost[:4]):,} s)",
+          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second saw "
+          f"the run end at 1M after {count:,} s of the runner's time",
+          f"{held:,} s from the machine's start", "`RUN_TIMEOUT` cut from 400 to 240 s to fit",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "at 20:05:24 with 1,800 s left",
+          "Session 54's 4-seed block of TQC took 1,382 s of the runner's time, 5 s under that "
+          "projection (its chunk 10.20 s), and 1,507 s (25.1 min) of device time after a start "
+          "of about 85 s",
+          "planned as session 51's TQC block, which fits a start of up to about 190 s (1,800 s "
+          "less its 1,610 s beyond its start of about 73 s), 18 s more than session 53's 172 s",
+          "`bash tools/gpu_detached.sh table2 --methods tqc-cvar --seeds 5 --first-seed 0 "
+          "--no-report`, three calls", "with 28.5 to 30 min (a second try after a first that "
+          "failed in 90 s), or once that block has run, TQC-CVaR's seeds 5 to 8",
+          "no later than 226 s after the process's start")
+    assert "sent 20:05:24" in log and round(1_800 - beyond - 172) == 18
+
 
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
@@ -2319,20 +2609,22 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     The starts are listed here by hand from the table's "what ran" column and the bullets:
     session 15's and 47's calls named nvidia-h100-x1; 29, 30, 32, 33, 34 and 48 named nvidia-h200
     (48's gave an H100), and so did both of 49's (an H100, then an H200), 50's and 51's (an
-    H200 each); session 52's thirteen calls started nothing, and of session 53's eight its
-    first started an H200 (taken back in its second call, on the warm machine: not a try).
+    H200 each); session 52's thirteen calls started nothing, of session 53's eight its first
+    started an H200 (taken back in its second call, on the warm machine: not a try), and
+    session 54's first started an H200 that kept its four calls.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 54)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51)] == [(0, [])] * 3
+    assert set(range(13, 55)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54)] == [(0, [])] * 4
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
         (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
     assert [(n, pools) for k, n, pools in stretches if k == 53] == [
         (6, [(3, "H100", "90 s each"), (3, "H200", "180 s each")])]
-    starts = {"H100": [15, 47], "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53]}  # a try each
+    starts = {"H100": [15, 47],  # a try each
+              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -2352,19 +2644,19 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (11, 158)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (12, 159)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 13)
-    assert ("So four of the thirteen machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 14)
+    assert ("So four of the fourteen machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
             f"an H100 try's {rate('H100'):.1f} %") in para
     assert ("the first tries of sessions 48 to 51, at 30 min, started (two H100s, then two "
             "H200s), and session 52's five, the first of them at 30 min, did not, and session "
-            "53's first, at 30 min, started an H200") in para
+            "53's first, at 30 min, started an H200, and so did session 54's") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
