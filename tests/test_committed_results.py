@@ -2119,6 +2119,7 @@ def test_session53_times_and_calls_from_the_committed_logs():
     _says(bullet, "The two H100 tries after a named window went 1.1 and 1.2 min after the ends "
                   "of the H200 windows that held their pool (sent at {} and {})".format(*sent))
 
+
 S54 = "h200-2026-12-24/table2"  # session 54's TQC block of seeds 5-8, to 1M, on an H200
 
 
