@@ -2409,6 +2409,62 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert "sent 20:05:24" in log and round(1_800 - beyond - 172) == 18
 
 
+GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
+    # before their end (docs/benchmarks.md, "One chunk in every run"), and the step their
+    # slowest chunk ends at
+    "h200-2026-12-19/table1/sac": 110_000, "h200-2026-12-20/table1/sac": 110_000,
+    "h200-2026-12-20/table1-partial/saac-msd": 110_000,
+    "h200-2026-12-20/table1-saac-msd/saac-msd": 110_000,
+    "h200-2026-12-20/table1-saac-cons-partial/saac-cons": 110_000,
+    "h100-2026-12-21/table1/saac-cons": 110_000,
+    "h100-2026-12-21/table1-saac-cvar-partial/saac-cvar": 120_000,
+    "h200-2026-12-21/table1/saac-cvar": 120_000, f"{S51}/tqc/seeds-0-4": 120_000,
+    f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000}
+
+
+def test_one_slow_chunk_near_100k_in_every_gpu_run():
+    """docs/benchmarks.md's "One chunk in every run": in each GPU run committed past 120k
+    that ran in one program with no checkpoint before its end, the slowest 10k chunk ends at
+    110k (SAC, SAAC-MSD, SAAC-Cons) or 120k (SAAC-CVaR, TQC), 0.88 to 1.38 s (10 to 22 %)
+    over the run's median, the next slowest at most 0.27 s over it, with no saved evaluation
+    state there. Every other GPU run past 120k under docs/runs checkpointed every 100k, and
+    its slowest chunk ends at or just after a 100k mark (a checkpoint or a resume), 34 to 55 s
+    over the median."""
+    over, pct, second, other = [], [], [], []
+    for log in sorted((ROOT / "docs/runs").glob("*/*/**/train.jsonl")):
+        run = log.parent.relative_to(ROOT / "docs/runs").as_posix()
+        if not run.startswith(("h100-", "h200-")):
+            continue
+        cfg, train, _ = _run(run)
+        if max(train) <= 120_000:
+            continue
+        ch = _chunks_at(train)
+        med, top = statistics.median(ch.values()), sorted(ch.values())
+        if run not in GPU_RUNS:
+            assert cfg["checkpoint_interval"] == 100_000, run
+            other.append((max(ch, key=ch.get) % 100_000, top[-1] - med))
+            continue
+        step = GPU_RUNS[run]
+        assert max(ch, key=ch.get) == step, run
+        assert (step == 120_000) == (cfg["variant"] in ("saac-cvar", "tqc")), run
+        assert cfg["checkpoint_interval"] == 1_000_000 and cfg["total_steps"] == 1_000_000
+        assert all(s >= 200_000 for s in cfg["eval_obs_steps"] if s > 0), run
+        over.append(top[-1] - med)
+        pct.append(100 * (top[-1] / med - 1))
+        second.append(top[-2] - med)
+    assert len(over) == len(GPU_RUNS) == 11
+    assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
+            round(max(second), 2)) == (0.88, 1.38, 10, 22, 0.27)
+    assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
+            round(max(x for _, x in other))) == (9, True, 34, 55)
+    _says(_doc("benchmarks.md"), "In each of the eleven GPU runs committed past 120k that ran "
+          "in one program with no checkpoint before its end",
+          "the one that ends at 110k for SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
+          "SAAC-CVaR and TQC", "It is 0.88 to 1.38 s (10 to 22 %) over its run's median "
+          "chunk, where each run's next slowest is at most 0.27 s over it",
+          "their slowest chunks are those that hold a checkpoint or a resume, at or just after "
+          "a 100k mark (34 to 55 s over the median)")
+
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
     """tools/phase_times.py, which wrote the committed phases logs above: it wraps each of the
