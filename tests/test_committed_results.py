@@ -2423,19 +2423,25 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
-    """docs/benchmarks.md's "One chunk in every run": in each GPU run committed past 120k
-    that ran in one program with no checkpoint before its end, the slowest 10k chunk ends at
-    110k (SAC, SAAC-MSD, SAAC-Cons) or 120k (SAAC-CVaR, TQC), 0.88 to 1.38 s (10 to 22 %)
-    over the run's median, the next slowest at most 0.27 s over it, with no saved evaluation
-    state there. Every other GPU run past 120k under docs/runs checkpointed every 100k, and
-    its slowest chunk ends at or just after a 100k mark (a checkpoint or a resume), 34 to 55 s
-    over the median."""
-    over, pct, second, other = [], [], [], []
-    for log in sorted((ROOT / "docs/runs").glob("*/*/**/train.jsonl")):
-        run = log.parent.relative_to(ROOT / "docs/runs").as_posix()
-        if not run.startswith(("h100-", "h200-")):
+    """docs/benchmarks.md's "One chunk in every run": in each GPU run in the tables' layout
+    committed past 120k that ran in one program with no checkpoint before its end, the
+    slowest 10k chunk ends at 110k (SAC, SAAC-MSD, SAAC-Cons) or 120k (SAAC-CVaR, TQC), 0.88
+    to 1.38 s (10 to 22 %) over the run's median, the next slowest at most 0.27 s over it;
+    it is the chunk after the one whose end finished the run's first evaluation (step 0's at
+    100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
+    docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
+    checkpoint or a resume), 34 to 55 s over the median, or is of 2026-12-13's layout."""
+    over, pct, second, other, older = [], [], [], [], []
+    runs = ROOT / "docs/runs"
+    logs = {p.parent for p in runs.glob("h[12]00-*/**/train.*") if p.suffix in (".jsonl", ".csv")}
+    for folder in sorted(logs):
+        run = folder.relative_to(runs).as_posix()
+        if not (folder / "train.jsonl").exists():  # 2026-12-13's runs log train.csv only
+            cfg = json.loads((folder / "config.json").read_text())
+            if max(_csv_rows(folder / "train.csv")) > 120_000:
+                older.append((run, cfg["num_envs"], cfg["eval_interval"]))
             continue
-        cfg, train, _ = _run(run)
+        cfg, train, ev = _run(run)
         if max(train) <= 120_000:
             continue
         ch = _chunks_at(train)
@@ -2447,8 +2453,12 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         step = GPU_RUNS[run]
         assert max(ch, key=ch.get) == step, run
         assert (step == 120_000) == (cfg["variant"] in ("saac-cvar", "tqc")), run
-        assert cfg["checkpoint_interval"] == 1_000_000 and cfg["total_steps"] == 1_000_000
-        assert all(s >= 200_000 for s in cfg["eval_obs_steps"] if s > 0), run
+        assert (cfg["checkpoint_interval"], cfg["total_steps"], cfg["num_envs"],
+                cfg["eval_interval"]) == (1_000_000, 1_000_000, 100, 10_000), run
+        first = ev[min(ev)]  # the first evaluation, and the env step whose chunk finished it
+        assert (min(ev), first["finished_at"]) == (
+            (0, 100_000) if 0 in cfg["eval_obs_steps"] else (10_000, 110_000)), run
+        assert step == first["finished_at"] + 10_000, run
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
@@ -2457,13 +2467,20 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
             round(max(second), 2)) == (0.88, 1.38, 10, 22, 0.27)
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
-    _says(_doc("benchmarks.md"), "In each of the eleven GPU runs committed past 120k that ran "
+    assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
+                             ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
+    _says(_doc("benchmarks.md"), "In each of the eleven GPU runs in the tables' layout (100 "
+          "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
           "SAAC-CVaR and TQC", "It is 0.88 to 1.38 s (10 to 22 %) over its run's median "
           "chunk, where each run's next slowest is at most 0.27 s over it",
+          "The first to finish is the step-0 evaluation, at 100k, for SAC, SAAC-MSD and "
+          "SAAC-Cons", "for SAAC-CVaR and TQC, which save none and have no step-0 evaluation, "
+          "it is the 10k one, at 110k, read in the chunk that ends at 120k",
           "their slowest chunks are those that hold a checkpoint or a resume, at or just after "
-          "a 100k mark (34 to 55 s over the median)")
+          "a 100k mark (34 to 55 s over the median); the two of 2026-12-13 (200 envs per seed, "
+          "evaluation every 100k) are of another layout")
 
 
 def test_phase_times_wraps_the_trainer_and_passes_its_arguments_on():
