@@ -1699,6 +1699,22 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
 S51 = "h200-2026-12-22/table2"  # session 51's TQC block of seeds 0-4, to 1M, on an H200
 
 
+def _tqc_block(exp: str, part: str) -> tuple[int, float, float, float, dict[int, dict]]:
+    """A table2 TQC block that tools/gpu_detached.sh ran to 1M in three calls on one machine
+    (docs/runs/<exp>/call1-3.log: the first two left it going, the third saw it end): the
+    runner's count, summary.json's wall time, the setup before the trainer's clock (the count
+    less the wall time), the run's end after its last row (the wall time less that row's
+    time_s) and its train rows."""
+    d = ROOT / "docs/runs" / exp
+    assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
+    assert "the run goes on: make the next call now" in (d / "call2.log").read_text()
+    assert "the run ended: rc 0" in (d / "call3.log").read_text()
+    count = _runner_seconds(d / "call3.log", "table2", "tqc")
+    wall = json.loads((d / f"tqc/{part}/summary.json").read_text())["wall_time_s"]
+    train = _run(f"{exp}/tqc/{part}")[1]
+    return count, wall, count - wall, wall - _time_s(train, 1_000_000), train
+
+
 def test_session51_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path):
     """docs/results.md's paragraphs on TQC's seeds 0-4 of 9 (one H200, 100 envs per seed, the
     protocol's config): 70,827.80 ± 44,402.28 failures at c = 0.7 (22,082 to 140,502, the
@@ -1847,12 +1863,7 @@ def test_session51_times_and_calls_from_the_committed_logs():
     cost, walls = _call_costs(d / "call.log")
     assert (cost, 1_800 - sum(cost)) == ([619, 583, 481, 2], 115)
     assert (walls, round(cost[0] - walls[0])) == ([545.7, 576.7, 471.6], 73)
-    assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
-    assert "the run goes on: make the next call now" in (d / "call2.log").read_text()
-    assert "the run ended: rc 0" in (d / "call3.log").read_text()
-    count = _runner_seconds(d / "call3.log", "table2", "tqc")
-    wall = json.loads((d / "tqc/seeds-0-4/summary.json").read_text())["wall_time_s"]
-    train = _run(f"{S51}/tqc/seeds-0-4")[1]
+    count, wall, setup, end, train = _tqc_block(S51, "seeds-0-4")
     ch = _chunks_at(train)
     med = statistics.median(ch.values())
     assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch)) == (
@@ -1863,7 +1874,6 @@ def test_session51_times_and_calls_from_the_committed_logs():
               for early in (True, False)]
     assert [round(x, 2) for x in halves] == [11.8, 11.79]
     first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
-    setup, end = count - wall, wall - lastrow
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
             round(end, 1)) == (160.5, 1331.1, 1472.8, 1_569, 96.2, 141.7)
     # against session 50's plan: session 49's chunk and first row, the time outside the rows
@@ -2021,6 +2031,13 @@ def _clock(hms: str) -> int:
     return sum(int(x) * 60 ** (2 - i) for i, x in enumerate(hms.split(":")))
 
 
+def _stamps(run: pathlib.Path, part: str) -> tuple[str, str]:
+    """When the driver started a block's run (its experiment's call.log) and when the run's
+    environment record was written, both hh:mm:ss."""
+    driver = re.search(r"the driver started the run at ([\d:]+)", (run / "call.log").read_text())
+    return driver[1], read_jsonl(run / f"tqc/{part}/environment.jsonl")[0]["started"][11:19]
+
+
 def test_session53_times_and_calls_from_the_committed_logs():
     """docs/benchmarks.md's session 53 section and docs/results.md's session 53 row, bullet
     and plan: the calls' costs (call.log: 720 + 69 on the machine, six failed tries, 201 s
@@ -2049,19 +2066,15 @@ def test_session53_times_and_calls_from_the_committed_logs():
         11.78, 0.872, 120_000)
     rows = [(_time_s(t, 10_000), _time_s(t, 310_000)) for t in (train, train51)]
     assert [tuple(round(x, 1) for x in r) for r in rows] == [(132.6, 442.1), (160.5, 515.3)]
-    stamps = []  # the driver's start (call.log) and the run's environment record, hh:mm:ss
     d51 = ROOT / "docs/runs" / S51
-    for run, part in ((d, "seeds-5-8"), (d51, "seeds-0-4")):
-        started = read_jsonl(run / f"tqc/{part}/environment.jsonl")[0]["started"]
-        stamps.append((re.search(r"the driver started the run at ([\d:]+)",
-                                 (run / "call.log").read_text())[1], started[11:19]))
+    stamps = [_stamps(d, "seeds-5-8"), _stamps(d51, "seeds-0-4")]
     waits = [_clock(b) - _clock(a) for a, b in stamps]
     assert waits == [91, 116]
     # the projection: session 51's time outside the rows and its device time beyond the
     # runner's count (and its start), with this block's first row and chunk
     cost51, walls51 = _call_costs(d51 / "call.log")
-    count51 = _runner_seconds(d51 / "call3.log", "table2", "tqc")
-    outside = count51 - _time_s(train51, 1_000_000)
+    count51, _, setup51, end51, _ = _tqc_block(S51, "seeds-0-4")
+    outside = setup51 + end51
     runner = _time_s(train, 10_000) + 99 * med + outside
     quick = runner + sum(cost51[:3]) - count51
     slow = quick - (cost51[0] - walls51[0]) + start
@@ -2291,13 +2304,9 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost)) == ([632, 582, 293, 265, 5], 23)
     start = cost[0] - walls[0]
     assert (walls, round(start)) == ([546.7, 576.4, 286.2, 255.3], 85)
-    assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
-    assert "the run goes on: make the next call now" in (d / "call2.log").read_text()
-    assert "the run ended: rc 0" in (d / "call3.log").read_text()
-    count = _runner_seconds(d / "call3.log", "table2", "tqc")
-    wall = json.loads((d / "tqc/seeds-5-8/summary.json").read_text())["wall_time_s"]
-    train = _run(f"{S54}/tqc/seeds-5-8")[1]
-    train51, train53 = _run(f"{S51}/tqc/seeds-0-4")[1], _run(f"{S53}/tqc/seeds-5-8")[1]
+    count, wall, setup, end, train = _tqc_block(S54, "seeds-5-8")
+    count51, wall51, setup51, end51, train51 = _tqc_block(S51, "seeds-0-4")
+    train53 = _run(f"{S53}/tqc/seeds-5-8")[1]
     ch, ch51, ch53 = _chunks_at(train), _chunks_at(train51), _chunks_at(train53)
     med, med53 = statistics.median(ch.values()), statistics.median(ch53.values())
     assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
@@ -2310,15 +2319,11 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert (round(med / statistics.median(ch51.values()), 3), round(same, 2),
             round(same / med53, 3)) == (0.865, 10.2, 0.993)
     first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
-    setup, end = count - wall, wall - lastrow
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
             round(end, 1)) == (171.3, 1184.2, 1281.2, 1_382, 100.8, 97.0)
     # against session 53's plan: its first row and chunk, session 51's time outside the rows
     d51 = ROOT / "docs/runs" / S51
     cost51, walls51 = _call_costs(d51 / "call.log")
-    count51 = _runner_seconds(d51 / "call3.log", "table2", "tqc")
-    wall51 = json.loads((d51 / "tqc/seeds-0-4/summary.json").read_text())["wall_time_s"]
-    setup51, end51 = count51 - wall51, wall51 - _time_s(train51, 1_000_000)
     outside = setup51 + end51
     first53 = _time_s(train53, 10_000)
     plan = first53 + 99 * med53 + outside
@@ -2328,11 +2333,12 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert (round(lastrow - first, 1), round(99 * med53, 1), round(setup - setup51, 1),
             round(end - end51, 1), round(setup + end, 1)) == (1012.9, 1016.9, 4.6, -44.7, 197.8)
     held = sum(cost[:3])
-    slow = held - start + 172  # session 53's start (its test)
+    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
+    start53 = cost53[0] - walls53[0]  # session 53's start, about 172 s (its test)
+    slow = held - start + start53
     assert (held, round(held / 60, 1), held - count, round(count / 60, 1), round(slow),
             round(slow / 60, 1)) == (1_507, 25.1, 125, 23.0, 1_594, 26.6)
-    stamp = re.search(r"the driver started the run at ([\d:]+)", log)[1]
-    started = read_jsonl(d / "tqc/seeds-5-8/environment.jsonl")[0]["started"][11:19]
+    stamp, started = _stamps(d, "seeds-5-8")
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("20:06:53", "20:08:53", 120)
     # table2's SAAC-MSD to 30k, rows every 10k, cut at 240 s; session 50's rows every 1k
     c = ROOT / "docs/runs/h200-2026-12-24/chunks"
@@ -2351,7 +2357,7 @@ def test_session54_times_and_calls_from_the_committed_logs():
             round(cut - row30 + row10, 1)) == (120.3, 2.0, 105.2, 225.5)
     # the 5-seed TQC-CVaR block, planned as session 51's TQC block
     beyond = sum(cost51[:3]) - (cost51[0] - walls51[0])
-    assert (round(beyond, -1), round(1_800 - beyond, -1), round(1_800 - beyond - 172, -1)) == (
+    assert (round(beyond, -1), round(1_800 - beyond, -1), round(1_800 - beyond - start53, -1)) == (
         1_610, 190, 20)
     bench = _doc("benchmarks.md")
     _says(bench, "| 10.20 s (10.15, 11.39; 99): 1.02 ms per env step | 10.27 s (30 chunks, "
@@ -2406,7 +2412,7 @@ def test_session54_times_and_calls_from_the_committed_logs():
           "--no-report`, three calls", "with 28.5 to 30 min (a second try after a first that "
           "failed in 90 s), or once that block has run, TQC-CVaR's seeds 5 to 8",
           "no later than 226 s after the process's start")
-    assert "sent 20:05:24" in log and round(1_800 - beyond - 172) == 18
+    assert "sent 20:05:24" in log and round(1_800 - beyond - start53) == 18
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
