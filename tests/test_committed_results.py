@@ -1691,8 +1691,7 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
                 "at about 1,051 s, 18.6 min after a quick start and 21.0 min after a slow one",
                 "SAAC-MSD's first row came at 113.8 s, after 102.9 s of setup",
                 "at most 231 s into the process", "at 1,476 s, 25.9 min after a quick start and "
-                "28.2 min after a slow one", "with 21 to 28.5 min, table2's SAAC-MSD;",
-                "session 50's H200 kept its four calls, 1,746 s")
+                "28.2 min after a slow one", "session 50's H200 kept its four calls, 1,746 s")
     assert sum(cost[:4]) == 1_746
 
 
@@ -2031,11 +2030,11 @@ def _clock(hms: str) -> int:
     return sum(int(x) * 60 ** (2 - i) for i, x in enumerate(hms.split(":")))
 
 
-def _stamps(run: pathlib.Path, part: str) -> tuple[str, str]:
-    """When the driver started a block's run (its experiment's call.log) and when the run's
-    environment record was written, both hh:mm:ss."""
+def _stamps(run: pathlib.Path, logs: str) -> tuple[str, str]:
+    """When the driver started a part's run (its experiment's call.log) and when the run's
+    environment record was written (in ``logs``, e.g. "tqc/seeds-5-8"), both hh:mm:ss."""
     driver = re.search(r"the driver started the run at ([\d:]+)", (run / "call.log").read_text())
-    return driver[1], read_jsonl(run / f"tqc/{part}/environment.jsonl")[0]["started"][11:19]
+    return driver[1], read_jsonl(run / logs / "environment.jsonl")[0]["started"][11:19]
 
 
 def test_session53_times_and_calls_from_the_committed_logs():
@@ -2067,7 +2066,7 @@ def test_session53_times_and_calls_from_the_committed_logs():
     rows = [(_time_s(t, 10_000), _time_s(t, 310_000)) for t in (train, train51)]
     assert [tuple(round(x, 1) for x in r) for r in rows] == [(132.6, 442.1), (160.5, 515.3)]
     d51 = ROOT / "docs/runs" / S51
-    stamps = [_stamps(d, "seeds-5-8"), _stamps(d51, "seeds-0-4")]
+    stamps = [_stamps(d, "tqc/seeds-5-8"), _stamps(d51, "tqc/seeds-0-4")]
     waits = [_clock(b) - _clock(a) for a, b in stamps]
     assert waits == [91, 116]
     # the projection: session 51's time outside the rows and its device time beyond the
@@ -2162,8 +2161,8 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
         ("NVIDIA H200", "cuda 13000", "0.11.2")]
     assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
     assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[5, 4]]
-    assert json.loads((d51 / "joined.json").read_text()) == {
-        "joined": ["../../h200-2026-12-24/table2"]}
+    assert json.loads((d51 / "joined.json").read_text())["joined"][0] == (
+        "../../h200-2026-12-24/table2")
     # the 9 seeds at c = 0.7, against the paper
     f54, f51 = _fails(train, 1_000_000), _fails(train51, 1_000_000)
     f = f51 + f54  # PRNG seeds 0 to 8
@@ -2253,8 +2252,8 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
     _says(text,
           "| TQC | ×0.97 | n/a (SAC not run) | 8297.63 ± 697.88 | 83,418.78 ± 51,035.12 | "
           "984.60 ± 40.03 |",
-          "Ours, **partial**: two parts of six, TQC's 9 seeds to 1M, in two blocks on two H200s",
-          "Table 2 has two of its six parts, TQC's 9 seeds, its blocks from sessions 51 and 54",
+          "TQC's 9 seeds to 1M, in two blocks on two H200s",
+          "TQC's 9 seeds, its blocks from sessions 51 and 54",
           "At c = 0.7 it has 83,418.78 ± 51,035.12 training failures per seed, 10.1 times the "
           "paper's 8,297.63 ± 697.88 (the report flags the row at +107.6σ, in the paper's σ): "
           "8.3 % of the training steps",
@@ -2286,7 +2285,7 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
           "the two agree at 10k in their failures (none) but not in their evaluations (their "
           "losses there differ, by at most 0.1 %), and by 300k it had 11,162.25 ± 6,176.14, its "
           "seed 8 18,049, within seeds 0 to 4's range",
-          "Table 2 has only TQC's row, 9 seeds (Table 2, above)")
+          "Table 2 has TQC's and SAAC-MSD's rows, 9 seeds each, at 10.1")
 
 
 def test_session54_times_and_calls_from_the_committed_logs():
@@ -2338,7 +2337,7 @@ def test_session54_times_and_calls_from_the_committed_logs():
     slow = held - start + start53
     assert (held, round(held / 60, 1), held - count, round(count / 60, 1), round(slow),
             round(slow / 60, 1)) == (1_507, 25.1, 125, 23.0, 1_594, 26.6)
-    stamp, started = _stamps(d, "seeds-5-8")
+    stamp, started = _stamps(d, "tqc/seeds-5-8")
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("20:06:53", "20:08:53", 120)
     # table2's SAAC-MSD to 30k, rows every 10k, cut at 240 s; session 50's rows every 1k
     c = ROOT / "docs/runs/h200-2026-12-24/chunks"
@@ -2386,17 +2385,13 @@ def test_session54_times_and_calls_from_the_committed_logs():
           "the trainer's clock started at most 105.2 s into the process (session 50's setup: "
           "102.9 s) and the first row came at most 225.5 s into it, no later than session 50's "
           "rows put it (221 to 231 s)",
-          "| TQC, seeds 5-8 (session 54) | NVIDIA H200 | 1,382 s | 1,281.2 s | 1,507 s |",
-          "| the two | | 2,951 s (49.2 min) | 2,754.0 s | 3,190 s (53.2 min) |",
-          "Four parts remain: SAC alone, SAAC-MSD alone and TQC-CVaR's two blocks")
-    assert (count + count51, round((count + count51) / 60, 1), round(wall + wall51, 1),
-            held + sum(cost51[:3])) == (2_951, 49.2, 2754.0, 3_190)
+          "| TQC, seeds 5-8 (session 54) | NVIDIA H200 | 1,382 s | 1,281.2 s | 1,507 s |")
     text = _doc("results.md")
     _says(text, "| 54 (2026-12-24) | none | 0 | table2's TQC, a block of seeds 5 to 8, to 1M (an "
                 "H200 to a call naming `nvidia-h200`, 20:06-20:30, started with 30.0 min left; "
                 f"three calls, {held:,} s), then table2's SAAC-MSD chunk times to 30k (one call, "
                 f"{cost[3]} s); {1_800 - sum(cost)} s left |",
-          f"and session 54's its four, {sum(cost[:4]):,} s)",
+          f"session 54's its four, {sum(cost[:4]):,} s",
           f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
           f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second saw "
           f"the run end at 1M after {count:,} s of the runner's time",
@@ -2415,6 +2410,280 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert "sent 20:05:24" in log and round(1_800 - beyond - start53) == 18
 
 
+S55 = "h200-2026-12-24/table2-saac-msd"  # session 55's SAAC-MSD alone, to 1M, on an H200
+
+
+def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
+    """docs/results.md's Table 2 SAAC-MSD row and its paragraph "SAAC-MSD's 9 seeds, to 1M":
+    the config (table1's SAAC-MSD's but for the task, the saved states and the run dir);
+    116,087.11 ± 29,801.13 failures at c = 0.7 (81,760 to 172,502; 25.1x the paper's,
+    +169.6σ; 11.6 % of the steps; a t-interval of 91,790 to 140,384), c = 1's 0.978; against
+    TQC's 9 seeds (1.39 times, Welch's t 1.56, the paper's 0.56); the burst chunks (83, in
+    every seed; 18 full); the counts by 100k, 300k, 610k and after; beta's course and the
+    failures after 160k; the evaluation return's course and final values; the joined report
+    (both rows) and the part's own."""
+    from scipy import stats
+    d = ROOT / "docs/runs" / S55
+    cfg, train, ev = _run(f"{S55}/saac-msd")
+    cfg1 = _run("h200-2026-12-20/table1-saac-msd/saac-msd")[0]
+    assert {k for k in cfg.keys() | cfg1.keys() if cfg.get(k) != cfg1.get(k)} == {
+        "run_dir", "task", "eval_obs_steps"}
+    assert (cfg["task"], cfg["eval_obs_steps"], cfg["beta_rule"], cfg["num_envs"], cfg["seeds"],
+            max(train), max(ev), len(train)) == (
+        "quadruped_upright_walk", [], "paper", 100, 9, 1_000_000, 1_000_000, 100)
+    env = read_jsonl(d / "saac-msd/environment.jsonl")
+    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
+        ("NVIDIA H200", "cuda 13000", "0.11.2")]
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    # the 9 seeds at c = 0.7, against the paper
+    f = _fails(train, 1_000_000)
+    assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
+        (116087.11, 29801.13), 81_760, 172_502, 1)
+    _, paper, paper_sd = PROTOCOLS["table2"].paper_rows()["saac-msd"]
+    mean = statistics.mean(f)
+    assert (round(mean / paper, 1), round(min(f) / paper, 1), round((mean - paper) / paper_sd, 1),
+            round(100 * mean / 1_000_000, 1)) == (25.1, 17.6, 169.6, 11.6)
+    h = stats.t.ppf(0.975, 8) * statistics.stdev(f) / 3
+    assert (round(mean - h), round(mean + h)) == (91_790, 140_384)
+    c1 = _fails_at_c1(train, 1_000_000)
+    assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((113525.22, 29349.13), 0.978)
+    # against TQC's 9 seeds (sessions 51 and 54)
+    tqc = (_fails(_run(f"{S51}/tqc/seeds-0-4")[1], 1_000_000)
+           + _fails(_run(f"{S54}/tqc/seeds-5-8")[1], 1_000_000))
+    _, paper_tqc, _ = PROTOCOLS["table2"].paper_rows()["tqc"]
+    assert (round(mean / statistics.mean(tqc), 2), round(_welch(tqc, f), 2), _interval(f, tqc),
+            round(paper / paper_tqc, 2)) == (1.39, 1.56, (-12_512, 77_849), 0.56)
+    # the burst chunks: over 5,000 failures in a 10k chunk
+    chunks = {s: _added(train, s) for s in train if s > 10_000}
+    assert _fails(train, 10_000) == [0] * 9
+    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
+    per_seed = [sum(1 for _, i in burst if i == k) for k in range(9)]
+    assert (len(burst), min(per_seed), max(per_seed)) == (83, 5, 14)
+    assert round(100 * sum(burst.values()) / sum(f), 1) == 69.7
+    full = sorted((i, s) for (s, i), x in burst.items() if x == 10_000)
+    runs = lambda i, a, b: [(i, s) for s in range(a, b + 1, 10_000)]
+    assert full == (runs(2, 750_000, 760_000) + runs(5, 180_000, 200_000)
+                    + runs(6, 440_000, 500_000) + runs(7, 240_000, 290_000))
+    by = lambda s: statistics.mean(_fails(train, s))
+    tqc51 = _run(f"{S51}/tqc/seeds-0-4")[1]
+    assert (by(100_000), round(statistics.mean(_fails(tqc51, 100_000)), 1), round(by(300_000), 2),
+            round(by(610_000), 2), round(by(1_000_000) - by(610_000), 2),
+            round(by(800_000) - by(700_000), 2)) == (
+        12_024, 9158.2, 38499.11, 103656.89, 12430.22, 10028.67)
+    # the repulsion: beta's course, and the failures after it
+    beta = {s: train[s]["beta"] for s in train}
+    assert (f"{beta[100_000]:.1e}", max(s for s in beta if beta[s] > 1e-4), f"{beta[200_000]:.1e}",
+            f"{beta[300_000]:.1e}", beta[1_000_000]) == ("5.3e-04", 160_000, "3.1e-07", "4.4e-12",
+                                                         0.0)
+    assert round(100 * (1 - by(160_000) / mean), 1) == 87.5
+    # the evaluation return
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    assert [_first_at(returns, x) for x in (950, 990)] == [80_000, 130_000]
+    low = min((m[s], s) for s in m if s >= 200_000)
+    late = min((m[s], s) for s in m if s >= 600_000)
+    assert [(round(x, 1), s) for x, s in (low, late)] == [(670.4, 210_000), (894.3, 690_000)]
+    final = ev[1_000_000]["return"]
+    assert (_mean_sd(final), round(min(final), 1), round(max(final), 1),
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        (997.73, 0.89), 995.8, 998.9, 997.7)
+    summary = json.loads((d / "saac-msd/summary.json").read_text())["final_eval"]
+    assert summary["failures"] == [0.0] * 9
+    # the reports: the joined table, now with two rows, and the part's own
+    d51 = ROOT / "docs/runs" / S51
+    assert json.loads((d51 / "joined.json").read_text()) == {
+        "joined": ["../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd"]}
+    row = "| SAAC-MSD | n/a | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ **> 2σ** |"
+    rep = (d51 / "report.md").read_text()
+    _says(rep, row, "| TQC | n/a | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
+          "| SAAC-MSD | 113,525.22 ± 29,349.13 |", "SAAC-MSD (`../../h200-2026-12-24/"
+          "table2-saac-msd/saac-msd/`)")
+    _says((d / "report.md").read_text(), row)
+    text = _doc("results.md")
+    _says(text,
+          "| SAAC-MSD | ×1.19 | n/a (SAC not run) | 4632.80 ± 657.35 | 116,087.11 ± 29,801.13 | "
+          "997.73 ± 0.89 |",
+          "Ours, **partial**: three parts of six, TQC's 9 seeds to 1M, in two blocks on two "
+          "H200s, and SAAC-MSD's 9 seeds to 1M on a third",
+          "--join docs/runs/h200-2026-12-24/table2 --join "
+          "docs/runs/h200-2026-12-24/table2-saac-msd`",
+          "a later part's `--join` there must name both of those directories again",
+          "Table 2 has three of its six parts, TQC's 9 seeds, its blocks from sessions 51 and 54, "
+          "and SAAC-MSD's 9 seeds, from session 55, joined",
+          "At c = 0.7 it has 116,087.11 ± 29,801.13 training failures per seed, 25.1 times the "
+          "paper's 4,632.80 ± 657.35 (the report flags the row at +169.6σ, in the paper's σ): "
+          "11.6 % of the training steps",
+          "its seeds 81,760 to 172,502, so the lowest, seed 1, is 17.6 times the paper's mean, "
+          "and a 95 % t-interval of 91,790 to 140,384 per seed",
+          "give 113,525.22 ± 29,349.13, 0.978 of the count at 0.7",
+          "1.39 times TQC's 83,418.78, but within noise (Welch's t 1.56; the 95 % interval on "
+          "the difference is -12,512 to +77,849), where the paper has SAAC-MSD's at 0.56 of "
+          "TQC's (4,632.80 against 8,297.63)",
+          "83 of the seeds' 10k chunks, 5 to 14 in each seed, add over 5,000 failures each and "
+          "hold 69.7 % of all the failures; 18 add 10,000",
+          "(seed 5 from 180k to 200k, seed 7 from 240k to 290k, seed 6 from 440k to 500k, seed "
+          "2 at 750k and 760k)",
+          "By 100k each seed has 12,024 on average (TQC's seeds 0 to 4: 9,158.2), by 300k "
+          "38,499.11, by 610k 103,656.89, and from 610k to 1M 12,430.22 more, 10,028.67 of them "
+          "from 700k to 800k",
+          "beta is 5.3e-4 at 100k and above 1e-4 to 160k, then 3.1e-7 at 200k, 4.4e-12 at 300k "
+          "and 0.0 in float32 at 1M, and 87.5 % of the failures come after 160k",
+          "first passes 950 at 80k and 990 at 130k (TQC's 9 seeds: 160k and 220k), falls to "
+          "670.4 at 210k in the bursts, and from 600k on stays at 894.3 or more (its lowest at "
+          "690k); the final return is 997.73 ± 0.89, every seed at 995.8 to 998.9",
+          "the last five evaluations' seed means average 997.7",
+          "at 10.1 and 25.1 times the paper's failures, SAAC-MSD's above TQC's in the mean where "
+          "the paper's are below, within noise",
+          "TQC's and SAAC-MSD's 9 seeds (sessions 51, 54 and 55)")
+
+
+def test_session55_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 55 section and Table 2's part-by-part table, and
+    docs/results.md's session 55 row, bullet, machines kept and plan: the calls' costs
+    (table2-saac-msd/call.log: 91 + 90 + 616 + 564 + 319 + 2, 118 s left; a start of about
+    70 s); the run's chunk, first row, setup and end against session 50's plan (1,051 s; 32
+    s over it, split four ways) and against session 54's early chunks on another H200; its
+    device time (1,180 s) and after a start as slow as session 53's; table3's SAAC-MSD to
+    10k, a row every 1k (its setup, rows and end against session 50's table2 rows and this
+    card's table2 chunks); the three parts' totals."""
+    d = ROOT / "docs/runs" / S55
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([91, 90, 616, 564, 319, 2], 118,
+                                                [546.5, 556.5, 307.7])
+    start = cost[2] - walls[0]
+    assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
+    assert "the run ended: rc 0" in (d / "call2.log").read_text()
+    count = _runner_seconds(d / "call2.log", "table2", "saac-msd")
+    wall = json.loads((d / "saac-msd/summary.json").read_text())["wall_time_s"]
+    train = _run(f"{S55}/saac-msd")[1]
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    assert (count, round(count / 60, 1), round(wall, 1), round(count - wall, 1), round(first, 1),
+            round(lastrow, 1), round(wall - lastrow, 1)) == (
+        1_083, 18.1, 1021.5, 61.5, 122.6, 909.6, 111.9)
+    ch = _chunks_at(train)
+    med = statistics.median(ch.values())
+    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
+            max(ch, key=ch.get), round(max(ch.values()) - med, 2), round(med / 10_000 * 1e3, 2)
+            ) == (7.94, 7.79, 9.19, 99, 120_000, 1.24, 0.79)
+    stretch = [statistics.median(x for s, x in ch.items() if a < s <= a + 100_000)
+               for a in range(0, 1_000_000, 100_000)]
+    assert (round(min(stretch), 2), round(max(stretch), 2)) == (7.83, 8.03)
+    # against session 50's plan: 102.9 + 118.3 + 99 x 7.25 + 111.8 = 1,051 s
+    c50 = ROOT / "docs/runs/h200-2026-12-21/chunks-1k"
+    msd50 = _csv_rows(c50 / "table2-saac-msd-saac-msd.csv")
+    row50 = statistics.median(_chunk_times(msd50, lambda s: s >= 6_000, 1_000))
+    wall50 = json.loads((c50 / "table2-saac-msd-saac-msd.summary.json").read_text())["wall_time_s"]
+    setup50 = _runner_seconds(c50 / "chunks-table2-saac-msd.log", "table2", "saac-msd") - wall50
+    end50, first50 = wall50 - _time_s(msd50, 10_000), _time_s(msd50, 10_000)
+    plan = setup50 + first50 + 99 * 10 * row50 + end50
+    assert (round(plan), count - round(plan), round(99 * 10 * row50, 1)) == (1_051, 32, 718.0)
+    split = [lastrow - first - 99 * 10 * row50, first - first50, wall - lastrow - end50,
+             count - wall - setup50]
+    assert [round(x, 1) for x in split] == [69.1, 4.3, 0.1, -41.4]
+    assert (round(lastrow - first, 1), round(med / (10 * row50), 3)) == (787.0, 1.095)
+    # against session 54's two early chunks on another H200
+    msd54 = _csv_rows(ROOT / "docs/runs/h200-2026-12-24/chunks/table2-saac-msd-saac-msd.csv")
+    early = [ch[20_000], ch[30_000]]
+    slower = statistics.mean(early) / statistics.mean(_chunk_times(msd54))
+    count51, *_ = _tqc_block(S51, "seeds-0-4")
+    med51 = statistics.median(_chunks_at(_run(f"{S51}/tqc/seeds-0-4")[1]).values())
+    assert ([round(x, 2) for x in early], round(slower, 3), round(99 * med51 * (slower - 1))) == (
+        [7.79, 7.79], 1.075, 87)
+    # device time
+    held = cost[2] + cost[3]
+    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
+    slow = held - start + cost53[0] - walls53[0]
+    assert (round(start), held, round(held / 60, 1), held - count, round(slow),
+            round(slow / 60, 1)) == (70, 1_180, 19.7, 97, 1_283, 21.4)
+    stamp, started = _stamps(d, "saac-msd")
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("21:59:24", "22:00:38", 74)
+    # table3's SAAC-MSD to 10k, a row every 1k, on the same machine
+    c = ROOT / "docs/runs/h200-2026-12-24/chunks-1k"
+    t3 = _csv_rows(c / "table3-saac-msd-saac-msd.csv")
+    wall3 = json.loads((c / "table3-saac-msd-saac-msd.summary.json").read_text())["wall_time_s"]
+    log3 = (c / "chunks-table3-saac-msd.log").read_text()
+    count3 = _runner_seconds(c / "chunks-table3-saac-msd.log", "table3", "saac-msd")
+    process = int(re.search(r"rc 0, (\d+) s for the process", log3)[1])
+    rows3 = _chunk_times(t3, lambda s: s >= 6_000, 1_000)
+    warm3 = _chunk_times(t3, lambda s: s <= 5_000, 1_000)
+    row3 = statistics.median(rows3)
+    assert ((c / "card.txt").read_text().strip(), sorted(t3)[::9], round(_time_s(t3, 1_000), 1),
+            round(count3 - wall3, 1), {round(x, 2) for x in warm3}, round(row3, 3),
+            round(wall3 - _time_s(t3, 10_000), 1), process) == (
+        "NVIDIA H200", [1_000, 10_000], 101.0, 79.3, {0.22, 0.23}, 0.72, 99.2, 293)
+    assert (round(row3 / row50, 3), round(10 * row3 / statistics.mean(early), 2)) == (0.992, 0.92)
+    # the parts' totals
+    count54, wall54, *_ = _tqc_block(S54, "seeds-5-8")
+    _, wall51, *_ = _tqc_block(S51, "seeds-0-4")
+    cost51, cost54 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")[0], _call_costs(
+        ROOT / "docs/runs" / S54 / "call.log")[0]
+    total = count51 + count54 + count
+    assert (total, round(total / 60, 1), round(wall51 + wall54 + wall, 1),
+            sum(cost51[:3]) + sum(cost54[:3]) + held) == (4_034, 67.2, 3775.5, 4_370)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 7.94 s (7.79, 9.19; 99): 0.79 ms per env step | 7.25 s (10 rows of 1k, "
+                 "session 50) |", "| 122.6 s | 118.3 s |",
+          "| 61.5 s / 111.9 s | 102.9 s / 111.8 s (session 50's, at 10k) |",
+          "| 909.6 s / 1,021.5 s / 1,083 s | 1,051 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | |",
+          "| 1,180 s (19.7 min), after a start and transfers of about 70 s | 18.6 min (a quick "
+          "start), 21.0 min (a slow one) |",
+          "The run took 1,083 s of the runner's time, 18.1 min, 32 s over the plan's 1,051 s: "
+          "the chunks took 69.1 s more (787.0 s from the 10k row to the 1M row against the "
+          "plan's 99 x 7.252 = 718.0 s) and the first row 4.3 s more, the end took what the plan "
+          "had (111.9 s, with a full replay buffer, against session 50's 111.8 s at 10k), and "
+          "the setup gave back 41.4 s (61.5 s against 102.9 s)",
+          "The median chunk is 1.095 times session 50's 10 rows of 1k",
+          "its first two chunks took 7.79 s each, 1.075 times session 54's two on another H200 "
+          "(7.23 and 7.28 s), and the chunk held over the run (7.83 to 8.03 s in each 100k "
+          "stretch)", "a card 7.5 % slower would add about 87 s",
+          "The slowest chunk was the one that ends at 120k (9.19 s, 1.24 s over the median)",
+          "The device counted 616 s for the first call's 546.5 s of command, so the start and "
+          "the transfers took about 70 s, then 564 s for the second's 556.5 s: 1,180 s from the "
+          "machine's start, 19.7 min, 97 s beyond the runner's count",
+          "the same run would take about 1,283 s, 21.4 min",
+          "its first row came at 101.0 s of the trainer's clock, after 79.3 s of setup (the "
+          "runner's 284 s less `summary.json`'s 204.7 s)", "took 0.22 s each, and its rows with "
+          "updates 0.720 s each", "the end after the 10k row took 99.2 s, and the process 293 s",
+          "0.992 times session 50's table2 rows of 1k on another H200 (0.725 s) and 0.92 times "
+          "this card's own table2 chunks per 1k",
+          "| SAAC-MSD alone (session 55) | NVIDIA H200 | 1,083 s | 1,021.5 s | 1,180 s |",
+          "| the three | | 4,034 s (67.2 min) | 3,775.5 s | 4,370 s (72.8 min) |",
+          "Three parts remain: SAC alone and TQC-CVaR's two blocks")
+    assert (round(count3 - wall3), round(wall3, 1)) == (79, 204.7) and count3 == 284
+    text = _doc("results.md")
+    _says(text, "| 55 (2026-12-24) | 2, 21:51-21:52 UTC: 2 H200 (91 s, 90 s); "
+                f"{cost[0] + cost[1]} s | 0 | table2's SAAC-MSD alone to 1M (an H200 to a call "
+                "naming `nvidia-h200`, 21:59-22:18, started with 27.0 min left; two calls, "
+                f"{held:,} s), then table3's SAAC-MSD chunk times to 10k, a row every 1k (one "
+                f"call, {cost[4]} s); {1_800 - sum(cost)} s left |",
+          f"and session 55's its three, {sum(cost[2:5]):,} s)",
+          "So four of the fifteen machines",
+          f"it cost {cost[2]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s", f"cost {cost[3]} s and saw the run end at 1M after "
+          f"{count:,} s of the runner's time", f"{held:,} s from the machine's start",
+          "its `RUN_TIMEOUT` cut from 400 to 380 s to fit",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "at 21:49:44 with 1,800 s left and failed in 91 s",
+          "failed in 90 s, the H200 leg alone, and was told 4 min",
+          "its 1,709 s were 1 s under the plan's 28.5 min",
+          "Session 55's SAAC-MSD took 1,083 s of the runner's time, 32 s over session 50's "
+          "projection of 1,051 s (its chunk 7.94 s, 1.095 times session 50's on another H200",
+          "and 1,180 s (19.7 min) of device time after a start of about 70 s, so about 1,283 s "
+          "(21.4 min) after one as slow as session 53's",
+          "0.92 times that run's early 10k chunks per 1k (7.79 s) and 0.99 times session 50's "
+          "table2 rows on another H200 (0.725 s)",
+          "with 21.5 to 28.5 min, table3's SAAC-MSD (`bash tools/gpu_detached.sh table3 "
+          "--methods saac-msd --no-report`, two calls); with 15 to 21.5 min, table2's SAC",
+          "a card as much slower as session 55's was than session 54's in SAAC-MSD's early "
+          "chunks, 7.5 %, would add about 87 s to that block's 99 chunks",
+          "plan them: `SPECS=\"table3 tqc 30000 5\" bash tools/gpu_chunk_times.sh`",
+          "logged its first row at 101.0 s of the trainer's clock, stepped at 0.720 s a 1k row "
+          "with updates (table2's in session 50: 0.725 s), and ended 293 s into the process",
+          "a gap at p = 0.04 from session 28 on but 0.16 from 13 on")
+    assert "sent 21:58:11" in (d / "call.log").read_text()
+
+
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
     # before their end (docs/benchmarks.md, "One chunk in every run"), and the step their
     # slowest chunk ends at
@@ -2425,19 +2694,21 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     "h100-2026-12-21/table1/saac-cons": 110_000,
     "h100-2026-12-21/table1-saac-cvar-partial/saac-cvar": 120_000,
     "h200-2026-12-21/table1/saac-cvar": 120_000, f"{S51}/tqc/seeds-0-4": 120_000,
-    f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000}
+    f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000,
+    f"{S55}/saac-msd": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
     """docs/benchmarks.md's "One chunk in every run": in each GPU run in the tables' layout
     committed past 120k that ran in one program with no checkpoint before its end, the
-    slowest 10k chunk ends at 110k (SAC, SAAC-MSD, SAAC-Cons) or 120k (SAAC-CVaR, TQC), 0.88
-    to 1.38 s (10 to 22 %) over the run's median, the next slowest at most 0.27 s over it;
+    slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
+    SAAC-CVaR, table2's TQC and SAAC-MSD), 0.88 to 1.38 s (10 to 22 %) over the run's
+    median, the next slowest at most 0.34 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
     checkpoint or a resume), 34 to 55 s over the median, or is of 2026-12-13's layout."""
-    over, pct, second, other, older = [], [], [], [], []
+    over, pct, second, other, older, at = [], [], [], [], [], {110_000: set(), 120_000: set()}
     runs = ROOT / "docs/runs"
     logs = {p.parent for p in runs.glob("h[12]00-*/**/train.*") if p.suffix in (".jsonl", ".csv")}
     for folder in sorted(logs):
@@ -2458,7 +2729,7 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
             continue
         step = GPU_RUNS[run]
         assert max(ch, key=ch.get) == step, run
-        assert (step == 120_000) == (cfg["variant"] in ("saac-cvar", "tqc")), run
+        at[step].add((run.split("/")[1].split("-")[0], cfg["variant"]))
         assert (cfg["checkpoint_interval"], cfg["total_steps"], cfg["num_envs"],
                 cfg["eval_interval"]) == (1_000_000, 1_000_000, 100, 10_000), run
         first = ev[min(ev)]  # the first evaluation, and the env step whose chunk finished it
@@ -2468,22 +2739,25 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 11
+    assert len(over) == len(GPU_RUNS) == 12
+    assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
+                  120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "saac-msd")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
-            round(max(second), 2)) == (0.88, 1.38, 10, 22, 0.27)
+            round(max(second), 2)) == (0.88, 1.38, 10, 22, 0.34)
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the eleven GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the twelve GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
-          "the one that ends at 110k for SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
-          "SAAC-CVaR and TQC", "It is 0.88 to 1.38 s (10 to 22 %) over its run's median "
-          "chunk, where each run's next slowest is at most 0.27 s over it",
-          "The first to finish is the step-0 evaluation, at 100k, for SAC, SAAC-MSD and "
-          "SAAC-Cons", "for SAAC-CVaR and TQC, which save none and have no step-0 evaluation, "
-          "it is the 10k one, at 110k, read in the chunk that ends at 120k",
+          "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
+          "table1's SAAC-CVaR and table2's TQC and SAAC-MSD", "It is 0.88 to 1.38 s (10 to 22 "
+          "%) over its run's median chunk, where each run's next slowest is at most 0.34 s "
+          "over it", "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
+          "SAAC-MSD and SAAC-Cons", "for table1's SAAC-CVaR and table2's TQC and SAAC-MSD, "
+          "which save none and have no step-0 evaluation, it is the 10k one, at 110k, read in "
+          "the chunk that ends at 120k",
           "their slowest chunks are those that hold a checkpoint or a resume, at or just after "
           "a 100k mark (34 to 55 s over the median); the two of 2026-12-13 (200 envs per seed, "
           "evaluation every 100k) are of another layout")
@@ -2691,20 +2965,23 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     (48's gave an H100), and so did both of 49's (an H100, then an H200), 50's and 51's (an
     H200 each); session 52's thirteen calls started nothing, of session 53's eight its first
     started an H200 (taken back in its second call, on the warm machine: not a try), and
-    session 54's first started an H200 that kept its four calls.
+    session 54's first started an H200 that kept its four calls; session 55's first two
+    failed and its third started an H200 that kept its three calls.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 55)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 56)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54)] == [(0, [])] * 4
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
         (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
     assert [(n, pools) for k, n, pools in stretches if k == 53] == [
         (6, [(3, "H100", "90 s each"), (3, "H200", "180 s each")])]
+    assert [(n, pools) for k, n, pools in stretches if k == 55] == [
+        (2, [(2, "H200", "91 s, 90 s")])]
     starts = {"H100": [15, 47],  # a try each
-              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54]}
+              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -2724,19 +3001,20 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (12, 159)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (13, 162)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 14)
-    assert ("So four of the fourteen machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 15)
+    assert ("So four of the fifteen machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
             f"an H100 try's {rate('H100'):.1f} %") in para
     assert ("the first tries of sessions 48 to 51, at 30 min, started (two H100s, then two "
             "H200s), and session 52's five, the first of them at 30 min, did not, and session "
-            "53's first, at 30 min, started an H200, and so did session 54's") in para
+            "53's first, at 30 min, started an H200, and so did session 54's, and session "
+            "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
