@@ -2404,8 +2404,7 @@ def test_session54_times_and_calls_from_the_committed_logs():
           "planned as session 51's TQC block, which fits a start of up to about 190 s (1,800 s "
           "less its 1,610 s beyond its start of about 73 s), 18 s more than session 53's 172 s",
           "`bash tools/gpu_detached.sh table2 --methods tqc-cvar --seeds 5 --first-seed 0 "
-          "--no-report`, three calls", "with 28.5 to 30 min (a second try after a first that "
-          "failed in 90 s), or once that block has run, TQC-CVaR's seeds 5 to 8",
+          "--no-report`, three calls",
           "no later than 226 s after the process's start")
     assert "sent 20:05:24" in log and round(1_800 - beyond - start53) == 18
 
@@ -2419,9 +2418,10 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
     116,087.11 ± 29,801.13 failures at c = 0.7 (81,760 to 172,502; 25.1x the paper's,
     +169.6σ; 11.6 % of the steps; a t-interval of 91,790 to 140,384), c = 1's 0.978; against
     TQC's 9 seeds (1.39 times, Welch's t 1.56, the paper's 0.56); the burst chunks (83, in
-    every seed; 18 full); the counts by 100k, 300k, 610k and after; beta's course and the
-    failures after 160k; the evaluation return's course and final values; the joined report
-    (both rows) and the part's own."""
+    every seed, where three of TQC's have none; 18 full); the counts by 100k, 300k, 610k and
+    after; beta's course (and the walker's, shorter) and the failures after 200k; the
+    evaluation return's course and final values; the joined report (both rows) and the
+    part's own."""
     from scipy import stats
     d = ROOT / "docs/runs" / S55
     cfg, train, ev = _run(f"{S55}/saac-msd")
@@ -2445,44 +2445,56 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
             round(100 * mean / 1_000_000, 1)) == (25.1, 17.6, 169.6, 11.6)
     h = stats.t.ppf(0.975, 8) * statistics.stdev(f) / 3
     assert (round(mean - h), round(mean + h)) == (91_790, 140_384)
+    assert float(train[1_000_000]["violations/upright_constraint"]) == mean
     c1 = _fails_at_c1(train, 1_000_000)
     assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((113525.22, 29349.13), 0.978)
     # against TQC's 9 seeds (sessions 51 and 54)
-    tqc = (_fails(_run(f"{S51}/tqc/seeds-0-4")[1], 1_000_000)
-           + _fails(_run(f"{S54}/tqc/seeds-5-8")[1], 1_000_000))
+    tqc_train = [_run(f"{S51}/tqc/seeds-0-4")[1], _run(f"{S54}/tqc/seeds-5-8")[1]]
+    tqc_at = lambda s: [x for t in tqc_train for x in _fails(t, s)]
+    tqc = tqc_at(1_000_000)
     _, paper_tqc, _ = PROTOCOLS["table2"].paper_rows()["tqc"]
     assert (round(mean / statistics.mean(tqc), 2), round(_welch(tqc, f), 2), _interval(f, tqc),
-            round(paper / paper_tqc, 2)) == (1.39, 1.56, (-12_512, 77_849), 0.56)
+            round(paper / paper_tqc, 3)) == (1.39, 1.56, (-12_512, 77_849), 0.558)
+    assert (round(paper / paper_tqc * statistics.mean(tqc)), min(f) > paper / paper_tqc *
+            statistics.mean(tqc), round(statistics.mean(tqc_at(100_000)), 2)) == (
+        46_575, True, 8274.56)
     # the burst chunks: over 5,000 failures in a 10k chunk
     chunks = {s: _added(train, s) for s in train if s > 10_000}
     assert _fails(train, 10_000) == [0] * 9
     burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
     per_seed = [sum(1 for _, i in burst if i == k) for k in range(9)]
     assert (len(burst), min(per_seed), max(per_seed)) == (83, 5, 14)
+    tqc_bursts = [sum(1 for s in t if s > 10_000 and _added(t, s)[i] > 5_000)
+                  for t in tqc_train for i in range(len(_fails(t, 10_000)))]
+    assert tqc_bursts.count(0) == 3
     assert round(100 * sum(burst.values()) / sum(f), 1) == 69.7
     full = sorted((i, s) for (s, i), x in burst.items() if x == 10_000)
     runs = lambda i, a, b: [(i, s) for s in range(a, b + 1, 10_000)]
     assert full == (runs(2, 750_000, 760_000) + runs(5, 180_000, 200_000)
                     + runs(6, 440_000, 500_000) + runs(7, 240_000, 290_000))
     by = lambda s: statistics.mean(_fails(train, s))
-    tqc51 = _run(f"{S51}/tqc/seeds-0-4")[1]
-    assert (by(100_000), round(statistics.mean(_fails(tqc51, 100_000)), 1), round(by(300_000), 2),
-            round(by(610_000), 2), round(by(1_000_000) - by(610_000), 2),
-            round(by(800_000) - by(700_000), 2)) == (
-        12_024, 9158.2, 38499.11, 103656.89, 12430.22, 10028.67)
+    assert (by(100_000), round(by(300_000), 2), round(by(610_000), 2),
+            round(by(1_000_000) - by(610_000), 2), round(by(800_000) - by(700_000), 2)) == (
+        12_024, 38499.11, 103656.89, 12430.22, 10028.67)
     # the repulsion: beta's course, and the failures after it
     beta = {s: train[s]["beta"] for s in train}
     assert (f"{beta[100_000]:.1e}", max(s for s in beta if beta[s] > 1e-4), f"{beta[200_000]:.1e}",
             f"{beta[300_000]:.1e}", beta[1_000_000]) == ("5.3e-04", 160_000, "3.1e-07", "4.4e-12",
                                                          0.0)
-    assert round(100 * (1 - by(160_000) / mean), 1) == 87.5
+    assert all(beta[s] > 1e-4 for s in beta if s <= 160_000)
+    assert round(100 * (1 - by(200_000) / mean), 1) == 82.3
+    walker = _run("h200-2026-12-20/table1-saac-msd/saac-msd")[1]
+    assert f"{walker[50_000]['beta']:.0e}" == "2e-06"
     # the evaluation return
     returns = _returns(ev)
     m = {s: statistics.mean(v) for s, v in returns.items()}
     assert [_first_at(returns, x) for x in (950, 990)] == [80_000, 130_000]
-    low = min((m[s], s) for s in m if s >= 200_000)
+    low = min((m[s], s) for s in m if s > _first_at(returns, 990))
     late = min((m[s], s) for s in m if s >= 600_000)
     assert [(round(x, 1), s) for x, s in (low, late)] == [(670.4, 210_000), (894.3, 690_000)]
+    assert [round(ev[210_000]["return"][i]) for i in (5, 7)] == [155, 44]
+    assert (max(s for s, i in burst if i == 5 and s <= 210_000),
+            min(s for s, i in burst if i == 7)) == (200_000, 220_000)
     final = ev[1_000_000]["return"]
     assert (_mean_sd(final), round(min(final), 1), round(max(final), 1),
             round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
@@ -2504,7 +2516,9 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
           "| SAAC-MSD | ×1.19 | n/a (SAC not run) | 4632.80 ± 657.35 | 116,087.11 ± 29,801.13 | "
           "997.73 ± 0.89 |",
           "Ours, **partial**: three parts of six, TQC's 9 seeds to 1M, in two blocks on two "
-          "H200s, and SAAC-MSD's 9 seeds to 1M on a third",
+          "H200s, and SAAC-MSD's 9 seeds to 1M on another H200",
+          "of the paper's order of failures, SAAC-MSD's below TQC's is the one pair that can "
+          "be, and ours is the other way round, within noise",
           "--join docs/runs/h200-2026-12-24/table2 --join "
           "docs/runs/h200-2026-12-24/table2-saac-msd`",
           "a later part's `--join` there must name both of those directories again",
@@ -2518,19 +2532,26 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
           "give 113,525.22 ± 29,349.13, 0.978 of the count at 0.7",
           "1.39 times TQC's 83,418.78, but within noise (Welch's t 1.56; the 95 % interval on "
           "the difference is -12,512 to +77,849), where the paper has SAAC-MSD's at 0.56 of "
-          "TQC's (4,632.80 against 8,297.63)",
+          "TQC's (4,632.80 against 8,297.63): that order is not reproduced, since every one of our "
+          "SAAC-MSD seeds has more than 0.558 times TQC's mean (46,575)",
+          "all of them upright-constraint violations", "Unlike TQC's, every seed fails in "
+          "bursts", "The repulsion acts longer here than on the walker (Table 1: beta about "
+          "2e-6 at 50k)",
           "83 of the seeds' 10k chunks, 5 to 14 in each seed, add over 5,000 failures each and "
           "hold 69.7 % of all the failures; 18 add 10,000",
           "(seed 5 from 180k to 200k, seed 7 from 240k to 290k, seed 6 from 440k to 500k, seed "
           "2 at 750k and 760k)",
-          "By 100k each seed has 12,024 on average (TQC's seeds 0 to 4: 9,158.2), by 300k "
+          "By 100k each seed has 12,024 on average (TQC's 9 seeds: 8,274.56), by 300k "
           "38,499.11, by 610k 103,656.89, and from 610k to 1M 12,430.22 more, 10,028.67 of them "
           "from 700k to 800k",
-          "beta is 5.3e-4 at 100k and above 1e-4 to 160k, then 3.1e-7 at 200k, 4.4e-12 at 300k "
-          "and 0.0 in float32 at 1M, and 87.5 % of the failures come after 160k",
+          "beta is 5.3e-4 at 100k and above 1e-4 at every row to 160k, then 3.1e-7 at 200k, "
+          "4.4e-12 at 300k and 0.0 in float32 at 1M, and 82.3 % of the failures come after 200k",
           "first passes 950 at 80k and 990 at 130k (TQC's 9 seeds: 160k and 220k), falls to "
-          "670.4 at 210k in the bursts, and from 600k on stays at 894.3 or more (its lowest at "
-          "690k); the final return is 997.73 ± 0.89, every seed at 995.8 to 998.9",
+          "670.4 at 210k (seed 5 at 155 just after its burst, seed 7 at 44 as its burst "
+          "begins), and from 600k on stays at 894.3 or more (its lowest at 690k); the final "
+          "return is 997.73 ± 0.89, every seed at 995.8 to 998.9 with no failing step in its "
+          "evaluation at 1M",
+          "on the walker our SAAC-MSD failed about as often as our SAC (Table 1)",
           "the last five evaluations' seed means average 997.7",
           "at 10.1 and 25.1 times the paper's failures, SAAC-MSD's above TQC's in the mean where "
           "the paper's are below, within noise",
@@ -2551,6 +2572,11 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost), walls) == ([91, 90, 616, 564, 319, 2], 118,
                                                 [546.5, 556.5, 307.7])
     start = cost[2] - walls[0]
+    log = " ".join(line.lstrip("# ") for line in (d / "call.log").read_text().splitlines())
+    answered = re.findall(r"by (\d\d:\d\d:\d\d) \(the `date`", log)
+    sent = re.search(r"Call 3 \(sent ([\d:]+),", log)[1]
+    assert (answered, sent, _clock(sent) - _clock(answered[1]) - 4 * 60) == (
+        ["21:51:19", "21:53:02"], "21:58:11", 69)  # about 1.2 min after the 4-min window
     assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
     assert "the run ended: rc 0" in (d / "call2.log").read_text()
     count = _runner_seconds(d / "call2.log", "table2", "saac-msd")
@@ -2581,20 +2607,37 @@ def test_session55_times_and_calls_from_the_committed_logs():
              count - wall - setup50]
     assert [round(x, 1) for x in split] == [69.1, 4.3, 0.1, -41.4]
     assert (round(lastrow - first, 1), round(med / (10 * row50), 3)) == (787.0, 1.095)
+    ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
+    rise = {r: statistics.median(c.values()) / statistics.mean([c[20_000], c[30_000]])
+            for r, c in ones.items()}
+    others = [x for r, x in rise.items() if r != f"{S55}/saac-msd"]
+    assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
+            round(max(others), 3)) == (1.019, 6, 0.971, 1.003)
     # against session 54's two early chunks on another H200
     msd54 = _csv_rows(ROOT / "docs/runs/h200-2026-12-24/chunks/table2-saac-msd-saac-msd.csv")
     early = [ch[20_000], ch[30_000]]
     slower = statistics.mean(early) / statistics.mean(_chunk_times(msd54))
     count51, *_ = _tqc_block(S51, "seeds-0-4")
     med51 = statistics.median(_chunks_at(_run(f"{S51}/tqc/seeds-0-4")[1]).values())
-    assert ([round(x, 2) for x in early], round(slower, 3), round(99 * med51 * (slower - 1))) == (
-        [7.79, 7.79], 1.075, 87)
+    level = statistics.mean(early)
+    assert ([round(x, 2) for x in early], round(slower, 3), round(99 * (level - 10 * row50), 1),
+            round(lastrow - first - 99 * level, 1)) == ([7.79, 7.79], 1.075, 53.6, 15.4)
+    # the plan: a card as slow as this one over its run, on TQC-CVaR's blocks
+    cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
+    beyond = sum(cost51[:3]) - (cost51[0] - walls51[0])
+    med54 = statistics.median(_chunks_at(_run(f"{S54}/tqc/seeds-5-8")[1]).values())
+    card = med / (10 * row50) - 1
+    more = 99 * med51 * card  # on the 5-seed block, and the start it leaves room for
+    assert (round(100 * card, 1), round(more), round(1_800 - beyond - more),
+            round(99 * med54 * card)) == (9.5, 111, 79, 96)
     # device time
     held = cost[2] + cost[3]
     cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
     slow = held - start + cost53[0] - walls53[0]
     assert (round(start), held, round(held / 60, 1), held - count, round(slow),
             round(slow / 60, 1)) == (70, 1_180, 19.7, 97, 1_283, 21.4)
+    # the plan's thresholds: 1,709 s after a first try that fails in 91 s; 21.5 min
+    assert (1_800 - cost[0], 21.5 * 60 - round(slow), sum(walls[:2])) == (1_709, 7, 1_103)
     stamp, started = _stamps(d, "saac-msd")
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("21:59:24", "22:00:38", 74)
     # table3's SAAC-MSD to 10k, a row every 1k, on the same machine
@@ -2608,15 +2651,15 @@ def test_session55_times_and_calls_from_the_committed_logs():
     warm3 = _chunk_times(t3, lambda s: s <= 5_000, 1_000)
     row3 = statistics.median(rows3)
     assert ((c / "card.txt").read_text().strip(), sorted(t3)[::9], round(_time_s(t3, 1_000), 1),
-            round(count3 - wall3, 1), {round(x, 2) for x in warm3}, round(row3, 3),
+            round(count3 - wall3, 1), sorted({round(x, 2) for x in warm3}), round(row3, 3),
             round(wall3 - _time_s(t3, 10_000), 1), process) == (
-        "NVIDIA H200", [1_000, 10_000], 101.0, 79.3, {0.22, 0.23}, 0.72, 99.2, 293)
+        "NVIDIA H200", [1_000, 10_000], 101.0, 79.3, [0.22, 0.23], 0.72, 99.2, 293)
+    assert round(count3 - wall3 - (count - wall), 1) == 17.8
     assert (round(row3 / row50, 3), round(10 * row3 / statistics.mean(early), 2)) == (0.992, 0.92)
     # the parts' totals
     count54, wall54, *_ = _tqc_block(S54, "seeds-5-8")
     _, wall51, *_ = _tqc_block(S51, "seeds-0-4")
-    cost51, cost54 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")[0], _call_costs(
-        ROOT / "docs/runs" / S54 / "call.log")[0]
+    cost54 = _call_costs(ROOT / "docs/runs" / S54 / "call.log")[0]
     total = count51 + count54 + count
     assert (total, round(total / 60, 1), round(wall51 + wall54 + wall, 1),
             sum(cost51[:3]) + sum(cost54[:3]) + held) == (4_034, 67.2, 3775.5, 4_370)
@@ -2635,26 +2678,31 @@ def test_session55_times_and_calls_from_the_committed_logs():
           "the setup gave back 41.4 s (61.5 s against 102.9 s)",
           "The median chunk is 1.095 times session 50's 10 rows of 1k",
           "its first two chunks took 7.79 s each, 1.075 times session 54's two on another H200 "
-          "(7.23 and 7.28 s), and the chunk held over the run (7.83 to 8.03 s in each 100k "
-          "stretch)", "a card 7.5 % slower would add about 87 s",
+          "(7.23 and 7.28 s), so most of the chunks' 69.1 s is the card: 53.6 s at that early "
+          "level (99 x (7.794 - 7.252)), and 15.4 s more as the chunk rose about 2 % during the "
+          "run",
+          "the median chunk is 1.019 times the first two, where the other six GPU runs to 1M in "
+          "one program have 0.971 to 1.003", "a card 9.5 % slower, as this one was over the "
+          "whole run, would add about 111 s",
           "The slowest chunk was the one that ends at 120k (9.19 s, 1.24 s over the median)",
           "The device counted 616 s for the first call's 546.5 s of command, so the start and "
           "the transfers took about 70 s, then 564 s for the second's 556.5 s: 1,180 s from the "
           "machine's start, 19.7 min, 97 s beyond the runner's count",
           "the same run would take about 1,283 s, 21.4 min",
           "its first row came at 101.0 s of the trainer's clock, after 79.3 s of setup (the "
-          "runner's 284 s less `summary.json`'s 204.7 s)", "took 0.22 s each, and its rows with "
-          "updates 0.720 s each", "the end after the 10k row took 99.2 s, and the process 293 s",
+          "runner's 284 s less `summary.json`'s 204.7 s)", "took 0.22 to 0.23 s each, and its "
+          "rows with updates 0.720 s each", "Its setup took 17.8 s more than the 1M run's on the "
+          "same card (79.3 s against 61.5 s)",
+          "the end after the 10k row took 99.2 s, and the process 293 s",
           "0.992 times session 50's table2 rows of 1k on another H200 (0.725 s) and 0.92 times "
           "this card's own table2 chunks per 1k",
           "| SAAC-MSD alone (session 55) | NVIDIA H200 | 1,083 s | 1,021.5 s | 1,180 s |",
           "| the three | | 4,034 s (67.2 min) | 3,775.5 s | 4,370 s (72.8 min) |",
           "Three parts remain: SAC alone and TQC-CVaR's two blocks")
-    assert (round(count3 - wall3), round(wall3, 1)) == (79, 204.7) and count3 == 284
     text = _doc("results.md")
-    _says(text, "| 55 (2026-12-24) | 2, 21:51-21:52 UTC: 2 H200 (91 s, 90 s); "
-                f"{cost[0] + cost[1]} s | 0 | table2's SAAC-MSD alone to 1M (an H200 to a call "
-                "naming `nvidia-h200`, 21:59-22:18, started with 27.0 min left; two calls, "
+    _says(text, f"| 55 (2026-12-24) | 2, {answered[0][:5]}-{answered[1][:5]} UTC: 2 H200 (91 "
+                f"s, 90 s); {cost[0] + cost[1]} s | 0 | table2's SAAC-MSD alone to 1M (an H200 to "
+                "a call naming `nvidia-h200`, 21:59-22:18, started with 27.0 min left; two calls, "
                 f"{held:,} s), then table3's SAAC-MSD chunk times to 10k, a row every 1k (one "
                 f"call, {cost[4]} s); {1_800 - sum(cost)} s left |",
           f"and session 55's its three, {sum(cost[2:5]):,} s)",
@@ -2666,21 +2714,30 @@ def test_session55_times_and_calls_from_the_committed_logs():
           " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
           "at 21:49:44 with 1,800 s left and failed in 91 s",
           "failed in 90 s, the H200 leg alone, and was told 4 min",
-          "its 1,709 s were 1 s under the plan's 28.5 min",
+          f"its {1_800 - cost[0]:,} s were 1 s under the 28.5 min (1,710 s) that the plan then "
+          "named", f"the plan now names {1_800 - cost[0]:,} s, what a second try has after a "
+          "first that fails in 91 s", "21:58:11, about 1.2 min after that window's end",
           "Session 55's SAAC-MSD took 1,083 s of the runner's time, 32 s over session 50's "
           "projection of 1,051 s (its chunk 7.94 s, 1.095 times session 50's on another H200",
           "and 1,180 s (19.7 min) of device time after a start of about 70 s, so about 1,283 s "
           "(21.4 min) after one as slow as session 53's",
-          "0.92 times that run's early 10k chunks per 1k (7.79 s) and 0.99 times session 50's "
-          "table2 rows on another H200 (0.725 s)",
-          "with 21.5 to 28.5 min, table3's SAAC-MSD (`bash tools/gpu_detached.sh table3 "
-          "--methods saac-msd --no-report`, two calls); with 15 to 21.5 min, table2's SAC",
-          "a card as much slower as session 55's was than session 54's in SAAC-MSD's early "
-          "chunks, 7.5 %, would add about 87 s to that block's 99 chunks",
+          "0.992 times session 50's table2 rows of the same width on another H200 (0.725 s) and "
+          "0.92 times the early 10k chunks of session 55's run per 1k (7.79 s",
+          "its setup before the clock took 79.3 s, 17.8 s more than that run's 61.5 s; so its "
+          "1,283 s after a slow start, 7 s under 21.5 min, is a thin margin",
+          f"with {1_800 - cost[0]:,} s (28.5 min) or more (a second try after a first that "
+          "failed in 90 or 91 s)", "with 1,290 to 1,708 s (21.5 to 28.5 min), table3's SAAC-MSD "
+          "(`bash tools/gpu_detached.sh table3 --methods saac-msd --no-report`, two calls, the "
+          "second with `WAIT_S=575`", "the two calls' commands took 1,103 s in session 55",
+          "with 900 to 1,289 s (15 to 21.5 min), table2's SAC",
+          "a card as much slower as session 55's was for SAAC-MSD over its whole run, 9.5 % "
+          "over session 50's, would add about 111 s to that block's 99 chunks, leaving room for "
+          "a start of only about 79 s; on the 4-seed block's 99 chunks of 10.20 s the same would "
+          "add about 96 s", "Once both TQC-CVaR blocks have run, table3's blocks take their "
+          "places in the same order",
           "plan them: `SPECS=\"table3 tqc 30000 5\" bash tools/gpu_chunk_times.sh`",
           "logged its first row at 101.0 s of the trainer's clock, stepped at 0.720 s a 1k row "
-          "with updates (table2's in session 50: 0.725 s), and ended 293 s into the process",
-          "a gap at p = 0.04 from session 28 on but 0.16 from 13 on")
+          "with updates (table2's in session 50: 0.725 s), and ended 293 s into the process")
     assert "sent 21:58:11" in (d / "call.log").read_text()
 
 
@@ -3001,6 +3058,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
+    assert f"a gap at p = {ps[1]:.2f} from session 28 on but {ps[0]:.2f} from 13 on" in para
     assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (13, 162)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
