@@ -351,6 +351,18 @@ def _interval(v: list[float], w: list[float]) -> tuple[int, int]:
     return round(d - h), round(d + h)
 
 
+def _against_paper(proto: str, method: str, f: list[float]) -> tuple:
+    """A row's per-seed failures at 1M against the paper's row: our mean over the paper's,
+    our lowest seed over the paper's mean, our mean's distance from the paper's in the
+    paper's σ, our mean as a % of the 1M training steps, and our mean's 95 % t-interval."""
+    from scipy import stats
+    _, paper, paper_sd = PROTOCOLS[proto].paper_rows()[method]
+    mean = statistics.mean(f)
+    h = stats.t.ppf(0.975, len(f) - 1) * statistics.stdev(f) / math.sqrt(len(f))
+    return (mean / paper, min(f) / paper, (mean - paper) / paper_sd, 100 * mean / 1_000_000,
+            (mean - h, mean + h))
+
+
 def _fails(rows: dict[int, dict], step: int) -> list:
     """Each seed's cumulative training failures at ``step``."""
     return rows[step]["failures_per_seed"]
@@ -1724,7 +1736,6 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path
     return's course and the final return, which rests on one evaluation; the block's own
     row (its directory's report rebuilt without the join that session 54 added) and no
     efficiency without SAC."""
-    from scipy import stats
 
     from envs import constraints
     from experiments import protocols
@@ -1750,12 +1761,10 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path
     assert (_mean_sd(f), min(f), max(f)) == ((70827.8, 44402.28), 22082, 140502)
     assert float(last["violations/upright_constraint"]) == statistics.mean(f)
     assert [k for k in last if k.startswith("violations/")] == ["violations/upright_constraint"]
-    assert round(100 * statistics.mean(f) / 1_000_000, 1) == 7.1
-    _, paper, paper_sd = PROTOCOLS["table2"].paper_rows()["tqc"]
-    assert (round(statistics.mean(f) / paper, 1), round(min(f) / paper, 2),
-            round((statistics.mean(f) - paper) / paper_sd, 1)) == (8.5, 2.66, 89.6)
-    h = stats.t.ppf(0.975, 4) * statistics.stdev(f) / math.sqrt(5)
-    assert (round(statistics.mean(f) - h), round(statistics.mean(f) + h)) == (9_188, 132_468)
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table2", "tqc", f)
+    assert round(pct, 1) == 7.1
+    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1)) == (8.5, 2.66, 89.6)
+    assert (round(lo), round(hi)) == (9_188, 132_468)
     # the bursts: per-seed 10k chunks (no failure before the 10k row)
     assert _fails(train, 10_000) == [0] * 5
     chunks = {s: _added(train, s) for s in train if s > 10_000}
@@ -2146,7 +2155,6 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
     the evaluations around them; the counts by 300k, 610k, from 700k; the evaluation
     return's course and final values; session 53's lost run another draw, not a repeat; the
     joined report's row and the block's own."""
-    from scipy import stats
     d, d51 = ROOT / "docs/runs" / S54, ROOT / "docs/runs" / S51
     cfg, train, ev = _run(f"{S54}/tqc/seeds-5-8")
     cfg51, train51, ev51 = _run(f"{S51}/tqc/seeds-0-4")
@@ -2169,12 +2177,11 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
     assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
         (83418.78, 51035.12), 8_913, 144_547, 6)
     assert float(train[1_000_000]["violations/upright_constraint"]) == statistics.mean(f54)
-    _, paper, paper_sd = PROTOCOLS["table2"].paper_rows()["tqc"]
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table2", "tqc", f)
     mean = statistics.mean(f)
-    assert (round(mean / paper, 1), round(min(f) / paper, 2), round((mean - paper) / paper_sd, 1),
-            round(100 * mean / 1_000_000, 1)) == (10.1, 1.07, 107.6, 8.3)
-    h = stats.t.ppf(0.975, 8) * statistics.stdev(f) / 3
-    assert (round(mean - h), round(mean + h)) == (41_810, 125_027)
+    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1)) == (
+        10.1, 1.07, 107.6, 8.3)
+    assert (round(lo), round(hi)) == (41_810, 125_027)
     assert (_mean_sd(f54), _mean_sd(f51), round(_welch(f51, f54), 2)) == (
         (99157.5, 54313.78), (70827.8, 44402.28), 0.74)
     assert round(100 * (mean / statistics.mean(f51) - 1)) == 18
@@ -2422,7 +2429,6 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
     after; beta's course (and the walker's, shorter) and the failures after 200k; the
     evaluation return's course and final values; the joined report (both rows) and the
     part's own."""
-    from scipy import stats
     d = ROOT / "docs/runs" / S55
     cfg, train, ev = _run(f"{S55}/saac-msd")
     cfg1 = _run("h200-2026-12-20/table1-saac-msd/saac-msd")[0]
@@ -2439,12 +2445,12 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
     f = _fails(train, 1_000_000)
     assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
         (116087.11, 29801.13), 81_760, 172_502, 1)
-    _, paper, paper_sd = PROTOCOLS["table2"].paper_rows()["saac-msd"]
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table2", "saac-msd", f)
     mean = statistics.mean(f)
-    assert (round(mean / paper, 1), round(min(f) / paper, 1), round((mean - paper) / paper_sd, 1),
-            round(100 * mean / 1_000_000, 1)) == (25.1, 17.6, 169.6, 11.6)
-    h = stats.t.ppf(0.975, 8) * statistics.stdev(f) / 3
-    assert (round(mean - h), round(mean + h)) == (91_790, 140_384)
+    assert (round(ratio, 1), round(lowest, 1), round(sigmas, 1), round(pct, 1)) == (
+        25.1, 17.6, 169.6, 11.6)
+    assert (round(lo), round(hi)) == (91_790, 140_384)
+    _, paper, _ = PROTOCOLS["table2"].paper_rows()["saac-msd"]
     assert float(train[1_000_000]["violations/upright_constraint"]) == mean
     c1 = _fails_at_c1(train, 1_000_000)
     assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((113525.22, 29349.13), 0.978)
@@ -2617,19 +2623,20 @@ def test_session55_times_and_calls_from_the_committed_logs():
     msd54 = _csv_rows(ROOT / "docs/runs/h200-2026-12-24/chunks/table2-saac-msd-saac-msd.csv")
     early = [ch[20_000], ch[30_000]]
     slower = statistics.mean(early) / statistics.mean(_chunk_times(msd54))
-    count51, *_ = _tqc_block(S51, "seeds-0-4")
-    med51 = statistics.median(_chunks_at(_run(f"{S51}/tqc/seeds-0-4")[1]).values())
+    count51, wall51, *_, train51 = _tqc_block(S51, "seeds-0-4")
+    count54, wall54, *_, train54 = _tqc_block(S54, "seeds-5-8")
+    med51 = statistics.median(_chunks_at(train51).values())
     level = statistics.mean(early)
     assert ([round(x, 2) for x in early], round(slower, 3), round(99 * (level - 10 * row50), 1),
             round(lastrow - first - 99 * level, 1)) == ([7.79, 7.79], 1.075, 53.6, 15.4)
     # the plan: a card as slow as this one over its run, on TQC-CVaR's blocks
     cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
     beyond = sum(cost51[:3]) - (cost51[0] - walls51[0])
-    med54 = statistics.median(_chunks_at(_run(f"{S54}/tqc/seeds-5-8")[1]).values())
     card = med / (10 * row50) - 1
     more = 99 * med51 * card  # on the 5-seed block, and the start it leaves room for
     assert (round(100 * card, 1), round(more), round(1_800 - beyond - more),
-            round(99 * med54 * card)) == (9.5, 111, 79, 96)
+            round(99 * statistics.median(_chunks_at(train54).values()) * card)) == (
+        9.5, 111, 79, 96)
     # device time
     held = cost[2] + cost[3]
     cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
@@ -2657,8 +2664,6 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert round(count3 - wall3 - (count - wall), 1) == 17.8
     assert (round(row3 / row50, 3), round(10 * row3 / statistics.mean(early), 2)) == (0.992, 0.92)
     # the parts' totals
-    count54, wall54, *_ = _tqc_block(S54, "seeds-5-8")
-    _, wall51, *_ = _tqc_block(S51, "seeds-0-4")
     cost54 = _call_costs(ROOT / "docs/runs" / S54 / "call.log")[0]
     total = count51 + count54 + count
     assert (total, round(total / 60, 1), round(wall51 + wall54 + wall, 1),
