@@ -1710,19 +1710,20 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
 S51 = "h200-2026-12-22/table2"  # session 51's TQC block of seeds 0-4, to 1M, on an H200
 
 
-def _tqc_block(exp: str, part: str) -> tuple[int, float, float, float, dict[int, dict]]:
-    """A table2 TQC block that tools/gpu_detached.sh ran to 1M in three calls on one machine
-    (docs/runs/<exp>/call1-3.log: the first two left it going, the third saw it end): the
-    runner's count, summary.json's wall time, the setup before the trainer's clock (the count
-    less the wall time), the run's end after its last row (the wall time less that row's
-    time_s) and its train rows."""
+def _tqc_block(exp: str, part: str, method: str = "tqc"
+               ) -> tuple[int, float, float, float, dict[int, dict]]:
+    """A table2 TQC (or ``method``'s) block that tools/gpu_detached.sh ran to 1M in three
+    calls on one machine (docs/runs/<exp>/call1-3.log: the first two left it going, the third
+    saw it end): the runner's count, summary.json's wall time, the setup before the trainer's
+    clock (the count less the wall time), the run's end after its last row (the wall time
+    less that row's time_s) and its train rows."""
     d = ROOT / "docs/runs" / exp
     assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
     assert "the run goes on: make the next call now" in (d / "call2.log").read_text()
     assert "the run ended: rc 0" in (d / "call3.log").read_text()
-    count = _runner_seconds(d / "call3.log", "table2", "tqc")
-    wall = json.loads((d / f"tqc/{part}/summary.json").read_text())["wall_time_s"]
-    train = _run(f"{exp}/tqc/{part}")[1]
+    count = _runner_seconds(d / "call3.log", "table2", method)
+    wall = json.loads((d / f"{method}/{part}/summary.json").read_text())["wall_time_s"]
+    train = _run(f"{exp}/{method}/{part}")[1]
     return count, wall, count - wall, wall - _time_s(train, 1_000_000), train
 
 
@@ -2249,7 +2250,7 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
     # the reports: the joined 9-seed table and the block's own
     rep9 = (d51 / "report.md").read_text()
     _says(rep9, "| TQC | n/a | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
-          "| TQC | 81,737.56 ± 50,232.94 |", "- seeds used: 9 per method (PRNG seeds 0..8)",
+          "| TQC | 81,737.56 ± 50,232.94 |",
           "- joined from other experiment directories: TQC seeds 5..8 "
           "(`../../h200-2026-12-24/table2/tqc/seeds-5-8/`)")
     assert "**Incomplete:**" not in rep9
@@ -2410,8 +2411,6 @@ def test_session54_times_and_calls_from_the_committed_logs():
           "of about 85 s",
           "planned as session 51's TQC block, which fits a start of up to about 190 s (1,800 s "
           "less its 1,610 s beyond its start of about 73 s), 18 s more than session 53's 172 s",
-          "`bash tools/gpu_detached.sh table2 --methods tqc-cvar --seeds 5 --first-seed 0 "
-          "--no-report`, three calls",
           "no later than 226 s after the process's start")
     assert "sent 20:05:24" in log and round(1_800 - beyond - start53) == 18
 
@@ -2509,8 +2508,8 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
     assert summary["failures"] == [0.0] * 9
     # the reports: the joined table, now with two rows, and the part's own
     d51 = ROOT / "docs/runs" / S51
-    assert json.loads((d51 / "joined.json").read_text()) == {
-        "joined": ["../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd"]}
+    assert json.loads((d51 / "joined.json").read_text())["joined"][:2] == [
+        "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd"]
     row = "| SAAC-MSD | n/a | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ **> 2σ** |"
     rep = (d51 / "report.md").read_text()
     _says(rep, row, "| TQC | n/a | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
@@ -2521,15 +2520,8 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
     _says(text,
           "| SAAC-MSD | ×1.19 | n/a (SAC not run) | 4632.80 ± 657.35 | 116,087.11 ± 29,801.13 | "
           "997.73 ± 0.89 |",
-          "Ours, **partial**: three parts of six, TQC's 9 seeds to 1M, in two blocks on two "
-          "H200s, and SAAC-MSD's 9 seeds to 1M on another H200",
-          "of the paper's order of failures, SAAC-MSD's below TQC's is the one pair that can "
-          "be, and ours is the other way round, within noise",
           "--join docs/runs/h200-2026-12-24/table2 --join "
-          "docs/runs/h200-2026-12-24/table2-saac-msd`",
-          "a later part's `--join` there must name both of those directories again",
-          "Table 2 has three of its six parts, TQC's 9 seeds, its blocks from sessions 51 and 54, "
-          "and SAAC-MSD's 9 seeds, from session 55, joined",
+          "docs/runs/h200-2026-12-24/table2-saac-msd",
           "At c = 0.7 it has 116,087.11 ± 29,801.13 training failures per seed, 25.1 times the "
           "paper's 4,632.80 ± 657.35 (the report flags the row at +169.6σ, in the paper's σ): "
           "11.6 % of the training steps",
@@ -2560,8 +2552,7 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
           "on the walker our SAAC-MSD failed about as often as our SAC (Table 1)",
           "the last five evaluations' seed means average 997.7",
           "at 10.1 and 25.1 times the paper's failures, SAAC-MSD's above TQC's in the mean where "
-          "the paper's are below, within noise",
-          "TQC's and SAAC-MSD's 9 seeds (sessions 51, 54 and 55)")
+          "the paper's are below, within noise")
 
 
 def test_session55_times_and_calls_from_the_committed_logs():
@@ -2618,7 +2609,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
             for r, c in ones.items()}
     others = [x for r, x in rise.items() if r != f"{S55}/saac-msd"]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
-            round(max(others), 3)) == (1.019, 6, 0.971, 1.003)
+            round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
     msd54 = _csv_rows(ROOT / "docs/runs/h200-2026-12-24/chunks/table2-saac-msd-saac-msd.csv")
     early = [ch[20_000], ch[30_000]]
@@ -2686,7 +2677,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
           "(7.23 and 7.28 s), so most of the chunks' 69.1 s is the card: 53.6 s at that early "
           "level (99 x (7.794 - 7.252)), and 15.4 s more as the chunk rose about 2 % during the "
           "run",
-          "the median chunk is 1.019 times the first two, where the other six GPU runs to 1M in "
+          "the median chunk is 1.019 times the first two, where the other seven GPU runs to 1M in "
           "one program have 0.971 to 1.003", "a card 9.5 % slower, as this one was over the "
           "whole run, would add about 111 s",
           "The slowest chunk was the one that ends at 120k (9.19 s, 1.24 s over the median)",
@@ -2701,17 +2692,14 @@ def test_session55_times_and_calls_from_the_committed_logs():
           "the end after the 10k row took 99.2 s, and the process 293 s",
           "0.992 times session 50's table2 rows of 1k on another H200 (0.725 s) and 0.92 times "
           "this card's own table2 chunks per 1k",
-          "| SAAC-MSD alone (session 55) | NVIDIA H200 | 1,083 s | 1,021.5 s | 1,180 s |",
-          "| the three | | 4,034 s (67.2 min) | 3,775.5 s | 4,370 s (72.8 min) |",
-          "Three parts remain: SAC alone and TQC-CVaR's two blocks")
+          "| SAAC-MSD alone (session 55) | NVIDIA H200 | 1,083 s | 1,021.5 s | 1,180 s |")
     text = _doc("results.md")
     _says(text, f"| 55 (2026-12-24) | 2, {answered[0][:5]}-{answered[1][:5]} UTC: 2 H200 (91 "
                 f"s, 90 s); {cost[0] + cost[1]} s | 0 | table2's SAAC-MSD alone to 1M (an H200 to "
                 "a call naming `nvidia-h200`, 21:59-22:18, started with 27.0 min left; two calls, "
                 f"{held:,} s), then table3's SAAC-MSD chunk times to 10k, a row every 1k (one "
                 f"call, {cost[4]} s); {1_800 - sum(cost)} s left |",
-          f"and session 55's its three, {sum(cost[2:5]):,} s)",
-          "So four of the fifteen machines",
+          f"session 55's its three, {sum(cost[2:5]):,} s,",
           f"it cost {cost[2]} s for its {walls[0]} s of command, so the start and the transfers "
           f"took about {round(start)} s", f"cost {cost[3]} s and saw the run end at 1M after "
           f"{count:,} s of the runner's time", f"{held:,} s from the machine's start",
@@ -2738,12 +2726,357 @@ def test_session55_times_and_calls_from_the_committed_logs():
           "a card as much slower as session 55's was for SAAC-MSD over its whole run, 9.5 % "
           "over session 50's, would add about 111 s to that block's 99 chunks, leaving room for "
           "a start of only about 79 s; on the 4-seed block's 99 chunks of 10.20 s the same would "
-          "add about 96 s", "Once both TQC-CVaR blocks have run, table3's blocks take their "
-          "places in the same order",
-          "plan them: `SPECS=\"table3 tqc 30000 5\" bash tools/gpu_chunk_times.sh`",
+          "add about 96 s",
           "logged its first row at 101.0 s of the trainer's clock, stepped at 0.720 s a 1k row "
           "with updates (table2's in session 50: 0.725 s), and ended 293 s into the process")
     assert "sent 21:58:11" in (d / "call.log").read_text()
+
+
+S56 = "h100-2026-12-24/table2"  # session 56's TQC-CVaR block of seeds 5-8, to 1M, on an H100
+
+
+def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
+    """docs/results.md's Table 2 TQC-CVaR row (seeds 5 to 8 of 9) and its paragraph
+    "TQC-CVaR's seeds 5 to 8, to 1M": the config (TQC's seeds 5-8's but for the variant and
+    the run dir); 114,173.25 ± 41,921.35 failures at c = 0.7 (53,679 to 164,224; 18.1x the
+    paper's, +100.0σ; 11.4 % of the steps; a t-interval of 37,148 to 191,199), c = 1's 0.985;
+    against TQC's same seeds (1.15 times, Welch's t 0.38, seed by seed), TQC's 9 (1.37, the
+    paper's 0.76) and SAAC-MSD's 9 (0.98, the paper's 0.74); the burst chunks (40, 82.1 %; 7
+    full; all from 350k to 700k); the counts by 100k, 300k, 610k and after; the evaluations
+    before and in the bursts and the return's course; the joined report (three rows and
+    three directories) and the part's own."""
+    d, d51 = ROOT / "docs/runs" / S56, ROOT / "docs/runs" / S51
+    cfg, train, ev = _run(f"{S56}/tqc-cvar/seeds-5-8")
+    cfg54, train54, _ = _run(f"{S54}/tqc/seeds-5-8")
+    assert {k for k in cfg.keys() | cfg54.keys() if cfg.get(k) != cfg54.get(k)} == {
+        "run_dir", "variant"}
+    assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"], max(train),
+            max(ev), len(train)) == ("tqc-cvar", 5, 4, [], 1_000_000, 1_000_000, 100)
+    env = read_jsonl(d / "tqc-cvar/seeds-5-8/environment.jsonl")
+    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
+        ("NVIDIA H100 80GB HBM3", "cuda 13000", "0.11.2")]
+    assert (d / "card.txt").read_text().strip() == "NVIDIA H100 80GB HBM3"
+    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[5, 4]]
+    # the 4 seeds at c = 0.7, against the paper
+    f = _fails(train, 1_000_000)
+    assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
+        (114173.25, 41921.35), 53_679, 164_224, 0)
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table2", "tqc-cvar", f)
+    mean = statistics.mean(f)
+    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1)) == (
+        18.1, 8.52, 100.0, 11.4)
+    assert (round(lo), round(hi)) == (37_148, 191_199)
+    assert float(train[1_000_000]["violations/upright_constraint"]) == mean
+    c1 = _fails_at_c1(train, 1_000_000)
+    assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((112487.25, 41093.78), 0.985)
+    # against TQC's same seeds, TQC's 9 and SAAC-MSD's 9
+    f54 = _fails(train54, 1_000_000)
+    tqc = _fails(_run(f"{S51}/tqc/seeds-0-4")[1], 1_000_000) + f54
+    msd = _fails(_run(f"{S55}/saac-msd")[1], 1_000_000)
+    paper = {m: PROTOCOLS["table2"].paper_rows()[m][1] for m in ("tqc", "tqc-cvar", "saac-msd")}
+    assert (round(mean / statistics.mean(f54), 2), round(_welch(f54, f), 2),
+            [round(a / b, 2) for a, b in zip(f, f54)], min(tqc) == f54[1] == 8_913) == (
+        1.15, 0.38, [0.39, 15.65, 0.95, 1.14], True)
+    cut = paper["tqc-cvar"] / paper["tqc"] * statistics.mean(tqc)
+    assert (round(mean / statistics.mean(tqc), 2), round(_welch(tqc, f), 2),
+            round(paper["tqc-cvar"] / paper["tqc"], 3), round(cut),
+            [i + 5 for i, x in enumerate(f) if x < cut]) == (1.37, 1.02, 0.759, 63_319, [5])
+    assert (round(mean / statistics.mean(msd), 2), round(_welch(f, msd), 2),
+            round(paper["saac-msd"] / paper["tqc-cvar"], 2)) == (0.98, 0.07, 0.74)
+    # the burst chunks: over 5,000 failures in a 10k chunk
+    chunks = {s: _added(train, s) for s in train if s > 10_000}
+    assert _fails(train, 10_000) == [0] * 4
+    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
+    per_seed = [sum(1 for _, i in burst if i == k) for k in range(4)]
+    assert (len(burst), per_seed, round(100 * sum(burst.values()) / sum(f), 1)) == (
+        40, [4, 13, 9, 14], 82.1)
+    full = sorted((i + 5, s) for (s, i), x in burst.items() if x == 10_000)
+    assert full == [(5, 690_000), (5, 700_000)] + [(7, s) for s in range(640_000, 680_001,
+                                                                           10_000)]
+    assert (min(s for s, _ in burst), max(s for s, _ in burst)) == (350_000, 700_000)
+    assert [s for s in chunks if all(x > 5_000 for x in chunks[s])] == [
+        680_000, 690_000, 700_000]
+    by = lambda s: statistics.mean(_fails(train, s))
+    tqc_at = lambda s: [x for t in (_run(f"{S51}/tqc/seeds-0-4")[1], train54)
+                        for x in _fails(t, s)]
+    assert (by(100_000), statistics.mean(_fails(train54, 100_000)),
+            round(statistics.mean(tqc_at(100_000)), 2), by(300_000),
+            round(statistics.mean(tqc_at(300_000)), 2), by(610_000), by(700_000) - by(610_000),
+            by(1_000_000) - by(700_000)) == (
+        8717.75, 7_170, 8274.56, 11_346, 12820.67, 55938.25, 58037.25, 197.75)
+    assert round((by(700_000) - by(610_000)) / mean, 2) == 0.51
+    # the evaluations before and within the bursts, and the return's course
+    ret = lambda s, i: float(ev[s]["return"][i])
+    first = {i: min(s for s, j in burst if j == i) for i in range(4)}
+    assert first == {0: 670_000, 1: 450_000, 2: 620_000, 3: 350_000}
+    before = [ret(s, i) for i in first for s in range(first[i] - 60_000, first[i] - 10_000,
+                                                      10_000)]
+    lows = [min(ret(s, i) for s, j in burst if j == i) for i in first]
+    assert ([round(min(before)), round(max(before))], [round(x) for x in lows]) == (
+        [932, 999], [62, 50, 58, 116])
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    assert [_first_at(returns, x) for x in (950, 990)] == [110_000, 190_000]
+    low = min((m[s], s) for s in m if s > 190_000)
+    assert ((round(low[0], 1), low[1]), [round(x) for x in ev[670_000]["return"]][::3],
+            round(min(m[s] for s in m if s >= 700_000), 1)) == ((639.2, 670_000), [62, 497], 993.5)
+    final = ev[1_000_000]["return"]
+    assert (_mean_sd(final), round(min(final), 1), round(max(final), 1)) == (
+        (998.96, 0.23), 998.6, 999.2)
+    summary = json.loads((d / "tqc-cvar/seeds-5-8/summary.json").read_text())["final_eval"]
+    assert summary["failures"] == [0.0] * 4
+    # the reports: the joined table, now with three rows, and the part's own
+    assert json.loads((d51 / "joined.json").read_text()) == {"joined": [
+        "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd",
+        "../../h100-2026-12-24/table2"]}
+    row = "| TQC-CVaR | n/a | 114,173.25 ± 41,921.35 | 998.96 ± 0.23 | +100.0σ **> 2σ** |"
+    rep = (d51 / "report.md").read_text()
+    _says(rep, row, "| TQC-CVaR | 112,487.25 ± 41,093.78 |",
+          "- seeds used: 4, 9 per method (PRNG seeds TQC 0..8; TQC-CVaR 5..8; SAAC-MSD 0..8)",
+          "TQC-CVaR (`../../h100-2026-12-24/table2/tqc-cvar/`)",
+          "| SAAC-MSD | n/a | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ **> 2σ** |")
+    _says((d / "report.md").read_text(), row, "- seeds used: 4 per method (PRNG seeds 5..8)")
+    text = _doc("results.md")
+    _says(text,
+          "| TQC-CVaR | ×1.03 | n/a (SAC not run) | 6298.33 ± 1078.50 | 114,173.25 ± 41,921.35 "
+          "(seeds 5 to 8 of 9) | 998.96 ± 0.23 |",
+          "Ours, **partial**: four parts, TQC's 9 seeds to 1M, in two blocks on two H200s, "
+          "SAAC-MSD's 9 seeds to 1M on another H200, and TQC-CVaR's seeds 5 to 8 to 1M on an "
+          "H100",
+          "--join docs/runs/h200-2026-12-24/table2 --join "
+          "docs/runs/h200-2026-12-24/table2-saac-msd --join docs/runs/h100-2026-12-24/table2`",
+          "a later part's `--join` there must name all three of those directories again",
+          "SAC has no run and TQC-CVaR's row has 4 of its 9 seeds",
+          "Table 2 has four of its parts, TQC's 9 seeds, its blocks from sessions 51 and 54, "
+          "SAAC-MSD's 9 seeds, from session 55, and TQC-CVaR's seeds 5 to 8, from session 56, "
+          "joined",
+          "which differs from TQC's seeds 5 to 8 only in its variant and run directory",
+          "At c = 0.7 it has 114,173.25 ± 41,921.35 training failures per seed, 18.1 times the "
+          "paper's 6,298.33 ± 1,078.50 (the report flags the row at +100.0σ, in the paper's σ): "
+          "11.4 % of the training steps, all of them upright-constraint violations",
+          "its seeds 53,679 to 164,224, so the lowest, seed 5, is 8.52 times the paper's mean, "
+          "and with 4 seeds a 95 % t-interval of 37,148 to 191,199 per seed",
+          "give 112,487.25 ± 41,093.78, 0.985 of the count at 0.7",
+          "Against TQC's same seeds (5 to 8, session 54) it fails 1.15 times as much, within "
+          "noise (Welch's t 0.38; seed by seed 0.39, 15.65, 0.95 and 1.14 times, seed 6's TQC "
+          "run at 8,913 the lowest of TQC's 9), and against TQC's 9 seeds 1.37 times (Welch's t "
+          "1.02), where the paper has TQC-CVaR's at 0.76 of TQC's (6,298.33 against 8,297.63): "
+          "only seed 5 is under 0.759 times TQC's 9-seed mean (63,319)",
+          "Against SAAC-MSD's 9 seeds it is 0.98 times (Welch's t 0.07), where the paper has "
+          "SAAC-MSD's at 0.74 of TQC-CVaR's",
+          "40 of the seeds' 10k chunks, 4 to 14 in each seed, add over 5,000 failures each and "
+          "hold 82.1 % of all the failures; 7 add 10,000 (seed 5 at 690k and 700k, seed 7 from "
+          "640k to 680k)",
+          "All of them lie from 350k to 700k, all four seeds are in one from 680k to 700k, and "
+          "from 700k to 1M the four add only 197.75 more on average",
+          "By 100k each seed has 8,717.75 on average (TQC's seeds 5 to 8: 7,170; its 9: "
+          "8,274.56), by 300k 11,346 (TQC's 9: 12,820.67), by 610k 55,938.25, and from 610k to "
+          "700k 58,037.25 more, half of all its failures",
+          "Each seed evaluated at 932 to 999 in the five evaluations from 60k to 20k before its "
+          "first burst chunk (350k for seed 8, 450k for seed 6, 620k for seed 7, 670k for seed "
+          "5) and fell to 50 to 116 within its bursts",
+          "first passes 950 at 110k and 990 at 190k, falls to 639.2 at 670k (seed 5 at 62, seed "
+          "8 at 497), and from 700k on stays at 993.5 or more; the final return is 998.96 ± "
+          "0.23, every seed at 998.6 to 999.2 with no failing step in its evaluation at 1M",
+          "TQC-CVaR's seeds 5 to 8 at 18.1 times, above TQC's same seeds where the paper's "
+          "TQC-CVaR is below TQC, within noise",
+          "TQC's and SAAC-MSD's 9 seeds and TQC-CVaR's seeds 5 to 8 (sessions 51, 54, 55 and 56)")
+
+
+def test_table2_bursts_end_where_their_episodes_do():
+    """docs/results.md's "A burst ends where its episodes do": a seed's 100 envs begin their
+    1,000-step episodes together, every 100k env steps; of the 32 runs of consecutive burst
+    chunks (over 5,000 failures) in table2's four parts, 25 end in the chunk that ends at a
+    100k mark, and the chunk after each of the other 7 adds 1,643 to 4,912; TQC-CVaR's seed 6
+    adds 9,100 in each chunk from 660k to 690k, and after 700k none adds more than 146 in a
+    chunk."""
+    from envs import EPISODE_LENGTH
+    parts = {"tqc 0-4": f"{S51}/tqc/seeds-0-4", "tqc 5-8": f"{S54}/tqc/seeds-5-8",
+             "tqc-cvar 5-8": f"{S56}/tqc-cvar/seeds-5-8", "saac-msd": f"{S55}/saac-msd"}
+    runs, after = {}, []
+    for name, path in parts.items():
+        cfg, train, _ = _run(path)
+        assert EPISODE_LENGTH * cfg["num_envs"] == 100_000
+        steps = [s for s in sorted(train) if s > 10_000]
+        for i in range(len(_fails(train, 10_000))):
+            add = {s: _added(train, s)[i] for s in steps}
+            ends = [s for s in steps if add[s] > 5_000 and add.get(s + 10_000, 0) <= 5_000]
+            runs[name] = runs.get(name, 0) + len(ends)
+            after += [add[s + 10_000] for s in ends if s % 100_000]
+    assert (runs, sum(runs.values()), len(after), min(after), max(after)) == (
+        {"tqc 0-4": 4, "tqc 5-8": 4, "tqc-cvar 5-8": 7, "saac-msd": 17}, 32, 7, 1_643, 4_912)
+    train = _run(parts["tqc-cvar 5-8"])[1]
+    assert [_added(train, s)[1] for s in range(650_000, 700_001, 10_000)] == [
+        9_199] + [9_100] * 4 + [8_932]
+    assert max(max(_added(train, s)) for s in range(710_000, 1_000_001, 10_000)) == 146
+    _says(_doc("results.md"),
+          "**A burst ends where its episodes do.** A seed's 100 envs begin their episodes "
+          "together every 100k env steps",
+          "of the 32 runs of consecutive burst chunks in table2's four parts (4 in TQC's seeds 0 "
+          "to 4, 4 in its seeds 5 to 8, 7 in TQC-CVaR's seeds 5 to 8, 17 in SAAC-MSD's 9 seeds), "
+          "25 end in a chunk that ends at a 100k mark, and the chunk after each of the other 7 "
+          "still adds 1,643 to 4,912",
+          "In TQC-CVaR's seed 6, for instance, each of the four chunks from 660k to 690k adds "
+          "9,100, 91 of its 100 envs failing at every step, and after 700k no chunk of the four "
+          "seeds adds more than 146",
+          "most of each row's failures come in bursts that last until the episodes end")
+
+
+def test_session56_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 56 section and Table 2's part-by-part table, and
+    docs/results.md's session 56 row, bullet, machines kept and plan: the calls' costs
+    (table2/call.log: 570 + 548 + 386 + 31 + 27 + 184 + 2, 52 s left; a start of about 25 s);
+    the block's chunk, first row, setup and end against session 54's TQC block on an H200
+    (1,382 s; 67 s over it, split four ways); its device time (1,504 s) and after a start as
+    slow as session 53's; a 5-seed block on such a card (82 s more, room for a start of about
+    108 s) and the 4-seed block's room (about 320 s and 230 s); table3's TQC to 10k, a row
+    every 1k (its rows against session 50's TQC-CVaR rows and session 51's chunks); the four
+    parts' totals."""
+    d = ROOT / "docs/runs" / S56
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([570, 548, 386, 31, 27, 184, 2], 52,
+                                                [545.3, 541.6, 376.2, 20.6, 19.4, 177.0])
+    start = cost[0] - walls[0]
+    count, wall, setup, end, train = _tqc_block(S56, "seeds-5-8", "tqc-cvar")
+    count54, wall54, setup54, end54, train54 = _tqc_block(S54, "seeds-5-8")
+    ch, ch54 = _chunks_at(train), _chunks_at(train54)
+    med, med54 = statistics.median(ch.values()), statistics.median(ch54.values())
+    top = sorted(ch.values())
+    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
+            max(ch, key=ch.get), round(top[-1] - med, 2), round(med / 10_000 * 1e3, 2)) == (
+        10.92, 10.83, 12.39, 99, 120_000, 1.47, 1.09)
+    halves = [statistics.median(x for s, x in ch.items() if (s <= 500_000) == early)
+              for early in (True, False)]
+    stretch = [statistics.median(x for s, x in ch.items() if a < s <= a + 100_000)
+               for a in range(0, 1_000_000, 100_000)]
+    assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
+            round(med / statistics.mean([ch[20_000], ch[30_000]]), 3)) == (
+        [10.93, 10.85], 10.84, 10.98, 1.002)
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    first54, lastrow54 = _time_s(train54, 10_000), _time_s(train54, 1_000_000)
+    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
+            round(end, 1), round(count / 60, 2)) == (
+        170.6, 1252.0, 1357.4, 1_449, 91.6, 105.4, 24.15)
+    split = [lastrow - first - (lastrow54 - first54), end - end54, setup - setup54,
+             first - first54]
+    assert ([round(x, 1) for x in split], round(sum(split)), count - count54) == (
+        [68.4, 8.4, -9.2, -0.7], 67, 67)
+    assert (round(lastrow - first, 1), round(med / med54, 3)) == (1081.4, 1.07)
+    # device time, and the plan's rooms for a start
+    held = sum(cost[:3])
+    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
+    slow = held - start + cost53[0] - walls53[0]
+    assert (round(start), held, round(held / 60, 1), held - count, round(slow),
+            round(slow / 60, 1)) == (25, 1_504, 25.1, 55, 1_652, 27.5)
+    cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
+    beyond51 = sum(cost51[:3]) - (cost51[0] - walls51[0])
+    med51 = statistics.median(_chunks_at(_tqc_block(S51, "seeds-0-4")[4]).values())
+    more = 99 * med51 * (med / med54 - 1)
+    assert (round(med51, 2), round(more), round(1_800 - beyond51 - more)) == (11.79, 82, 108)
+    assert (round(1_800 - (held - start), -1), round(1_709 - (held - start), -1)) == (320, 230)
+    cost54, walls54 = _call_costs(ROOT / "docs/runs" / S54 / "call.log")
+    room = 1_800 - (sum(cost54[:3]) - (cost54[0] - walls54[0])) - 99 * med54 * 0.0952
+    assert (round(sum(cost54[:3]) - (cost54[0] - walls54[0])), round(room, -1)) == (1_422, 280)
+    stamp, started = _stamps(d, "tqc-cvar/seeds-5-8")
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("23:32:32", "23:34:17", 105)
+    # table3's TQC to 10k, a row every 1k, on the same machine
+    c = ROOT / "docs/runs/h100-2026-12-24/chunks-1k"
+    t3 = _csv_rows(c / "table3-tqc-tqc.csv")
+    log3 = (c / "chunks-table3-tqc.log").read_text()
+    assert "no MuJoCo model source" in (c / "call4.log").read_text()
+    assert "is not a directory" in (c / "call5.log").read_text()
+    assert (int(re.search(r"cut off by RUN_TIMEOUT \((\d+) s\)", log3)[1]),
+            int(re.search(r"rc 124, (\d+) s for the process", log3)[1])) == (165, 166)
+    rows3 = _chunk_times(t3, lambda s: s >= 6_000, 1_000)
+    warm3 = _chunk_times(t3, lambda s: s <= 5_000, 1_000)
+    row3 = statistics.median(rows3)
+    assert ((c / "card.txt").read_text().strip(), sorted(t3)[::9], round(_time_s(t3, 1_000), 1),
+            round(_time_s(t3, 10_000), 1), sorted({round(x, 2) for x in warm3}), round(row3, 3),
+            round(166 - _time_s(t3, 10_000), 1)) == (
+        "NVIDIA H100 80GB HBM3", [1_000, 10_000], 81.6, 88.5, [0.17, 0.18], 1.221, 77.5)
+    cvar50 = _csv_rows(ROOT / "docs/runs/h200-2026-12-21/chunks-1k/table2-tqc-cvar-tqc-cvar.csv")
+    row50 = statistics.median(_chunk_times(cvar50, lambda s: s >= 6_000, 1_000))
+    assert (round(row50, 3), round(row3 / row50, 3), round(10 * row3 / med51, 3),
+            round(99 * (10 * row3 - med51))) == (1.135, 1.075, 1.035, 41)
+    # the parts' totals
+    counts = [_tqc_block(S51, "seeds-0-4")[0], count54,
+              _runner_seconds(ROOT / "docs/runs" / S55 / "call2.log", "table2", "saac-msd"), count]
+    cost55 = _call_costs(ROOT / "docs/runs" / S55 / "call.log")[0]
+    devs = [sum(cost51[:3]), sum(cost54[:3]), cost55[2] + cost55[3], held]
+    walls_ = [_tqc_block(S51, "seeds-0-4")[1], wall54,
+              json.loads((ROOT / "docs/runs" / S55 / "saac-msd/summary.json").read_text())[
+                  "wall_time_s"], wall]
+    assert (sum(counts), round(sum(counts) / 60, 1), round(sum(walls_), 1), sum(devs),
+            round(sum(devs) / 60, 1)) == (5_483, 91.4, 5133.0, 5_874, 97.9)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 10.92 s (10.83, 12.39; 99): 1.09 ms per env step | 10.20 s (99 chunks, "
+                 "session 54's TQC on an H200) |", "| 170.6 s | 171.3 s |",
+          "| 91.6 s / 105.4 s | 100.8 s / 97.0 s |",
+          "| 1,252.0 s / 1,357.4 s / 1,449 s | 1,382 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | |",
+          "| 1,504 s (25.1 min), after a start and transfers of about 25 s | 1,507 s (25.1 min, "
+          "session 54's, after a start of about 85 s) |",
+          "The block ran 1M steps in 1,449 s of the runner's time, 24.2 min, 67 s over session "
+          "54's 1,382 s: the chunks took 68.4 s more (1,081.4 s from the 10k row to the 1M row "
+          "against 1,012.9 s), the end 8.4 s more (105.4 s against 97.0 s), while the setup took "
+          "9.2 s less (91.6 s against 100.8 s) and the first row 0.7 s less (170.6 s against "
+          "171.3 s)", "The median chunk is 1.070 times session 54's, and it held over the run "
+          "(the median 10.93 s to 500k, 10.85 s after; each 100k stretch's median 10.84 to 10.98 "
+          "s; the median chunk 1.002 times the first two)",
+          "The slowest chunk was the one that ends at 120k (12.39 s, 1.47 s over the median)",
+          "The device counted 570 s for the first call's 545.3 s of command, so the start and "
+          "the transfers took about 25 s, then 548 s and 386 s for the others' 541.6 s and 376.2 "
+          "s: 1,504 s from the machine's start, 25.1 min, 55 s beyond the runner's count",
+          "the same run would take about 1,652 s, 27.5 min",
+          "about 82 s more, so with session 51's 1,610 s beyond its start it would leave room "
+          "for a start of only about 108 s",
+          "its first row came at 81.6 s of the trainer's clock, its rows to 5k, the warmup with "
+          "no updates, took 0.17 to 0.18 s each, and its rows with updates 1.221 s each",
+          "The cut came 166 s into the process", "(166 s less the 10k row's 88.5 s)",
+          "Those rows are 1.075 times table2's TQC-CVaR rows of a 5-seed block on session 50's "
+          "H200 (1.135 s)", "1.035 times session 51's 5-seed table2 TQC block's chunks per 1k on "
+          "an H200 (11.79 s a 10k chunk): on this card a table3 5-seed TQC block's chunks would "
+          "take about 41 s more",
+          "| TQC-CVaR, seeds 5-8 (session 56) | NVIDIA H100 80GB HBM3 | 1,449 s | 1,357.4 s | "
+          "1,504 s |", "| the four | | 5,483 s (91.4 min) | 5,133.0 s | 5,874 s (97.9 min) |",
+          "Three parts remain: SAC alone and TQC-CVaR's seeds 0 to 4, as a block of seeds 0 to "
+          "3 and seed 4 alone")
+    text = _doc("results.md")
+    _says(text, "| 56 (2026-12-24) | none | 0 | table2's TQC-CVaR, a block of seeds 5 to 8, to 1M "
+                "(an H100 to a call naming `nvidia-h200`, 23:32-23:57, started with 30.0 min "
+                f"left; three calls, {held:,} s), then table3's TQC chunk times to 10k, a row "
+                f"every 1k (three calls, {sum(cost[3:6])} s, the first two lost to a missing "
+                f"`.assets`); {1_800 - sum(cost)} s left |",
+          f"session 55's its three, 1,499 s, and session 56's H100 its six, {sum(cost[:6]):,} s)",
+          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second saw "
+          f"the run end at 1M after {count:,} s of the runner's time",
+          f"{held:,} s from the machine's start",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "at 23:32:05 with 1,800 s left", "which cost the 58 s of calls 4 and 5",
+          "where the 4-seed block had room for one of about 280 s",
+          "Session 56's 4-seed block of TQC-CVaR, on an H100, took 1,449 s of the runner's time, "
+          "67 s over session 54's TQC block on an H200 (its chunk 10.92 s, 1.070 times that "
+          "block's 10.20 s", "and 1,504 s (25.1 min) of device time after a start of about 25 "
+          "s, so about 1,652 s (27.5 min) after one as slow as session 53's",
+          "would add about 82 s to session 51's block, leaving room for a start of only about "
+          "108 s", "put a 5-seed table3 TQC block's chunks about 41 s over session 51's",
+          "(it leaves room for a start of up to about 320 s with the full 30 min on such an "
+          "H100, and of up to about 230 s with 1,709 s)",
+          "table2's TQC-CVaR in a block of seeds 0 to 3 (`bash tools/gpu_detached.sh table2 "
+          "--methods tqc-cvar --seeds 4 --first-seed 0 --no-report`, three calls), then, once it "
+          "has run, its seed 4 alone (`--seeds 1 --first-seed 4`)",
+          "so eleven parts remain, three of table2's and eight of table3's",
+          "Once table2's TQC-CVaR blocks have run, table3's blocks take their places in the "
+          "same order and split the same way",
+          "plan them: `SPECS=\"table2 tqc-cvar 30000 1\" bash tools/gpu_chunk_times.sh`, seed "
+          "4's block alone", "carry `[\".site\", \".assets\"]` on every call, a warm one's too",
+          "logged all ten rows, those with updates at 1.221 s per 1k on an H100",
+          "whose rows with updates stepped at 1.221 s per 1k, 1.075 times table2's TQC-CVaR "
+          "rows of a 5-seed block on session 50's H200 (1.135 s)")
+    assert "--seeds 4 --first-seed 0 --no-report  # 540 s a call" in (
+        ROOT / "docs/results.md").read_text()
+    assert "sent 23:32:05" in (d / "call.log").read_text()
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
@@ -2757,14 +3090,14 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     "h100-2026-12-21/table1-saac-cvar-partial/saac-cvar": 120_000,
     "h200-2026-12-21/table1/saac-cvar": 120_000, f"{S51}/tqc/seeds-0-4": 120_000,
     f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000,
-    f"{S55}/saac-msd": 120_000}
+    f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
     """docs/benchmarks.md's "One chunk in every run": in each GPU run in the tables' layout
     committed past 120k that ran in one program with no checkpoint before its end, the
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
-    SAAC-CVaR, table2's TQC and SAAC-MSD), 0.88 to 1.38 s (10 to 22 %) over the run's
+    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD), 0.88 to 1.47 s (10 to 22 %) over the run's
     median, the next slowest at most 0.34 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
@@ -2801,23 +3134,26 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 12
+    assert len(over) == len(GPU_RUNS) == 13
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
-                  120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "saac-msd")}}
+                  120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "tqc-cvar"),
+                            ("table2", "saac-msd")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
-            round(max(second), 2)) == (0.88, 1.38, 10, 22, 0.34)
+            round(max(second), 2)) == (0.88, 1.47, 10, 22, 0.34)
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the twelve GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the thirteen GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
-          "table1's SAAC-CVaR and table2's TQC and SAAC-MSD", "It is 0.88 to 1.38 s (10 to 22 "
+          "table1's SAAC-CVaR and table2's TQC, TQC-CVaR and SAAC-MSD",
+          "It is 0.88 to 1.47 s (10 to 22 "
           "%) over its run's median chunk, where each run's next slowest is at most 0.34 s "
           "over it", "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
-          "SAAC-MSD and SAAC-Cons", "for table1's SAAC-CVaR and table2's TQC and SAAC-MSD, "
+          "SAAC-MSD and SAAC-Cons",
+          "for table1's SAAC-CVaR and table2's TQC, TQC-CVaR and SAAC-MSD, "
           "which save none and have no step-0 evaluation, it is the 10k one, at 110k, read in "
           "the chunk that ends at 120k",
           "their slowest chunks are those that hold a checkpoint or a resume, at or just after "
@@ -3028,13 +3364,14 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     H200 each); session 52's thirteen calls started nothing, of session 53's eight its first
     started an H200 (taken back in its second call, on the warm machine: not a try), and
     session 54's first started an H200 that kept its four calls; session 55's first two
-    failed and its third started an H200 that kept its three calls.
+    failed and its third started an H200 that kept its three calls; session 56's first (naming
+    nvidia-h200) started an H100 that kept its six calls.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 56)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54)] == [(0, [])] * 4
+    assert set(range(13, 57)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54, 56)] == [(0, [])] * 5
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
         (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
@@ -3043,7 +3380,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert [(n, pools) for k, n, pools in stretches if k == 55] == [
         (2, [(2, "H200", "91 s, 90 s")])]
     starts = {"H100": [15, 47],  # a try each
-              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55]}
+              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -3064,12 +3401,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.2f} from session 28 on but {ps[0]:.2f} from 13 on" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (13, 162)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (14, 163)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 15)
-    assert ("So four of the fifteen machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 16)
+    assert ("So four of the sixteen machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -3077,7 +3414,8 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert ("the first tries of sessions 48 to 51, at 30 min, started (two H100s, then two "
             "H200s), and session 52's five, the first of them at 30 min, did not, and session "
             "53's first, at 30 min, started an H200, and so did session 54's, and session "
-            "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did") in para
+            "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, and "
+            "session 56's first, at 30 min, did") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
