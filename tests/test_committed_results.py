@@ -2411,6 +2411,8 @@ def test_session54_times_and_calls_from_the_committed_logs():
           "of about 85 s",
           "planned as session 51's TQC block, which fits a start of up to about 190 s (1,800 s "
           "less its 1,610 s beyond its start of about 73 s), 18 s more than session 53's 172 s",
+          "`bash tools/gpu_detached.sh table2 --methods tqc-cvar --seeds 5 --first-seed 0 "
+          "--no-report`, three calls",
           "no later than 226 s after the process's start")
     assert "sent 20:05:24" in log and round(1_800 - beyond - start53) == 18
 
@@ -2718,8 +2720,8 @@ def test_session55_times_and_calls_from_the_committed_logs():
           "0.92 times the early 10k chunks of session 55's run per 1k (7.79 s",
           "its setup before the clock took 79.3 s, 17.8 s more than that run's 61.5 s; so its "
           "1,283 s after a slow start, 7 s under 21.5 min, is a thin margin",
-          f"with {1_800 - cost[0]:,} s (28.5 min) or more (a second try after a first that "
-          "failed in 90 or 91 s)", "with 1,290 to 1,708 s (21.5 to 28.5 min), table3's SAAC-MSD "
+          f"with {1_800 - cost[0]:,} s (28.5 min) or more",
+          "with 1,290 to 1,708 s (21.5 to 28.5 min), table3's SAAC-MSD "
           "(`bash tools/gpu_detached.sh table3 --methods saac-msd --no-report`, two calls, the "
           "second with `WAIT_S=575`", "the two calls' commands took 1,103 s in session 55",
           "with 900 to 1,289 s (15 to 21.5 min), table2's SAC",
@@ -2781,8 +2783,8 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
     assert (round(mean / statistics.mean(tqc), 2), round(_welch(tqc, f), 2),
             round(paper["tqc-cvar"] / paper["tqc"], 3), round(cut),
             [i + 5 for i, x in enumerate(f) if x < cut]) == (1.37, 1.02, 0.759, 63_319, [5])
-    assert (round(mean / statistics.mean(msd), 2), round(_welch(f, msd), 2),
-            round(paper["saac-msd"] / paper["tqc-cvar"], 2)) == (0.98, 0.07, 0.74)
+    assert (round(mean / statistics.mean(msd), 2), round(_welch(msd, f), 2),
+            round(paper["saac-msd"] / paper["tqc-cvar"], 2)) == (0.98, -0.07, 0.74)
     # the burst chunks: over 5,000 failures in a 10k chunk
     chunks = {s: _added(train, s) for s in train if s > 10_000}
     assert _fails(train, 10_000) == [0] * 4
@@ -2812,8 +2814,10 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
     before = [ret(s, i) for i in first for s in range(first[i] - 60_000, first[i] - 10_000,
                                                       10_000)]
     lows = [min(ret(s, i) for s, j in burst if j == i) for i in first]
-    assert ([round(min(before)), round(max(before))], [round(x) for x in lows]) == (
-        [932, 999], [62, 50, 58, 116])
+    just = [ret(first[i] - 10_000, i) for i in first]
+    assert ([round(min(before)), round(max(before))], [round(x) for x in just],
+            [round(x) for x in lows], sum(1 for s, i in burst if ret(s, i) >= 990)) == (
+        [932, 999], [46, 125, 164, 358], [62, 50, 58, 116], 30)
     returns = _returns(ev)
     m = {s: statistics.mean(v) for s, v in returns.items()}
     assert [_first_at(returns, x) for x in (950, 990)] == [110_000, 190_000]
@@ -2842,7 +2846,7 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
           "(seeds 5 to 8 of 9) | 998.96 ± 0.23 |",
           "Ours, **partial**: four parts, TQC's 9 seeds to 1M, in two blocks on two H200s, "
           "SAAC-MSD's 9 seeds to 1M on another H200, and TQC-CVaR's seeds 5 to 8 to 1M on an "
-          "H100",
+          "H100: TQC's seeds 0 to 4 (session 51,",
           "--join docs/runs/h200-2026-12-24/table2 --join "
           "docs/runs/h200-2026-12-24/table2-saac-msd --join docs/runs/h100-2026-12-24/table2`",
           "a later part's `--join` there must name all three of those directories again",
@@ -2862,7 +2866,7 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
           "run at 8,913 the lowest of TQC's 9), and against TQC's 9 seeds 1.37 times (Welch's t "
           "1.02), where the paper has TQC-CVaR's at 0.76 of TQC's (6,298.33 against 8,297.63): "
           "only seed 5 is under 0.759 times TQC's 9-seed mean (63,319)",
-          "Against SAAC-MSD's 9 seeds it is 0.98 times (Welch's t 0.07), where the paper has "
+          "Against SAAC-MSD's 9 seeds it is 0.98 times (Welch's t -0.07), where the paper has "
           "SAAC-MSD's at 0.74 of TQC-CVaR's",
           "40 of the seeds' 10k chunks, 4 to 14 in each seed, add over 5,000 failures each and "
           "hold 82.1 % of all the failures; 7 add 10,000 (seed 5 at 690k and 700k, seed 7 from "
@@ -2874,52 +2878,95 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
           "700k 58,037.25 more, half of all its failures",
           "Each seed evaluated at 932 to 999 in the five evaluations from 60k to 20k before its "
           "first burst chunk (350k for seed 8, 450k for seed 6, 620k for seed 7, 670k for seed "
-          "5) and fell to 50 to 116 within its bursts",
+          "5), then at 46 to 358 at the evaluation 10k before it, and at 50 to 116 at its lowest "
+          "within its bursts; yet 30 of the 40 burst chunks end at an evaluation of 990 or more "
+          "for their seed",
           "first passes 950 at 110k and 990 at 190k, falls to 639.2 at 670k (seed 5 at 62, seed "
           "8 at 497), and from 700k on stays at 993.5 or more; the final return is 998.96 ± "
           "0.23, every seed at 998.6 to 999.2 with no failing step in its evaluation at 1M",
-          "TQC-CVaR's seeds 5 to 8 at 18.1 times, above TQC's same seeds where the paper's "
-          "TQC-CVaR is below TQC, within noise",
+          "TQC-CVaR's seeds 5 to 8 at 18.1 times, above TQC's same seeds, within noise, where "
+          "the paper's TQC-CVaR is below TQC's",
           "TQC's and SAAC-MSD's 9 seeds and TQC-CVaR's seeds 5 to 8 (sessions 51, 54, 55 and 56)")
 
 
-def test_table2_bursts_end_where_their_episodes_do():
-    """docs/results.md's "A burst ends where its episodes do": a seed's 100 envs begin their
-    1,000-step episodes together, every 100k env steps; of the 32 runs of consecutive burst
-    chunks (over 5,000 failures) in table2's four parts, 25 end in the chunk that ends at a
-    100k mark, and the chunk after each of the other 7 adds 1,643 to 4,912; TQC-CVaR's seed 6
-    adds 9,100 in each chunk from 660k to 690k, and after 700k none adds more than 146 in a
-    chunk."""
+def test_table2_most_bursts_end_where_their_episodes_do():
+    """docs/results.md's "Most bursts end where their episodes do": a seed's 100 envs begin
+    their 1,000-step episodes together every 100k env steps and only then (the `episodes`
+    column); of the 32 runs of consecutive burst chunks (over 5,000 failures) in table2's four
+    parts, 25 end in the chunk that ends at a 100k mark, the chunk after each of the other 7
+    adds 1,643 to 4,912, and none begins in the chunk after a mark; TQC-CVaR's seed 6 adds
+    9,100 in each chunk from 660k to 690k, and after 700k none adds more than 146 in a chunk.
+    Against that reading: three bursts run on through a reset, and two counts fall to none
+    within an episode (TQC's seed 2 before 500k, SAAC-MSD's seed 1 before 490k); and many burst
+    chunks end at a high evaluation."""
     from envs import EPISODE_LENGTH
     parts = {"tqc 0-4": f"{S51}/tqc/seeds-0-4", "tqc 5-8": f"{S54}/tqc/seeds-5-8",
              "tqc-cvar 5-8": f"{S56}/tqc-cvar/seeds-5-8", "saac-msd": f"{S55}/saac-msd"}
-    runs, after = {}, []
+    runs, after, begins, through, high = {}, [], 0, [], {}
     for name, path in parts.items():
-        cfg, train, _ = _run(path)
+        cfg, train, ev = _run(path)
         assert EPISODE_LENGTH * cfg["num_envs"] == 100_000
+        assert all(float(train[s]["episodes"]) == 100 * (s // 100_000) for s in train), name
         steps = [s for s in sorted(train) if s > 10_000]
+        first = cfg["seed"]
         for i in range(len(_fails(train, 10_000))):
             add = {s: _added(train, s)[i] for s in steps}
-            ends = [s for s in steps if add[s] > 5_000 and add.get(s + 10_000, 0) <= 5_000]
+            hot = [s for s in steps if add[s] > 5_000]
+            ends = [s for s in hot if add.get(s + 10_000, 0) <= 5_000]
             runs[name] = runs.get(name, 0) + len(ends)
             after += [add[s + 10_000] for s in ends if s % 100_000]
-    assert (runs, sum(runs.values()), len(after), min(after), max(after)) == (
-        {"tqc 0-4": 4, "tqc 5-8": 4, "tqc-cvar 5-8": 7, "saac-msd": 17}, 32, 7, 1_643, 4_912)
+            begins += sum(1 for s in hot if add.get(s - 10_000, 0) <= 5_000
+                          and (s - 10_000) % 100_000 == 0)
+            through += [(name, i + first, s, add[s + 10_000]) for s in hot
+                        if s % 100_000 == 0 and add.get(s + 10_000, 0) > 5_000]
+            high[name] = high.get(name, 0) + sum(1 for s in hot if ev[s]["return"][i] >= 990)
+        high[name] = (high[name], sum(1 for s in steps for x in _added(train, s) if x > 5_000))
+    assert (runs, sum(runs.values()), len(after), min(after), max(after), begins) == (
+        {"tqc 0-4": 4, "tqc 5-8": 4, "tqc-cvar 5-8": 7, "saac-msd": 17}, 32, 7, 1_643, 4_912, 0)
+    assert through == [("tqc 0-4", 4, 500_000, 6_216), ("tqc 5-8", 5, 500_000, 7_514),
+                       ("tqc 5-8", 8, 600_000, 5_636)]
+    assert high == {"tqc 0-4": (10, 26), "tqc 5-8": (8, 33), "tqc-cvar 5-8": (30, 40),
+                    "saac-msd": (23, 83)}
     train = _run(parts["tqc-cvar 5-8"])[1]
     assert [_added(train, s)[1] for s in range(650_000, 700_001, 10_000)] == [
         9_199] + [9_100] * 4 + [8_932]
     assert max(max(_added(train, s)) for s in range(710_000, 1_000_001, 10_000)) == 146
+    t51, msd = _run(parts["tqc 0-4"])[1], _run(parts["saac-msd"])[1]
+    assert ([_added(t51, s)[2] for s in (480_000, 490_000, 500_000)],
+            [_added(msd, s)[1] for s in (480_000, 490_000, 500_000)]) == (
+        [1_814, 356, 0], [841, 0, 0])
     _says(_doc("results.md"),
-          "**A burst ends where its episodes do.** A seed's 100 envs begin their episodes "
-          "together every 100k env steps",
+          "**Most bursts end where their episodes do.** A seed's 100 envs begin their 1,000-step "
+          "episodes together every 100k env steps, and only then",
+          "each run's `episodes` column grows by 100 every 100k steps and at no other row",
           "of the 32 runs of consecutive burst chunks in table2's four parts (4 in TQC's seeds 0 "
           "to 4, 4 in its seeds 5 to 8, 7 in TQC-CVaR's seeds 5 to 8, 17 in SAAC-MSD's 9 seeds), "
           "25 end in a chunk that ends at a 100k mark, and the chunk after each of the other 7 "
-          "still adds 1,643 to 4,912",
+          "still adds 1,643 to 4,912; none begins in the first chunk after a mark",
           "In TQC-CVaR's seed 6, for instance, each of the four chunks from 660k to 690k adds "
-          "9,100, 91 of its 100 envs failing at every step, and after 700k no chunk of the four "
-          "seeds adds more than 146",
-          "most of each row's failures come in bursts that last until the episodes end")
+          "9,100, as 91 of its 100 envs failing at every step would (the logs hold each seed's "
+          "sums only), and after 700k no chunk of the four seeds adds more than 146",
+          "three bursts run on through a reset (TQC's seeds 4 and 5 past 500k, adding 6,216 and "
+          "7,514 in the chunk after it, and its seed 8 past 600k, 5,636)",
+          "to none before the reset in TQC's seed 2 (the chunk that ends at 500k) and SAAC-MSD's "
+          "seed 1 (those that end at 490k and 500k)",
+          "30 of TQC-CVaR's 40 end at an evaluation of 990 or more for their seed, 10 of the 26 "
+          "and 8 of the 33 of TQC's two blocks, 23 of SAAC-MSD's 83",
+          "most of each row's failures come in bursts, most of which (25 of 32) end at a reset "
+          "of their seed's envs")
+
+
+def _slots(total: int) -> int:
+    """The evaluation slots that saacjax.loop.Trainer steps in its chunks for a run of the
+    tables' layout (100 envs per seed, 1,000-step episodes, evaluation every 10k, no step-0
+    evaluation) to ``total`` env steps, logging every 1k (a timing run of 10k) or every 10k."""
+    from types import SimpleNamespace
+
+    from saacjax.loop import Trainer
+    cfg = SimpleNamespace(eval_interval=10_000, num_envs=100, total_steps=total)
+    every = 1_000 if total <= 10_000 else 10_000
+    return Trainer._slots_needed(SimpleNamespace(cfg=cfg, iters_per_chunk=every // 100,
+                                                 horizon=1_000, regular_evals=[]))
 
 
 def test_session56_times_and_calls_from_the_committed_logs():
@@ -2996,8 +3043,9 @@ def test_session56_times_and_calls_from_the_committed_logs():
         "NVIDIA H100 80GB HBM3", [1_000, 10_000], 81.6, 88.5, [0.17, 0.18], 1.221, 77.5)
     cvar50 = _csv_rows(ROOT / "docs/runs/h200-2026-12-21/chunks-1k/table2-tqc-cvar-tqc-cvar.csv")
     row50 = statistics.median(_chunk_times(cvar50, lambda s: s >= 6_000, 1_000))
-    assert (round(row50, 3), round(row3 / row50, 3), round(10 * row3 / med51, 3),
-            round(99 * (10 * row3 - med51))) == (1.135, 1.075, 1.035, 41)
+    assert (round(row50, 3), round(row3 / row50, 3)) == (1.135, 1.075)
+    # a 10k program steps one evaluation slot where a 1M run steps ten (saacjax/loop.py)
+    assert (_slots(10_000), _slots(1_000_000)) == (1, 10)
     # the parts' totals
     counts = [_tqc_block(S51, "seeds-0-4")[0], count54,
               _runner_seconds(ROOT / "docs/runs" / S55 / "call2.log", "table2", "saac-msd"), count]
@@ -3034,13 +3082,13 @@ def test_session56_times_and_calls_from_the_committed_logs():
           "no updates, took 0.17 to 0.18 s each, and its rows with updates 1.221 s each",
           "The cut came 166 s into the process", "(166 s less the 10k row's 88.5 s)",
           "Those rows are 1.075 times table2's TQC-CVaR rows of a 5-seed block on session 50's "
-          "H200 (1.135 s)", "1.035 times session 51's 5-seed table2 TQC block's chunks per 1k on "
-          "an H200 (11.79 s a 10k chunk): on this card a table3 5-seed TQC block's chunks would "
-          "take about 41 s more",
+          "H200 (1.135 s), a program of the same layout",
+          "a 10k program steps one evaluation slot, where a 1M run steps ten",
+          "The same holds for session 55's 9.5 % (its section)",
+          "so how much of the 7.0 % is the kind of card these runs cannot tell",
           "| TQC-CVaR, seeds 5-8 (session 56) | NVIDIA H100 80GB HBM3 | 1,449 s | 1,357.4 s | "
           "1,504 s |", "| the four | | 5,483 s (91.4 min) | 5,133.0 s | 5,874 s (97.9 min) |",
-          "Three parts remain: SAC alone and TQC-CVaR's seeds 0 to 4, as a block of seeds 0 to "
-          "3 and seed 4 alone")
+          "Two parts remain: SAC alone and TQC-CVaR's block of seeds 0 to 4")
     text = _doc("results.md")
     _says(text, "| 56 (2026-12-24) | none | 0 | table2's TQC-CVaR, a block of seeds 5 to 8, to 1M "
                 "(an H100 to a call naming `nvidia-h200`, 23:32-23:57, started with 30.0 min "
@@ -3059,22 +3107,30 @@ def test_session56_times_and_calls_from_the_committed_logs():
           "67 s over session 54's TQC block on an H200 (its chunk 10.92 s, 1.070 times that "
           "block's 10.20 s", "and 1,504 s (25.1 min) of device time after a start of about 25 "
           "s, so about 1,652 s (27.5 min) after one as slow as session 53's",
-          "would add about 82 s to session 51's block, leaving room for a start of only about "
-          "108 s", "put a 5-seed table3 TQC block's chunks about 41 s over session 51's",
-          "(it leaves room for a start of up to about 320 s with the full 30 min on such an "
-          "H100, and of up to about 230 s with 1,709 s)",
-          "table2's TQC-CVaR in a block of seeds 0 to 3 (`bash tools/gpu_detached.sh table2 "
-          "--methods tqc-cvar --seeds 4 --first-seed 0 --no-report`, three calls), then, once it "
-          "has run, its seed 4 alone (`--seeds 1 --first-seed 4`)",
-          "so eleven parts remain, three of table2's and eight of table3's",
-          "Once table2's TQC-CVaR blocks have run, table3's blocks take their places in the "
-          "same order and split the same way",
-          "plan them: `SPECS=\"table2 tqc-cvar 30000 1\" bash tools/gpu_chunk_times.sh`, seed "
-          "4's block alone", "carry `[\".site\", \".assets\"]` on every call, a warm one's too",
+          "would add about 82 s to session 51's block, leaving room for a start of about 108 s, "
+          "where the H100 starts of sessions 47, 48, 49 and 56 took about 25 to 30 s",
+          "so the case that may not fit is a slow start on a slow H200",
+          "leaves room for a start of up to about 320 s with the full 30 min on such an H100 and "
+          "of up to about 230 s with 1,709 s",
+          "so it is the plan only for a try that has 1,709 s but not the full 30 min",
+          "with 1,709 s (28.5 min) or more but less than the full 30 min (a second try after a "
+          "first that failed in 90 or 91 s), its seeds 0 to 3 (`--seeds 4 --first-seed 0`), which "
+          "leaves seed 4 alone (`--seeds 1 --first-seed 4`) to a later try with 1,709 s or more",
+          "but that 9.5 % set a 1M run's chunks against a 10k program's rows",
+          "so eight remain, two of table2's and six of table3's",
+          "TQC's 5-seed block with the full 30 min (or its seeds 0 to 3 with 1,709 s or more)",
+          "plan them: `SPECS=\"table3 tqc 30000 5\" bash tools/gpu_chunk_times.sh`, whose setup "
+          "and end session 56's shorter run did not reach",
+          "time seed 4's block alone next (`SPECS=\"table2 tqc-cvar 30000 1\"`)",
+          "carry `[\".site\", \".assets\"]` on every call, a warm one's too",
           "logged all ten rows, those with updates at 1.221 s per 1k on an H100",
+          "it departed from the plan's 30k and its `RUN_TIMEOUT` of 300 s or more",
+          "That caveat, session 55's, set a 1M run's chunks against a 10k program's rows",
+          "so the 5-seed block would probably have fitted, and the plan names it again for the "
+          "full 30 min",
           "whose rows with updates stepped at 1.221 s per 1k, 1.075 times table2's TQC-CVaR "
-          "rows of a 5-seed block on session 50's H200 (1.135 s)")
-    assert "--seeds 4 --first-seed 0 --no-report  # 540 s a call" in (
+          "rows of a 5-seed block in a program of the same layout on session 50's H200 (1.135 s)")
+    assert "--seeds 5 --first-seed 0 --no-report  # 540 s a call" in (
         ROOT / "docs/results.md").read_text()
     assert "sent 23:32:05" in (d / "call.log").read_text()
 
