@@ -2772,8 +2772,8 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
     c1 = _fails_at_c1(train, 1_000_000)
     assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((112487.25, 41093.78), 0.985)
     # against TQC's same seeds, TQC's 9 and SAAC-MSD's 9
-    f54 = _fails(train54, 1_000_000)
-    tqc = _fails(_run(f"{S51}/tqc/seeds-0-4")[1], 1_000_000) + f54
+    f54, train51 = _fails(train54, 1_000_000), _run(f"{S51}/tqc/seeds-0-4")[1]
+    tqc = _fails(train51, 1_000_000) + f54
     msd = _fails(_run(f"{S55}/saac-msd")[1], 1_000_000)
     paper = {m: PROTOCOLS["table2"].paper_rows()[m][1] for m in ("tqc", "tqc-cvar", "saac-msd")}
     assert (round(mean / statistics.mean(f54), 2), round(_welch(f54, f), 2),
@@ -2799,8 +2799,7 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
     assert [s for s in chunks if all(x > 5_000 for x in chunks[s])] == [
         680_000, 690_000, 700_000]
     by = lambda s: statistics.mean(_fails(train, s))
-    tqc_at = lambda s: [x for t in (_run(f"{S51}/tqc/seeds-0-4")[1], train54)
-                        for x in _fails(t, s)]
+    tqc_at = lambda s: [x for t in (train51, train54) for x in _fails(t, s)]
     assert (by(100_000), statistics.mean(_fails(train54, 100_000)),
             round(statistics.mean(tqc_at(100_000)), 2), by(300_000),
             round(statistics.mean(tqc_at(300_000)), 2), by(610_000), by(700_000) - by(610_000),
@@ -3017,7 +3016,8 @@ def test_session56_times_and_calls_from_the_committed_logs():
             round(slow / 60, 1)) == (25, 1_504, 25.1, 55, 1_652, 27.5)
     cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
     beyond51 = sum(cost51[:3]) - (cost51[0] - walls51[0])
-    med51 = statistics.median(_chunks_at(_tqc_block(S51, "seeds-0-4")[4]).values())
+    count51, wall51, *_, train51 = _tqc_block(S51, "seeds-0-4")
+    med51 = statistics.median(_chunks_at(train51).values())
     more = 99 * med51 * (med / med54 - 1)
     assert (round(med51, 2), round(more), round(1_800 - beyond51 - more)) == (11.79, 82, 108)
     assert (round(1_800 - (held - start), -1), round(1_709 - (held - start), -1)) == (320, 230)
@@ -3047,11 +3047,11 @@ def test_session56_times_and_calls_from_the_committed_logs():
     # a 10k program steps one evaluation slot where a 1M run steps ten (saacjax/loop.py)
     assert (_slots(10_000), _slots(1_000_000)) == (1, 10)
     # the parts' totals
-    counts = [_tqc_block(S51, "seeds-0-4")[0], count54,
+    counts = [count51, count54,
               _runner_seconds(ROOT / "docs/runs" / S55 / "call2.log", "table2", "saac-msd"), count]
     cost55 = _call_costs(ROOT / "docs/runs" / S55 / "call.log")[0]
     devs = [sum(cost51[:3]), sum(cost54[:3]), cost55[2] + cost55[3], held]
-    walls_ = [_tqc_block(S51, "seeds-0-4")[1], wall54,
+    walls_ = [wall51, wall54,
               json.loads((ROOT / "docs/runs" / S55 / "saac-msd/summary.json").read_text())[
                   "wall_time_s"], wall]
     assert (sum(counts), round(sum(counts) / 60, 1), round(sum(walls_), 1), sum(devs),
