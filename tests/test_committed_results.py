@@ -1707,6 +1707,16 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     assert sum(cost[:4]) == 1_746
 
 
+def _one_program_on(exp: pathlib.Path, logs: str, card: str) -> None:
+    """A GPU part's run (``logs`` under the experiment directory ``exp``) ran as one program
+    on ``card`` with the device's CUDA 13 and jax 0.11.2 (its environment.jsonl holds that one
+    record), and the experiment's card.txt names the same card."""
+    env = read_jsonl(exp / logs / "environment.jsonl")
+    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
+        (card, "cuda 13000", "0.11.2")]
+    assert (exp / "card.txt").read_text().strip() == card
+
+
 S51 = "h200-2026-12-22/table2"  # session 51's TQC block of seeds 0-4, to 1M, on an H200
 
 
@@ -1751,10 +1761,7 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path
     assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["num_envs"], cfg["task"]) == (
         "tqc", 0, 5, 100, "quadruped_upright_walk")
     assert (max(train), max(ev), min(ev)) == (1_000_000, 1_000_000, 10_000)
-    env = read_jsonl(d / "tqc/seeds-0-4/environment.jsonl")
-    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
-        ("NVIDIA H200", "cuda 13000", "0.11.2")]
-    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    _one_program_on(d, "tqc/seeds-0-4", "NVIDIA H200")
     assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
     # failures at c = 0.7, against the paper
     last = train[1_000_000]
@@ -2003,10 +2010,7 @@ def test_session53_lost_tqc_block_from_the_committed_logs():
         "run_dir": ("/tmp/res/table2/tqc/seeds-5-8", "/tmp/res/table2/tqc/seeds-0-4"),
         "seed": (5, 0), "seeds": (4, 5)}
     assert (max(train), max(ev), min(ev), len(train)) == (310_000, 210_000, 10_000, 31)
-    env = read_jsonl(d / "tqc/seeds-5-8/environment.jsonl")
-    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
-        ("NVIDIA H200", "cuda 13000", "0.11.2")]
-    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    _one_program_on(d, "tqc/seeds-5-8", "NVIDIA H200")
     assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[5, 4]]
     assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
     assert "taken back for other work before the call finished" in (d / "call2.log").read_text()
@@ -2165,10 +2169,7 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
         "run_dir", "seed", "seeds"}
     assert (cfg["seed"], cfg["seeds"], max(train), max(ev), len(train)) == (
         5, 4, 1_000_000, 1_000_000, 100)
-    env = read_jsonl(d / "tqc/seeds-5-8/environment.jsonl")
-    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
-        ("NVIDIA H200", "cuda 13000", "0.11.2")]
-    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    _one_program_on(d, "tqc/seeds-5-8", "NVIDIA H200")
     assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[5, 4]]
     assert json.loads((d51 / "joined.json").read_text())["joined"][0] == (
         "../../h200-2026-12-24/table2")
@@ -2438,10 +2439,7 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
     assert (cfg["task"], cfg["eval_obs_steps"], cfg["beta_rule"], cfg["num_envs"], cfg["seeds"],
             max(train), max(ev), len(train)) == (
         "quadruped_upright_walk", [], "paper", 100, 9, 1_000_000, 1_000_000, 100)
-    env = read_jsonl(d / "saac-msd/environment.jsonl")
-    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
-        ("NVIDIA H200", "cuda 13000", "0.11.2")]
-    assert (d / "card.txt").read_text().strip() == "NVIDIA H200"
+    _one_program_on(d, "saac-msd", "NVIDIA H200")
     # the 9 seeds at c = 0.7, against the paper
     f = _fails(train, 1_000_000)
     assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
@@ -2754,10 +2752,7 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
         "run_dir", "variant"}
     assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"], max(train),
             max(ev), len(train)) == ("tqc-cvar", 5, 4, [], 1_000_000, 1_000_000, 100)
-    env = read_jsonl(d / "tqc-cvar/seeds-5-8/environment.jsonl")
-    assert [(r["device_kind"], r["platform_version"], r["packages"]["jax"]) for r in env] == [
-        ("NVIDIA H100 80GB HBM3", "cuda 13000", "0.11.2")]
-    assert (d / "card.txt").read_text().strip() == "NVIDIA H100 80GB HBM3"
+    _one_program_on(d, "tqc-cvar/seeds-5-8", "NVIDIA H100 80GB HBM3")
     assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[5, 4]]
     # the 4 seeds at c = 0.7, against the paper
     f = _fails(train, 1_000_000)
