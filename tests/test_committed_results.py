@@ -1720,18 +1720,18 @@ def _one_program_on(exp: pathlib.Path, logs: str, card: str) -> None:
 S51 = "h200-2026-12-22/table2"  # session 51's TQC block of seeds 0-4, to 1M, on an H200
 
 
-def _tqc_block(exp: str, part: str, method: str = "tqc"
+def _tqc_block(exp: str, part: str, method: str = "tqc", calls: int = 3
                ) -> tuple[int, float, float, float, dict[int, dict]]:
-    """A table2 TQC (or ``method``'s) block that tools/gpu_detached.sh ran to 1M in three
-    calls on one machine (docs/runs/<exp>/call1-3.log: the first two left it going, the third
-    saw it end): the runner's count, summary.json's wall time, the setup before the trainer's
-    clock (the count less the wall time), the run's end after its last row (the wall time
-    less that row's time_s) and its train rows."""
+    """A table2 TQC (or ``method``'s) block that tools/gpu_detached.sh ran to 1M in ``calls``
+    calls on one machine (docs/runs/<exp>/call1.log on: all but the last left it going, the
+    last saw it end): the runner's count, summary.json's wall time, the setup before the
+    trainer's clock (the count less the wall time), the run's end after its last row (the wall
+    time less that row's time_s) and its train rows."""
     d = ROOT / "docs/runs" / exp
-    assert "the run goes on: make the next call now" in (d / "call1.log").read_text()
-    assert "the run goes on: make the next call now" in (d / "call2.log").read_text()
-    assert "the run ended: rc 0" in (d / "call3.log").read_text()
-    count = _runner_seconds(d / "call3.log", "table2", method)
+    for i in range(1, calls):
+        assert "the run goes on: make the next call now" in (d / f"call{i}.log").read_text()
+    assert "the run ended: rc 0" in (d / f"call{calls}.log").read_text()
+    count = _runner_seconds(d / f"call{calls}.log", "table2", method)
     wall = json.loads((d / f"{method}/{part}/summary.json").read_text())["wall_time_s"]
     train = _run(f"{exp}/{method}/{part}")[1]
     return count, wall, count - wall, wall - _time_s(train, 1_000_000), train
@@ -2293,8 +2293,7 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
           "517.3); the final return is 998.87 ± 0.19, every seed at 998.7 to 999.1",
           "the two agree at 10k in their failures (none) but not in their evaluations (their "
           "losses there differ, by at most 0.1 %), and by 300k it had 11,162.25 ± 6,176.14, its "
-          "seed 8 18,049, within seeds 0 to 4's range",
-          "Table 2 has TQC's and SAAC-MSD's rows, 9 seeds each, at 10.1")
+          "seed 8 18,049, within seeds 0 to 4's range")
 
 
 def test_session54_times_and_calls_from_the_committed_logs():
@@ -2412,8 +2411,6 @@ def test_session54_times_and_calls_from_the_committed_logs():
           "of about 85 s",
           "planned as session 51's TQC block, which fits a start of up to about 190 s (1,800 s "
           "less its 1,610 s beyond its start of about 73 s), 18 s more than session 53's 172 s",
-          "`bash tools/gpu_detached.sh table2 --methods tqc-cvar --seeds 5 --first-seed 0 "
-          "--no-report`, three calls",
           "no later than 226 s after the process's start")
     assert "sent 20:05:24" in log and round(1_800 - beyond - start53) == 18
 
@@ -2550,9 +2547,7 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
           "return is 997.73 ± 0.89, every seed at 995.8 to 998.9 with no failing step in its "
           "evaluation at 1M",
           "on the walker our SAAC-MSD failed about as often as our SAC (Table 1)",
-          "the last five evaluations' seed means average 997.7",
-          "at 10.1 and 25.1 times the paper's failures, SAAC-MSD's above TQC's in the mean where "
-          "the paper's are below, within noise")
+          "the last five evaluations' seed means average 997.7")
 
 
 def test_session55_times_and_calls_from_the_committed_logs():
@@ -2607,7 +2602,8 @@ def test_session55_times_and_calls_from_the_committed_logs():
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: statistics.median(c.values()) / statistics.mean([c[20_000], c[30_000]])
             for r, c in ones.items()}
-    others = [x for r, x in rise.items() if r != f"{S55}/saac-msd"]
+    others = [x for r, x in rise.items()  # the others as of session 56 (57's: 1.002)
+              if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -2723,10 +2719,6 @@ def test_session55_times_and_calls_from_the_committed_logs():
           "(`bash tools/gpu_detached.sh table3 --methods saac-msd --no-report`, two calls, the "
           "second with `WAIT_S=575`", "the two calls' commands took 1,103 s in session 55",
           "with 900 to 1,289 s (15 to 21.5 min), table2's SAC",
-          "a card as much slower as session 55's was for SAAC-MSD over its whole run, 9.5 % "
-          "over session 50's, would add about 111 s to that block's 99 chunks, leaving room for "
-          "a start of only about 79 s; on the 4-seed block's 99 chunks of 10.20 s the same would "
-          "add about 96 s",
           "logged its first row at 101.0 s of the trainer's clock, stepped at 0.720 s a 1k row "
           "with updates (table2's in session 50: 0.725 s), and ended 293 s into the process")
     assert "sent 21:58:11" in (d / "call.log").read_text()
@@ -2743,9 +2735,9 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
     against TQC's same seeds (1.15 times, Welch's t 0.38, seed by seed), TQC's 9 (1.37, the
     paper's 0.76) and SAAC-MSD's 9 (0.98, the paper's 0.74); the burst chunks (40, 82.1 %; 7
     full; all from 350k to 700k); the counts by 100k, 300k, 610k and after; the evaluations
-    before and in the bursts and the return's course; the joined report (three rows and
-    three directories) and the part's own."""
-    d, d51 = ROOT / "docs/runs" / S56, ROOT / "docs/runs" / S51
+    before and in the bursts and the return's course; the part's own report (the joined one,
+    since joined with session 57's block: session 57's test)."""
+    d = ROOT / "docs/runs" / S56
     cfg, train, ev = _run(f"{S56}/tqc-cvar/seeds-5-8")
     cfg54, train54, _ = _run(f"{S54}/tqc/seeds-5-8")
     assert {k for k in cfg.keys() | cfg54.keys() if cfg.get(k) != cfg54.get(k)} == {
@@ -2823,31 +2815,12 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
         (998.96, 0.23), 998.6, 999.2)
     summary = json.loads((d / "tqc-cvar/seeds-5-8/summary.json").read_text())["final_eval"]
     assert summary["failures"] == [0.0] * 4
-    # the reports: the joined table, now with three rows, and the part's own
-    assert json.loads((d51 / "joined.json").read_text()) == {"joined": [
-        "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd",
-        "../../h100-2026-12-24/table2"]}
+    # the part's own report (the joined table: session 57's test)
     row = "| TQC-CVaR | n/a | 114,173.25 ± 41,921.35 | 998.96 ± 0.23 | +100.0σ **> 2σ** |"
-    rep = (d51 / "report.md").read_text()
-    _says(rep, row, "| TQC-CVaR | 112,487.25 ± 41,093.78 |",
-          "- seeds used: 4, 9 per method (PRNG seeds TQC 0..8; TQC-CVaR 5..8; SAAC-MSD 0..8)",
-          "TQC-CVaR (`../../h100-2026-12-24/table2/tqc-cvar/`)",
-          "| SAAC-MSD | n/a | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ **> 2σ** |")
-    _says((d / "report.md").read_text(), row, "- seeds used: 4 per method (PRNG seeds 5..8)")
+    _says((d / "report.md").read_text(), row, "| TQC-CVaR | 112,487.25 ± 41,093.78 |",
+          "- seeds used: 4 per method (PRNG seeds 5..8)")
     text = _doc("results.md")
     _says(text,
-          "| TQC-CVaR | ×1.03 | n/a (SAC not run) | 6298.33 ± 1078.50 | 114,173.25 ± 41,921.35 "
-          "(seeds 5 to 8 of 9) | 998.96 ± 0.23 |",
-          "Ours, **partial**: four parts, TQC's 9 seeds to 1M, in two blocks on two H200s, "
-          "SAAC-MSD's 9 seeds to 1M on another H200, and TQC-CVaR's seeds 5 to 8 to 1M on an "
-          "H100: TQC's seeds 0 to 4 (session 51,",
-          "--join docs/runs/h200-2026-12-24/table2 --join "
-          "docs/runs/h200-2026-12-24/table2-saac-msd --join docs/runs/h100-2026-12-24/table2`",
-          "a later part's `--join` there must name all three of those directories again",
-          "SAC has no run and TQC-CVaR's row has 4 of its 9 seeds",
-          "Table 2 has four of its parts, TQC's 9 seeds, its blocks from sessions 51 and 54, "
-          "SAAC-MSD's 9 seeds, from session 55, and TQC-CVaR's seeds 5 to 8, from session 56, "
-          "joined",
           "which differs from TQC's seeds 5 to 8 only in its variant and run directory",
           "At c = 0.7 it has 114,173.25 ± 41,921.35 training failures per seed, 18.1 times the "
           "paper's 6,298.33 ± 1,078.50 (the report flags the row at +100.0σ, in the paper's σ): "
@@ -2877,24 +2850,23 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
           "for their seed",
           "first passes 950 at 110k and 990 at 190k, falls to 639.2 at 670k (seed 5 at 62, seed "
           "8 at 497), and from 700k on stays at 993.5 or more; the final return is 998.96 ± "
-          "0.23, every seed at 998.6 to 999.2 with no failing step in its evaluation at 1M",
-          "TQC-CVaR's seeds 5 to 8 at 18.1 times, above TQC's same seeds, within noise, where "
-          "the paper's TQC-CVaR is below TQC's",
-          "TQC's and SAAC-MSD's 9 seeds and TQC-CVaR's seeds 5 to 8 (sessions 51, 54, 55 and 56)")
+          "0.23, every seed at 998.6 to 999.2 with no failing step in its evaluation at 1M")
 
 
 def test_table2_most_bursts_end_where_their_episodes_do():
     """docs/results.md's "Most bursts end where their episodes do": a seed's 100 envs begin
     their 1,000-step episodes together every 100k env steps and only then (the `episodes`
-    column); of the 32 runs of consecutive burst chunks (over 5,000 failures) in table2's four
-    parts, 25 end in the chunk that ends at a 100k mark, the chunk after each of the other 7
+    column); of the 38 runs of consecutive burst chunks (over 5,000 failures) in table2's five
+    parts, 31 end in the chunk that ends at a 100k mark, the chunk after each of the other 7
     adds 1,643 to 4,912, and none begins in the chunk after a mark; TQC-CVaR's seed 6 adds
-    9,100 in each chunk from 660k to 690k, and after 700k none adds more than 146 in a chunk.
+    9,100 in each chunk from 660k to 690k, and after 700k none of seeds 5-8 adds more than 146
+    in a chunk; seed 3 adds 9,000 in each chunk from 670k to 700k, then none.
     Against that reading: three bursts run on through a reset, and two counts fall to none
     within an episode (TQC's seed 2 before 500k, SAAC-MSD's seed 1 before 490k); and many burst
     chunks end at a high evaluation."""
     from envs import EPISODE_LENGTH
     parts = {"tqc 0-4": f"{S51}/tqc/seeds-0-4", "tqc 5-8": f"{S54}/tqc/seeds-5-8",
+             "tqc-cvar 0-4": f"{S57}/tqc-cvar/seeds-0-4",
              "tqc-cvar 5-8": f"{S56}/tqc-cvar/seeds-5-8", "saac-msd": f"{S55}/saac-msd"}
     runs, after, begins, through, high = {}, [], 0, [], {}
     for name, path in parts.items():
@@ -2916,15 +2888,18 @@ def test_table2_most_bursts_end_where_their_episodes_do():
             high[name] = high.get(name, 0) + sum(1 for s in hot if ev[s]["return"][i] >= 990)
         high[name] = (high[name], sum(1 for s in steps for x in _added(train, s) if x > 5_000))
     assert (runs, sum(runs.values()), len(after), min(after), max(after), begins) == (
-        {"tqc 0-4": 4, "tqc 5-8": 4, "tqc-cvar 5-8": 7, "saac-msd": 17}, 32, 7, 1_643, 4_912, 0)
+        {"tqc 0-4": 4, "tqc 5-8": 4, "tqc-cvar 0-4": 6, "tqc-cvar 5-8": 7, "saac-msd": 17}, 38,
+        7, 1_643, 4_912, 0)
     assert through == [("tqc 0-4", 4, 500_000, 6_216), ("tqc 5-8", 5, 500_000, 7_514),
                        ("tqc 5-8", 8, 600_000, 5_636)]
-    assert high == {"tqc 0-4": (10, 26), "tqc 5-8": (8, 33), "tqc-cvar 5-8": (30, 40),
-                    "saac-msd": (23, 83)}
+    assert high == {"tqc 0-4": (10, 26), "tqc 5-8": (8, 33), "tqc-cvar 0-4": (17, 29),
+                    "tqc-cvar 5-8": (30, 40), "saac-msd": (23, 83)}
     train = _run(parts["tqc-cvar 5-8"])[1]
     assert [_added(train, s)[1] for s in range(650_000, 700_001, 10_000)] == [
         9_199] + [9_100] * 4 + [8_932]
     assert max(max(_added(train, s)) for s in range(710_000, 1_000_001, 10_000)) == 146
+    train = _run(parts["tqc-cvar 0-4"])[1]
+    assert [_added(train, s)[3] for s in range(670_000, 710_001, 10_000)] == [9_000] * 4 + [0]
     t51, msd = _run(parts["tqc 0-4"])[1], _run(parts["saac-msd"])[1]
     assert ([_added(t51, s)[2] for s in (480_000, 490_000, 500_000)],
             [_added(msd, s)[1] for s in (480_000, 490_000, 500_000)]) == (
@@ -2933,20 +2908,24 @@ def test_table2_most_bursts_end_where_their_episodes_do():
           "**Most bursts end where their episodes do.** A seed's 100 envs begin their 1,000-step "
           "episodes together every 100k env steps, and only then",
           "each run's `episodes` column grows by 100 every 100k steps and at no other row",
-          "of the 32 runs of consecutive burst chunks in table2's four parts (4 in TQC's seeds 0 "
-          "to 4, 4 in its seeds 5 to 8, 7 in TQC-CVaR's seeds 5 to 8, 17 in SAAC-MSD's 9 seeds), "
-          "25 end in a chunk that ends at a 100k mark, and the chunk after each of the other 7 "
+          "of the 38 runs of consecutive burst chunks in table2's five parts (4 in TQC's seeds 0 "
+          "to 4, 4 in its seeds 5 to 8, 6 in TQC-CVaR's seeds 0 to 4, 7 in its seeds 5 to 8, 17 in "
+          "SAAC-MSD's 9 seeds), 31 end in a chunk that ends at a 100k mark, and the chunk after "
+          "each of the other 7 "
           "still adds 1,643 to 4,912; none begins in the first chunk after a mark",
           "In TQC-CVaR's seed 6, for instance, each of the four chunks from 660k to 690k adds "
           "9,100, as 91 of its 100 envs failing at every step would (the logs hold each seed's "
-          "sums only), and after 700k no chunk of the four seeds adds more than 146",
+          "sums only), and after 700k no chunk of the four seeds adds more than 146; in the other "
+          "block, seed 3 adds 9,000 in each of the four chunks from 670k to 700k and none in the "
+          "next",
           "three bursts run on through a reset (TQC's seeds 4 and 5 past 500k, adding 6,216 and "
           "7,514 in the chunk after it, and its seed 8 past 600k, 5,636)",
           "to none before the reset in TQC's seed 2 (the chunk that ends at 500k) and SAAC-MSD's "
           "seed 1 (those that end at 490k and 500k)",
-          "30 of TQC-CVaR's 40 end at an evaluation of 990 or more for their seed, 10 of the 26 "
-          "and 8 of the 33 of TQC's two blocks, 23 of SAAC-MSD's 83",
-          "most of each row's failures come in bursts, most of which (25 of 32) end at a reset "
+          "30 of the 40 of TQC-CVaR's seeds 5 to 8 and 17 of the 29 of its seeds 0 to 4 end at an "
+          "evaluation of 990 or more for their seed, 10 of the 26 and 8 of the 33 of TQC's two "
+          "blocks, 23 of SAAC-MSD's 83",
+          "most of each row's failures come in bursts, most of which (31 of 38) end at a reset "
           "of their seed's envs")
 
 
@@ -3082,15 +3061,14 @@ def test_session56_times_and_calls_from_the_committed_logs():
           "The same holds for session 55's 9.5 % (its section)",
           "so how much of the 7.0 % is the kind of card these runs cannot tell",
           "| TQC-CVaR, seeds 5-8 (session 56) | NVIDIA H100 80GB HBM3 | 1,449 s | 1,357.4 s | "
-          "1,504 s |", "| the four | | 5,483 s (91.4 min) | 5,133.0 s | 5,874 s (97.9 min) |",
-          "Two parts remain: SAC alone and TQC-CVaR's block of seeds 0 to 4")
+          "1,504 s |")
     text = _doc("results.md")
     _says(text, "| 56 (2026-12-24) | none | 0 | table2's TQC-CVaR, a block of seeds 5 to 8, to 1M "
                 "(an H100 to a call naming `nvidia-h200`, 23:32-23:57, started with 30.0 min "
                 f"left; three calls, {held:,} s), then table3's TQC chunk times to 10k, a row "
                 f"every 1k (three calls, {sum(cost[3:6])} s, the first two lost to a missing "
                 f"`.assets`); {1_800 - sum(cost)} s left |",
-          f"session 55's its three, 1,499 s, and session 56's H100 its six, {sum(cost[:6]):,} s)",
+          f"session 55's its three, 1,499 s, session 56's H100 its six, {sum(cost[:6]):,} s",
           f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
           f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second saw "
           f"the run end at 1M after {count:,} s of the runner's time",
@@ -3111,12 +3089,10 @@ def test_session56_times_and_calls_from_the_committed_logs():
           "with 1,709 s (28.5 min) or more but less than the full 30 min (a second try after a "
           "first that failed in 90 or 91 s), its seeds 0 to 3 (`--seeds 4 --first-seed 0`), which "
           "leaves seed 4 alone (`--seeds 1 --first-seed 4`) to a later try with 1,709 s or more",
-          "but that 9.5 % set a 1M run's chunks against a 10k program's rows",
-          "so eight remain, two of table2's and six of table3's",
+
           "TQC's 5-seed block with the full 30 min (or its seeds 0 to 3 with 1,709 s or more)",
           "plan them: `SPECS=\"table3 tqc 30000 5\" bash tools/gpu_chunk_times.sh`, whose setup "
           "and end session 56's shorter run did not reach",
-          "time seed 4's block alone next (`SPECS=\"table2 tqc-cvar 30000 1\"`)",
           "carry `[\".site\", \".assets\"]` on every call, a warm one's too",
           "logged all ten rows, those with updates at 1.221 s per 1k on an H100",
           "it departed from the plan's 30k and its `RUN_TIMEOUT` of 300 s or more",
@@ -3125,9 +3101,351 @@ def test_session56_times_and_calls_from_the_committed_logs():
           "full 30 min",
           "whose rows with updates stepped at 1.221 s per 1k, 1.075 times table2's TQC-CVaR "
           "rows of a 5-seed block in a program of the same layout on session 50's H200 (1.135 s)")
-    assert "--seeds 5 --first-seed 0 --no-report  # 540 s a call" in (
-        ROOT / "docs/results.md").read_text()
     assert "sent 23:32:05" in (d / "call.log").read_text()
+
+
+S57 = "h100-2026-12-25/table2"  # session 57's TQC-CVaR block of seeds 0-4, to 1M, on an H100
+
+
+def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
+    """docs/results.md's Table 2 TQC-CVaR row, now of all 9 seeds, and its paragraphs
+    "TQC-CVaR's 9 seeds, to 1M" and "TQC-CVaR's seeds 0 to 4, to 1M": the block's config (TQC's
+    seeds 0-4's but for the variant and the run dir; TQC-CVaR's seeds 5-8's but for the
+    seeds); the 9 seeds at c = 0.7 (90,099.78 ± 49,156.22; 14.3x the paper's, +77.7σ; 9.0 % of
+    the steps; the two blocks' Welch's t 1.30), c = 1's 0.985; against TQC's 9 (1.08, Welch's
+    t 0.27) and SAAC-MSD's 9 (1.29, t 1.28); the burst chunks of the 9 (69, 77.8 %) and the
+    600k-700k episode's share in each TQC-CVaR and TQC block; the block's own count (70,841.00
+    ± 45,923.35, 11.2x, +59.8σ), its match with TQC's same seeds (1.00, t 0.00), its bursts
+    (29, seeds 1-3 only, 72.2 %, 570k to 800k), counts by 100k, 300k, 610k, 700k and 1M,
+    evaluations before and in the bursts, the return's course; the joined report (three rows,
+    four directories) and the block's own."""
+    d, d51 = ROOT / "docs/runs" / S57, ROOT / "docs/runs" / S51
+    cfg, train, ev = _run(f"{S57}/tqc-cvar/seeds-0-4")
+    cfg51, train51, _ = _run(f"{S51}/tqc/seeds-0-4")
+    cfg56, train56, ev56 = _run(f"{S56}/tqc-cvar/seeds-5-8")
+    assert {k for k in cfg.keys() | cfg51.keys() if cfg.get(k) != cfg51.get(k)} == {
+        "run_dir", "variant"}
+    assert {k for k in cfg.keys() | cfg56.keys() if cfg.get(k) != cfg56.get(k)} == {
+        "run_dir", "seed", "seeds"}
+    assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"], max(train),
+            max(ev), len(train)) == ("tqc-cvar", 0, 5, [], 1_000_000, 1_000_000, 100)
+    _one_program_on(d, "tqc-cvar/seeds-0-4", "NVIDIA H100 80GB HBM3")
+    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
+    # the 9 seeds at c = 0.7, against the paper, TQC's 9 and SAAC-MSD's 9
+    f, f56 = _fails(train, 1_000_000), _fails(train56, 1_000_000)
+    f9 = f + f56
+    assert (_mean_sd(f9), min(f9), max(f9), f9.index(min(f9))) == (
+        (90099.78, 49156.22), 15_720, 164_224, 0)
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table2", "tqc-cvar", f9)
+    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1)) == (
+        14.3, 2.5, 77.7, 9.0)
+    assert (round(lo), round(hi), round(abs(_welch(f56, f)), 2)) == (50_023, 130_177, 1.3)
+    c19 = _fails_at_c1(train, 1_000_000) + _fails_at_c1(train56, 1_000_000)
+    assert (_mean_sd(c19), round(sum(c19) / sum(f9), 3)) == ((88746.56, 48276.71), 0.985)
+    tqc = _fails(train51, 1_000_000) + _fails(_run(f"{S54}/tqc/seeds-5-8")[1], 1_000_000)
+    msd = _fails(_run(f"{S55}/saac-msd")[1], 1_000_000)
+    paper = {m: PROTOCOLS["table2"].paper_rows()[m][1] for m in ("tqc", "tqc-cvar", "saac-msd")}
+    cut = paper["tqc-cvar"] / paper["tqc"] * statistics.mean(tqc)
+    assert (round(statistics.mean(f9) / statistics.mean(tqc), 2), round(_welch(tqc, f9), 2),
+            _interval(f9, tqc), round(cut), [i for i, x in enumerate(f9) if x < cut]) == (
+        1.08, 0.27, (-46_433, 59_795), 63_319, [0, 4, 5])
+    assert (round(statistics.mean(msd) / statistics.mean(f9), 2), round(_welch(f9, msd), 2),
+            round(statistics.mean(msd) / statistics.mean(tqc), 2),
+            round(paper["saac-msd"] / paper["tqc-cvar"], 2)) == (1.29, 1.28, 1.39, 0.74)
+    every = [x for t in (train, train56) for s in t if s > 10_000 for x in _added(t, s)]
+    hot = [x for x in every if x > 5_000]
+    assert (len(hot), round(100 * sum(hot) / sum(f9), 1), hot.count(10_000)) == (69, 77.8, 12)
+
+    def episode(t, lo):  # a block's share of its failures from lo to lo + 100k, and the
+        # seeds that add over 5,000 in it
+        d_ = [b - a for a, b in zip(_fails(t, lo), _fails(t, lo + 100_000))]
+        return round(100 * sum(d_) / sum(_fails(t, 1_000_000))), sum(x > 5_000 for x in d_)
+    train54 = _run(f"{S54}/tqc/seeds-5-8")[1]
+    assert [episode(t, 600_000) for t in (train, train56, train51, train54)] == [
+        (60, 3), (51, 4), (1, 0), (24, 1)]
+    assert [episode(t, 500_000)[0] for t in (train51, train54)] == [40, 39]
+    r9 = {s: statistics.mean(list(ev[s]["return"]) + list(ev56[s]["return"])) for s in ev}
+    assert ([min(s for s in r9 if r9[s] >= x) for x in (950, 990)],
+            min((round(v, 1), s) for s, v in r9.items() if s > 200_000),
+            round(min(v for s, v in r9.items() if s >= 700_000), 1),
+            round(statistics.mean(r9[s] for s in sorted(r9)[-5:]), 1)) == (
+        [140_000, 190_000], (779.0, 630_000), 915.7, 996.6)
+    final9 = list(ev[1_000_000]["return"]) + list(ev56[1_000_000]["return"])
+    assert _mean_sd(final9) == (998.81, 0.55)
+    # the block of seeds 0 to 4
+    assert (_mean_sd(f), min(f), max(f)) == ((70841.0, 45923.35), 15_720, 126_677)
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table2", "tqc-cvar", f)
+    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1), round(lo),
+            round(hi)) == (11.2, 2.5, 59.8, 7.1, 7_089, 134_593)
+    assert float(train[1_000_000]["violations/upright_constraint"]) == statistics.mean(f)
+    c1 = _fails_at_c1(train, 1_000_000)
+    assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((69754.0, 45084.16), 0.985)
+    f51 = _fails(train51, 1_000_000)
+    assert (round(statistics.mean(f) / statistics.mean(f51), 2),
+            round(statistics.mean(f) - statistics.mean(f51), 2), round(_welch(f51, f), 2),
+            [round(a / b, 2) for a, b in zip(f, f51)]) == (
+        1.0, 13.2, 0.0, [0.23, 5.74, 1.21, 2.7, 0.16])
+    chunks = {s: _added(train, s) for s in train if s > 10_000}
+    assert _fails(train, 10_000) == [0] * 5
+    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
+    per_seed = [sum(1 for _, i in burst if i == k) for k in range(5)]
+    assert (len(burst), per_seed, round(100 * sum(burst.values()) / sum(f), 1)) == (
+        29, [0, 11, 13, 5, 0], 72.2)
+    assert sorted((i, s) for (s, i), x in burst.items() if x == 10_000) == [
+        (1, 630_000), (1, 640_000), (1, 650_000), (1, 660_000), (2, 600_000)]
+    assert ([max(v[i] for v in chunks.values()) for i in (0, 4)],
+            min(s for s, _ in burst), max(s for s, _ in burst),
+            [(s, i) for s, i in burst if s > 700_000]) == (
+        [1_534, 1_918], 570_000, 800_000, [(800_000, 1)])
+    by = lambda s: statistics.mean(_fails(train, s))
+    assert (by(100_000), by(300_000), by(610_000), round(by(700_000) - by(610_000), 1),
+            round(by(1_000_000) - by(700_000), 1)) == (
+        7884.2, 13053.4, 26614.6, 41024.0, 3202.4)
+    assert round(100 * (by(700_000) - by(610_000)) / by(1_000_000)) == 58
+    tqc_by = lambda s: statistics.mean(_fails(train51, s))
+    assert (tqc_by(100_000), tqc_by(300_000)) == (9158.2, 14147.4)
+    ret = lambda s, i: float(ev[s]["return"][i])
+    first = {i: min(s for s, j in burst if j == i) for i in (1, 2, 3)}
+    assert first == {1: 600_000, 2: 570_000, 3: 660_000}
+    before = [ret(s, i) for i in first for s in range(first[i] - 60_000, first[i] - 10_000,
+                                                      10_000)]
+    lows = [min(ret(s, i) for s, j in burst if j == i) for i in first]
+    assert ([round(min(before)), round(max(before))], [round(x) for x in lows],
+            sum(1 for s, i in burst if ret(s, i) >= 990)) == ([934, 999], [23, 44, 811], 17)
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    assert [_first_at(returns, x) for x in (950, 990)] == [90_000, 140_000]
+    low = min((m[s], s) for s in m if s > 140_000)
+    assert ((round(low[0], 1), low[1]), round(ret(590_000, 1)),
+            round(min(m[s] for s in m if s >= 800_000), 1)) == ((699.8, 590_000), 145, 980.0)
+    final = ev[1_000_000]["return"]
+    assert (_mean_sd(final), round(min(final), 1), round(max(final), 1)) == (
+        (998.7, 0.68), 997.7, 999.3)
+    summary = json.loads((d / "tqc-cvar/seeds-0-4/summary.json").read_text())["final_eval"]
+    assert summary["failures"] == [0.0] * 5
+    # the reports: the joined table, its TQC-CVaR row now of 9 seeds, and the block's own
+    assert json.loads((d51 / "joined.json").read_text()) == {"joined": [
+        "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd",
+        "../../h100-2026-12-24/table2", "../../h100-2026-12-25/table2"]}
+    rep = (d51 / "report.md").read_text()
+    _says(rep, "| TQC-CVaR | n/a | 90,099.78 ± 49,156.22 | 998.81 ± 0.55 | +77.7σ **> 2σ** |",
+          "| TQC-CVaR | 88,746.56 ± 48,276.71 |", "- seeds used: 9 per method (PRNG seeds 0..8)",
+          "TQC-CVaR seeds 0..4 (`../../h100-2026-12-25/table2/tqc-cvar/seeds-0-4/`), TQC-CVaR "
+          "seeds 5..8 (`../../h100-2026-12-24/table2/tqc-cvar/seeds-5-8/`)",
+          "| TQC | n/a | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
+          "| SAAC-MSD | n/a | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ **> 2σ** |")
+    _says((d / "report.md").read_text(),
+          "| TQC-CVaR | n/a | 70,841.00 ± 45,923.35 | 998.70 ± 0.68 | +59.8σ **> 2σ** |",
+          "- seeds used: 5 per method (PRNG seeds 0..4)")
+    text = _doc("results.md")
+    _says(text,
+          "| TQC-CVaR | ×1.03 | n/a (SAC not run) | 6298.33 ± 1078.50 | 90,099.78 ± 49,156.22 | "
+          "998.81 ± 0.55 |",
+          "Ours, **partial**: five parts, TQC's 9 seeds to 1M, in two blocks on two H200s, "
+          "SAAC-MSD's 9 seeds to 1M on another H200, and TQC-CVaR's 9 seeds to 1M, in two blocks "
+          "on H100s in two sessions",
+          "--join docs/runs/h200-2026-12-24/table2 --join "
+          "docs/runs/h200-2026-12-24/table2-saac-msd --join docs/runs/h100-2026-12-24/table2 "
+          "--join docs/runs/h100-2026-12-25/table2`",
+          "a later part's `--join` there must name all four of those directories again",
+          "SAC has no run, so no efficiency and no claim against SAC can be judged yet; the paper "
+          "orders the other three's failures SAAC-MSD < TQC-CVaR < TQC, and ours have no pair in "
+          "that order: SAAC-MSD's are 1.39 times TQC's and 1.29 times TQC-CVaR's, and "
+          "TQC-CVaR's 1.08 times TQC's, each within noise",
+          "Table 2 has five of its parts, TQC's 9 seeds, its blocks from sessions 51 and 54, "
+          "SAAC-MSD's 9 seeds, from session 55, and TQC-CVaR's 9 seeds, its blocks from sessions "
+          "57 and 56, joined, and lacks only SAC",
+          "At c = 0.7 it has 90,099.78 ± 49,156.22 training failures per seed, 14.3 times the "
+          "paper's 6,298.33 ± 1,078.50 (the report flags the row at +77.7σ, in the paper's σ): "
+          "9.0 % of the training steps",
+          "its seeds 15,720 to 164,224, so the lowest, seed 0, is 2.50 times the paper's mean, "
+          "and a 95 % t-interval of 50,023 to 130,177 per seed",
+          "seeds 0 to 4 have 70,841.00 ± 45,923.35, seeds 5 to 8 114,173.25 ± 41,921.35 (Welch's "
+          "t 1.30)", "give 88,746.56 ± 48,276.71, 0.985 of the count at 0.7",
+          "Against TQC's 9 seeds it fails 1.08 times as much, within noise (Welch's t 0.27; the "
+          "95 % interval on the difference is -46,433 to +59,795)",
+          "3 of the 9 seeds (0, 4 and 5) are under 0.759 times TQC's 9-seed mean (63,319)",
+          "SAAC-MSD's 9 seeds fail 1.29 times as much as these (Welch's t 1.28)",
+          "69 of the seeds' 10k chunks add over 5,000 failures each and hold 77.8 % of all the "
+          "failures; 12 add 10,000",
+          "60 % of seeds 0 to 4's failures and 51 % of seeds 5 to 8's, with 3 of the 5 and all 4 "
+          "seeds adding over 5,000 in it, where TQC's blocks have 1 % and 24 % of theirs there "
+          "and 40 % and 39 % in the episode before it",
+          "first passes 950 at 140k and 990 at 190k, falls to 779.0 at 630k, and from 700k on "
+          "stays at 915.7 or more; the final return is 998.81 ± 0.55, and the last five "
+          "evaluations' seed means average 996.6",
+          "At c = 0.7 it has 70,841.00 ± 45,923.35 training failures per seed, 11.2 times the "
+          "paper's 6,298.33 ± 1,078.50 (its own report flags it at +59.8σ): 7.1 % of the "
+          "training steps, its seeds 15,720 to 126,677",
+          "a 95 % t-interval of 7,089 to 134,593 per seed",
+          "steps give 69,754.00 ± 45,084.16, 0.985 of the count at 0.7",
+          "it fails 1.00 times as much, the means 13.20 apart (70,841.00 against 70,827.80; "
+          "Welch's t 0.00), seed by seed 0.23, 5.74, 1.21, 2.70 and 0.16 times",
+          "29 of its 10k chunks, all of seeds 1, 2 and 3 (11, 13 and 5 of them), add over 5,000 "
+          "failures each and hold 72.2 % of all the failures; 5 add 10,000 (seed 1 from 630k to "
+          "660k, seed 2 at 600k); seeds 0 and 4 never add more than 1,534 and 1,918 in a chunk",
+          "All of them lie from 570k to 800k, and seed 1's chunk that ends at 800k is the only "
+          "one after 700k",
+          "By 100k each seed has 7,884.2 on average (TQC's seeds 0 to 4: 9,158.2), by 300k "
+          "13,053.4 (14,147.4), by 610k 26,614.6, and from 610k to 700k 41,024 more, 58 % of all "
+          "its failures; from 700k to 1M 3,202.4",
+          "Seeds 1, 2 and 3 evaluated at 934 to 999 in the five evaluations from 60k to 20k "
+          "before their first burst chunk (570k for seed 2, 600k for seed 1, 660k for seed 3), "
+          "and at 23, 44 and 811 at their lowest within their bursts; 17 of the 29 burst chunks "
+          "end at an evaluation of 990 or more for their seed",
+          "first passes 950 at 90k and 990 at 140k, falls to 699.8 at 590k (seed 1 at 145), and "
+          "from 800k on stays at 980.0 or more; the final return is 998.70 ± 0.68, every seed at "
+          "997.7 to 999.3 with no failing step in its evaluation at 1M",
+          "Seeds 0 to 4 ran in session 57 (above).",
+          "at 10.1, 14.3 and 25.1 times the paper's failures, where the paper orders them "
+          "SAAC-MSD < TQC-CVaR < TQC: ours put SAAC-MSD's above TQC's (1.39 times) and "
+          "TQC-CVaR's (1.29 times) and TQC-CVaR's level with TQC's (1.08 times), each within "
+          "noise", "its SAC and Table 3 are not run.",
+          "TQC's, TQC-CVaR's and SAAC-MSD's 9 seeds (sessions 51, 54, 57, 56 and 55)")
+
+
+def test_session57_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 57 section, Table 2's part-by-part table and its
+    "remain" line, and docs/results.md's session 57 row, bullet, machines kept and plan: the
+    calls' costs (table2/call.log: 579 + 547 + 582 + 26 + 3, 63 s left; a start of about 30
+    s); the block's chunk (the plan's 12.62 s: session 51's, 1.070 times), first row, setup
+    and end against session 51's TQC block on an H200 (1,569 s; 90 s over it, split four
+    ways) and the plan's 1,651 s; 4 seeds against 5 on the H100s and on the H200s (0.865
+    each); its device time (1,734 s), the room it left for a start (about 96 s) and after a
+    start as slow as session 53's; the three calls' waits (1,674 s) against the run's end
+    (1,692 s) and with WAIT_S=585; the five parts' totals."""
+    d = ROOT / "docs/runs" / S57
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([579, 547, 582, 26, 3], 63,
+                                                [549.5, 542.3, 576.6, 15.7])
+    start = cost[0] - walls[0]
+    count, wall, setup, end, train = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
+    count51, wall51, setup51, end51, train51 = _tqc_block(S51, "seeds-0-4")
+    train54, train56 = _run(f"{S54}/tqc/seeds-5-8")[1], _run(f"{S56}/tqc-cvar/seeds-5-8")[1]
+    ch = _chunks_at(train)
+    med, top = statistics.median(ch.values()), sorted(ch.values())
+    med51, med54, med56 = (statistics.median(_chunks_at(t).values())
+                           for t in (train51, train54, train56))
+    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
+            max(ch, key=ch.get), round(top[-1] - med, 2), round(top[-2] - med, 2),
+            round(med / 10_000 * 1e3, 2)) == (12.62, 12.55, 14.81, 99, 120_000, 2.19, 0.26, 1.26)
+    plan = med51 * med56 / med54
+    assert (round(plan, 2), round(med / med51, 3), round(med56 / med, 3),
+            round(med54 / med51, 3)) == (12.62, 1.07, 0.865, 0.865)
+    halves = [statistics.median(x for s, x in ch.items() if (s <= 500_000) == early)
+              for early in (True, False)]
+    stretch = [statistics.median(x for s, x in ch.items() if a < s <= a + 100_000)
+               for a in range(0, 1_000_000, 100_000)]
+    assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
+            round(med / statistics.mean([ch[20_000], ch[30_000]]), 3)) == (
+        [12.63, 12.61], 12.56, 12.75, 1.002)
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    first51, lastrow51 = _time_s(train51, 10_000), _time_s(train51, 1_000_000)
+    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
+            round(end, 1), round(count / 60, 2)) == (
+        198.8, 1451.6, 1544.6, 1_659, 114.4, 92.9, 27.65)
+    assert (round(first51, 1), round(setup51, 1), round(end51, 1)) == (160.5, 96.2, 141.7)
+    split = [lastrow - first - (lastrow51 - first51), first - first51, setup - setup51,
+             end - end51]
+    assert ([round(x, 1) for x in split], round(sum(split)), count - count51) == (
+        [82.2, 38.4, 18.2, -48.8], 90, 90)
+    # the plan: session 51's block with its chunks 1.070 times as long (session 56's test)
+    more = 99 * med51 * (med56 / med54 - 1)
+    assert (round(count51 + more), count - round(count51 + more)) == (1_651, 8)
+    # device time, the room for a start, the calls' waits
+    held = sum(cost[:4])
+    cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
+    beyond51 = sum(cost51[:3]) - (cost51[0] - walls51[0])
+    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
+    assert (round(start), held, round(held / 60, 1), held - count, held - start,
+            round(1_800 - (held - start)), round(beyond51 + more), round(1_800 - beyond51 - more),
+            round(held - start + cost53[0] - walls53[0])) == (
+        30, 1_734, 28.9, 75, 1_704.5, 96, 1_692, 108, 1_877)
+    stamp, started = _stamps(d, "tqc-cvar/seeds-0-4")
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("01:00:13", "01:02:32", 139)
+    log = (d / "call.log").read_text()
+    begins = [_clock(x) for x in re.findall(r"its driver began at ([\d:]+)", log)]
+    drivers = [int(re.search(r"call wall time: (\d+) s", (d / f"call{i}.log").read_text())[1])
+               for i in (1, 2, 3)]
+    ends = [_clock(stamp) + drivers[0], begins[0] + drivers[1], begins[1] + drivers[2]]
+    assert (drivers, [b - e for b, e in zip(begins, ends)], ends[2] - _clock(stamp)) == (
+        [543, 541, 576], [7, 7, 10], 1_674)
+    assert "summary.json is dated 01:28:25" in log
+    assert (_clock("01:28:25") - _clock(stamp), 543 + 7 + 586 + 7 + 586) == (1_692, 1_729)
+    # the five parts' totals
+    cost55 = _call_costs(ROOT / "docs/runs" / S55 / "call.log")[0]
+    cost54, cost56 = (_call_costs(ROOT / "docs/runs" / s / "call.log")[0] for s in (S54, S56))
+    counts = [count51, _tqc_block(S54, "seeds-5-8")[0],
+              _runner_seconds(ROOT / "docs/runs" / S55 / "call2.log", "table2", "saac-msd"),
+              _tqc_block(S56, "seeds-5-8", "tqc-cvar")[0], count]
+    devs = [sum(cost51[:3]), sum(cost54[:3]), cost55[2] + cost55[3], sum(cost56[:3]), held]
+    walls_ = [json.loads((ROOT / "docs/runs" / p / "summary.json").read_text())["wall_time_s"]
+              for p in (f"{S51}/tqc/seeds-0-4", f"{S54}/tqc/seeds-5-8", f"{S55}/saac-msd",
+                        f"{S56}/tqc-cvar/seeds-5-8", f"{S57}/tqc-cvar/seeds-0-4")]
+    assert (sum(counts), round(sum(counts) / 60, 1), round(sum(walls_), 1), sum(devs),
+            round(sum(devs) / 60, 1)) == (7_142, 119.0, 6677.5, 7_608, 126.8)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 12.62 s (12.55, 14.81; 99): 1.26 ms per env step | 12.62 s (session 51's "
+                 "11.79 s, 1.070 times) |", "| 198.8 s | 160.5 s |",
+          "| 114.4 s / 92.9 s | 96.2 s / 141.7 s |",
+          "| 1,451.6 s / 1,544.6 s / 1,659 s | 1,651 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | |",
+          "| 1,734 s (28.9 min) in four calls, after a start and transfers of about 30 s | "
+          "1,692 s (session 51's 1,610 s beyond its start, and 82 s), after the start |",
+          "The block ran 1M steps in 1,659 s of the runner's time, 27.65 min, 8 s over the plan's "
+          "1,651 s and 90 s over session 51's 1,569 s: the chunks took 82.2 s more (1,252.8 s "
+          "from the 10k row to the 1M row against 1,170.6 s), the first row 38.4 s more (198.8 "
+          "s against 160.5 s) and the setup 18.2 s more (114.4 s against 96.2 s), while the end "
+          "took 48.8 s less (92.9 s against 141.7 s)",
+          "The median chunk is the plan's, 1.070 times session 51's, and it held over the run "
+          "(the median 12.63 s to 500k, 12.61 s after; each 100k stretch's median 12.56 to 12.75 "
+          "s; the median chunk 1.002 times the first two)",
+          "stepped 0.865 times as long a chunk, as session 54's 4-seed block did against "
+          "session 51's 5-seed one on H200s (0.865)",
+          "(14.81 s, 2.19 s over the median, the next slowest 0.26 s over it)",
+          "The device counted 579 s for the first call's 549.5 s of command, so the start and "
+          "the transfers took about 30 s, then 547 s, 582 s and 26 s for the others' 542.3 s, "
+          "576.6 s and 15.7 s: 1,734 s from the machine's start, 28.9 min, 75 s beyond the "
+          "runner's count",
+          "reached 1,674 s after the driver's start (543 + 7 + 541 + 7 + 576 s), and the run "
+          "ended about 1,692 s after it",
+          "With `WAIT_S=585` on the second and third calls the waits would reach about 1,729 s",
+          "left room for a start of about 96 s (1,800 s less the 1,704.5 s beyond this one's "
+          "start), where the plan had 108 s; after a start as slow as session 53's (about 172 "
+          "s) it would need about 1,877 s",
+          "| TQC-CVaR, seeds 0-4 (session 57) | NVIDIA H100 80GB HBM3 | 1,659 s | 1,544.6 s | "
+          "1,734 s |", "| the five | | 7,142 s (119.0 min) | 6,677.5 s | 7,608 s (126.8 min) |",
+          "One part remains: SAC alone")
+    text = _doc("results.md")
+    _says(text, "| 57 (2026-12-25) | none | 0 | table2's TQC-CVaR, the block of seeds 0 to 4, to "
+                "1M (an H100 to a call naming `nvidia-h200`, 00:59-01:28, started with 30.0 min "
+                f"left; four calls, {held:,} s); {1_800 - sum(cost)} s left |",
+          f"session 56's H100 its six, 1,746 s, and session 57's H100 its four, {held:,} s)",
+          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the run went "
+          "on past both", f"after {count:,} s of the runner's time, and cost {cost[3]} s",
+          f"{held:,} s from the machine's start",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "at 00:59:40 with 1,800 s left",
+          "(`WAIT_S=585` on the second and third calls reaches about 1,729 s)",
+          "and left room for a start of about 96 s, not the plan's 108 s",
+          "Session 57's 5-seed block of TQC-CVaR, on an H100, took 1,659 s of the runner's time, "
+          "8 s over that projection of 1,651 s (its chunk 12.62 s, 1.070 times session 51's "
+          "11.79 s", "and 1,734 s (28.9 min) of device time in four calls after a start of about "
+          "30 s, so it left room for a start of about 96 s, not 108 s",
+          "so seven remain, table2's SAC and six of table3's",
+          "table3's TQC in a block of seeds 0 to 4 (`bash tools/gpu_detached.sh table3 --methods "
+          "tqc --seeds 5 --first-seed 0 --no-report`, three calls, the second and third with "
+          "`WAIT_S=585`", "and on an H100 as session 57's TQC-CVaR block, which left room for a "
+          "start of about 96 s", "which would leave an H100 room for a start of about 78 s",
+          "and session 57's started one that ran its seeds 0 to 4 to 1M (its bullet), which "
+          "completes TQC-CVaR's row",
+          "time seed 4's block alone next (`SPECS=\"table3 tqc 30000 1\"`)")
+    assert round(1_800 - (held - start) - 17.8) == 78  # table3's SAAC-MSD setup, 17.8 s more
+    assert ("--seeds 5 --first-seed 0 --no-report  # call 1: 540 s\nWAIT_S=585 bash "
+            "tools/gpu_detached.sh table3 --methods tqc --seeds 5 --first-seed 0 --no-report  "
+            "# calls 2 and 3") in (ROOT / "docs/results.md").read_text()
+    assert "sent 00:59:40" in log
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
@@ -3141,15 +3459,17 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     "h100-2026-12-21/table1-saac-cvar-partial/saac-cvar": 120_000,
     "h200-2026-12-21/table1/saac-cvar": 120_000, f"{S51}/tqc/seeds-0-4": 120_000,
     f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000,
-    f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000}
+    f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000,
+    f"{S57}/tqc-cvar/seeds-0-4": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
     """docs/benchmarks.md's "One chunk in every run": in each GPU run in the tables' layout
     committed past 120k that ran in one program with no checkpoint before its end, the
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
-    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD), 0.88 to 1.47 s (10 to 22 %) over the run's
-    median, the next slowest at most 0.34 s over it;
+    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD), 0.88 to 2.19 s (10 to 22 %) over the run's
+    median (2.19 s in session 57's block, at most 1.47 s in the others), the next slowest at
+    most 0.34 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
@@ -3185,24 +3505,26 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 13
+    assert len(over) == len(GPU_RUNS) == 14
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
                   120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "tqc-cvar"),
                             ("table2", "saac-msd")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
-            round(max(second), 2)) == (0.88, 1.47, 10, 22, 0.34)
+            round(max(second), 2)) == (0.88, 2.19, 10, 22, 0.34)
+    assert round(sorted(over)[-2], 2) == 1.47
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the thirteen GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the fourteen GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
           "table1's SAAC-CVaR and table2's TQC, TQC-CVaR and SAAC-MSD",
-          "It is 0.88 to 1.47 s (10 to 22 "
-          "%) over its run's median chunk, where each run's next slowest is at most 0.34 s "
-          "over it", "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
+          "It is 0.88 to 2.19 s (10 to 22 "
+          "%) over its run's median chunk (2.19 s in session 57's TQC-CVaR block, 0.88 to 1.47 s "
+          "in the others), where each run's next slowest is at most 0.34 s over it",
+          "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
           "for table1's SAAC-CVaR and table2's TQC, TQC-CVaR and SAAC-MSD, "
           "which save none and have no step-0 evaluation, it is the 10k one, at 110k, read in "
@@ -3416,13 +3738,15 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     started an H200 (taken back in its second call, on the warm machine: not a try), and
     session 54's first started an H200 that kept its four calls; session 55's first two
     failed and its third started an H200 that kept its three calls; session 56's first (naming
-    nvidia-h200) started an H100 that kept its six calls.
+    nvidia-h200) started an H100 that kept its six calls, and session 57's one that kept its
+    four.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 57)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54, 56)] == [(0, [])] * 5
+    assert set(range(13, 58)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54, 56, 57)] == [
+        (0, [])] * 6
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
         (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
@@ -3431,7 +3755,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert [(n, pools) for k, n, pools in stretches if k == 55] == [
         (2, [(2, "H200", "91 s, 90 s")])]
     starts = {"H100": [15, 47],  # a try each
-              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56]}
+              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -3452,12 +3776,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.2f} from session 28 on but {ps[0]:.2f} from 13 on" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (14, 163)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (15, 164)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 16)
-    assert ("So four of the sixteen machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 17)
+    assert ("So four of the seventeen machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -3466,7 +3790,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "H200s), and session 52's five, the first of them at 30 min, did not, and session "
             "53's first, at 30 min, started an H200, and so did session 54's, and session "
             "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, and "
-            "session 56's first, at 30 min, did") in para
+            "session 56's first, at 30 min, did, and so did session 57's") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
