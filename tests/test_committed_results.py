@@ -3152,6 +3152,12 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
     assert (round(statistics.mean(msd) / statistics.mean(f9), 2), round(_welch(f9, msd), 2),
             round(statistics.mean(msd) / statistics.mean(tqc), 2),
             round(paper["saac-msd"] / paper["tqc-cvar"], 2)) == (1.29, 1.28, 1.39, 0.74)
+    # the differences that the paper's ratios would give, against the 95 % intervals on ours:
+    # TQC-CVaR's against TQC's inside, SAAC-MSD's against TQC-CVaR's outside
+    by_paper = [(paper["tqc-cvar"] / paper["tqc"] - 1) * statistics.mean(tqc),
+                (paper["saac-msd"] / paper["tqc-cvar"] - 1) * statistics.mean(f9)]
+    assert ([round(x, -2) if i == 0 else round(x) for i, x in enumerate(by_paper)],
+            _interval(msd, f9)) == ([-20_100, -23_826], (-17_858, 69_833))
     every = [x for t in (train, train56) for s in t if s > 10_000 for x in _added(t, s)]
     hot = [x for x in every if x > 5_000]
     assert (len(hot), round(100 * sum(hot) / sum(f9), 1), hot.count(10_000)) == (69, 77.8, 12)
@@ -3264,7 +3270,12 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
           "t 1.30)", "give 88,746.56 ± 48,276.71, 0.985 of the count at 0.7",
           "Against TQC's 9 seeds it fails 1.08 times as much, within noise (Welch's t 0.27; the "
           "95 % interval on the difference is -46,433 to +59,795)",
+          "these runs neither show that order nor rule it out, since the difference that ratio "
+          "would give at TQC's mean, -20,100, lies inside that interval",
           "3 of the 9 seeds (0, 4 and 5) are under 0.759 times TQC's 9-seed mean (63,319)",
+          "the difference that ratio would give at these seeds' mean, -23,826, lies outside the "
+          "95 % interval on ours (-17,858 to +69,833), so the paper's margin there is not "
+          "reproduced",
           "SAAC-MSD's 9 seeds fail 1.29 times as much as these (Welch's t 1.28)",
           "69 of the seeds' 10k chunks add over 5,000 failures each and hold 77.8 % of all the "
           "failures; 12 add 10,000",
@@ -3428,6 +3439,12 @@ def test_session57_times_and_calls_from_the_committed_logs():
           " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
           "at 00:59:40 with 1,800 s left",
           "(`WAIT_S=585` on the second and third calls reaches about 1,729 s)",
+          "the third call's pack had every train row to 1M but its evaluations only to 900k",
+          "the third's `WAIT_S` capped at the device time left less about 25 s, with its "
+          "`timeout_s` to match", "as an end as long as session 51's 141.7 s would",
+          "and table2's SAAC-MSD in a 10k program took 102.9 s (session 50) against table3's "
+          "79.3 s, so the room on an H100 is a guess, roughly 70 to 100 s",
+          "are each the same command (calls 2 and 3 with `WAIT_S=585`) after the prefix",
           "and left room for a start of about 96 s, not the plan's 108 s",
           "Session 57's 5-seed block of TQC-CVaR, on an H100, took 1,659 s of the runner's time, "
           "8 s over that projection of 1,651 s (its chunk 12.62 s, 1.070 times session 51's "
