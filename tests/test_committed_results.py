@@ -3142,7 +3142,8 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
     assert (round(lo), round(hi), round(abs(_welch(f56, f)), 2)) == (50_023, 130_177, 1.3)
     c19 = _fails_at_c1(train, 1_000_000) + _fails_at_c1(train56, 1_000_000)
     assert (_mean_sd(c19), round(sum(c19) / sum(f9), 3)) == ((88746.56, 48276.71), 0.985)
-    tqc = _fails(train51, 1_000_000) + _fails(_run(f"{S54}/tqc/seeds-5-8")[1], 1_000_000)
+    train54 = _run(f"{S54}/tqc/seeds-5-8")[1]
+    tqc = _fails(train51, 1_000_000) + _fails(train54, 1_000_000)
     msd = _fails(_run(f"{S55}/saac-msd")[1], 1_000_000)
     paper = {m: PROTOCOLS["table2"].paper_rows()[m][1] for m in ("tqc", "tqc-cvar", "saac-msd")}
     cut = paper["tqc-cvar"] / paper["tqc"] * statistics.mean(tqc)
@@ -3166,7 +3167,6 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
         # seeds that add over 5,000 in it
         d_ = [b - a for a, b in zip(_fails(t, lo), _fails(t, lo + 100_000))]
         return round(100 * sum(d_) / sum(_fails(t, 1_000_000))), sum(x > 5_000 for x in d_)
-    train54 = _run(f"{S54}/tqc/seeds-5-8")[1]
     assert [episode(t, 600_000) for t in (train, train56, train51, train54)] == [
         (60, 3), (51, 4), (1, 0), (24, 1)]
     assert [episode(t, 500_000)[0] for t in (train51, train54)] == [40, 39]
@@ -3332,7 +3332,8 @@ def test_session57_times_and_calls_from_the_committed_logs():
     start = cost[0] - walls[0]
     count, wall, setup, end, train = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
     count51, wall51, setup51, end51, train51 = _tqc_block(S51, "seeds-0-4")
-    train54, train56 = _run(f"{S54}/tqc/seeds-5-8")[1], _run(f"{S56}/tqc-cvar/seeds-5-8")[1]
+    count54, wall54, *_, train54 = _tqc_block(S54, "seeds-5-8")
+    count56, wall56, *_, train56 = _tqc_block(S56, "seeds-5-8", "tqc-cvar")
     ch = _chunks_at(train)
     med, top = statistics.median(ch.values()), sorted(ch.values())
     med51, med54, med56 = (statistics.median(_chunks_at(t).values())
@@ -3386,13 +3387,13 @@ def test_session57_times_and_calls_from_the_committed_logs():
     # the five parts' totals
     cost55 = _call_costs(ROOT / "docs/runs" / S55 / "call.log")[0]
     cost54, cost56 = (_call_costs(ROOT / "docs/runs" / s / "call.log")[0] for s in (S54, S56))
-    counts = [count51, _tqc_block(S54, "seeds-5-8")[0],
+    counts = [count51, count54,
               _runner_seconds(ROOT / "docs/runs" / S55 / "call2.log", "table2", "saac-msd"),
-              _tqc_block(S56, "seeds-5-8", "tqc-cvar")[0], count]
+              count56, count]
     devs = [sum(cost51[:3]), sum(cost54[:3]), cost55[2] + cost55[3], sum(cost56[:3]), held]
-    walls_ = [json.loads((ROOT / "docs/runs" / p / "summary.json").read_text())["wall_time_s"]
-              for p in (f"{S51}/tqc/seeds-0-4", f"{S54}/tqc/seeds-5-8", f"{S55}/saac-msd",
-                        f"{S56}/tqc-cvar/seeds-5-8", f"{S57}/tqc-cvar/seeds-0-4")]
+    walls_ = [wall51, wall54,
+              json.loads((ROOT / "docs/runs" / S55 / "saac-msd/summary.json").read_text())[
+                  "wall_time_s"], wall56, wall]
     assert (sum(counts), round(sum(counts) / 60, 1), round(sum(walls_), 1), sum(devs),
             round(sum(devs) / 60, 1)) == (7_142, 119.0, 6677.5, 7_608, 126.8)
     bench = _doc("benchmarks.md")
