@@ -390,6 +390,17 @@ def _chunks_at(rows: dict[int, dict], width: int = 10_000) -> dict[int, float]:
             if s - width in rows}
 
 
+def _chunk_course(ch: dict[int, float]) -> tuple[list[float], list[float], float]:
+    """A 1M run's chunk times (``_chunks_at``) over its course: the median chunk to 500k and
+    after it, each 100k stretch's median, and the median chunk over the mean of the first two
+    (those that end at 20k and 30k)."""
+    med = statistics.median
+    halves = [med(x for s, x in ch.items() if (s <= 500_000) == early) for early in (True, False)]
+    stretch = [med(x for s, x in ch.items() if a < s <= a + 100_000)
+               for a in range(0, 1_000_000, 100_000)]
+    return halves, stretch, med(ch.values()) / statistics.mean([ch[20_000], ch[30_000]])
+
+
 def _chunk_times(rows: dict[int, dict], keep=lambda s: True, width: int = 10_000) -> list[float]:
     """``_chunks_at``'s chunk times, of the chunks ending at a kept step."""
     return [x for s, x in _chunks_at(rows, width).items() if keep(s)]
@@ -1886,8 +1897,7 @@ def test_session51_times_and_calls_from_the_committed_logs():
         11.79, 11.76, 13.17, 99)
     assert {s: round(x, 2) for s, x in ch.items() if x > 11.91} == {120_000: 13.17, 570_000: 12.04}
     assert round(med / 10_000 * 1e3, 2) == 1.18  # ms per env step, the seeds stepping together
-    halves = [statistics.median(x for s, x in ch.items() if (s <= 500_000) == early)
-              for early in (True, False)]
+    halves = _chunk_course(ch)[0]
     assert [round(x, 2) for x in halves] == [11.8, 11.79]
     first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
@@ -2319,8 +2329,7 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
             max(ch, key=ch.get)) == (10.2, 10.15, 11.39, 99, 120_000)
     assert round(med / 10_000 * 1e3, 2) == 1.02
-    halves = [statistics.median(x for s, x in ch.items() if (s <= 500_000) == early)
-              for early in (True, False)]
+    halves = _chunk_course(ch)[0]
     assert [round(x, 2) for x in halves] == [10.2, 10.21]
     same = statistics.median(ch[s] for s in ch53)
     assert (round(med / statistics.median(ch51.values()), 3), round(same, 2),
@@ -2583,8 +2592,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
             max(ch, key=ch.get), round(max(ch.values()) - med, 2), round(med / 10_000 * 1e3, 2)
             ) == (7.94, 7.79, 9.19, 99, 120_000, 1.24, 0.79)
-    stretch = [statistics.median(x for s, x in ch.items() if a < s <= a + 100_000)
-               for a in range(0, 1_000_000, 100_000)]
+    stretch = _chunk_course(ch)[1]
     assert (round(min(stretch), 2), round(max(stretch), 2)) == (7.83, 8.03)
     # against session 50's plan: 102.9 + 118.3 + 99 x 7.25 + 111.8 = 1,051 s
     c50 = ROOT / "docs/runs/h200-2026-12-21/chunks-1k"
@@ -2600,8 +2608,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert [round(x, 1) for x in split] == [69.1, 4.3, 0.1, -41.4]
     assert (round(lastrow - first, 1), round(med / (10 * row50), 3)) == (787.0, 1.095)
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
-    rise = {r: statistics.median(c.values()) / statistics.mean([c[20_000], c[30_000]])
-            for r, c in ones.items()}
+    rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
     others = [x for r, x in rise.items()  # the others as of session 56 (57's: 1.002)
               if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
@@ -2965,13 +2972,9 @@ def test_session56_times_and_calls_from_the_committed_logs():
     assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
             max(ch, key=ch.get), round(top[-1] - med, 2), round(med / 10_000 * 1e3, 2)) == (
         10.92, 10.83, 12.39, 99, 120_000, 1.47, 1.09)
-    halves = [statistics.median(x for s, x in ch.items() if (s <= 500_000) == early)
-              for early in (True, False)]
-    stretch = [statistics.median(x for s, x in ch.items() if a < s <= a + 100_000)
-               for a in range(0, 1_000_000, 100_000)]
+    halves, stretch, rise = _chunk_course(ch)
     assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
-            round(med / statistics.mean([ch[20_000], ch[30_000]]), 3)) == (
-        [10.93, 10.85], 10.84, 10.98, 1.002)
+            round(rise, 3)) == ([10.93, 10.85], 10.84, 10.98, 1.002)
     first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
     first54, lastrow54 = _time_s(train54, 10_000), _time_s(train54, 1_000_000)
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
@@ -3344,13 +3347,9 @@ def test_session57_times_and_calls_from_the_committed_logs():
     plan = med51 * med56 / med54
     assert (round(plan, 2), round(med / med51, 3), round(med56 / med, 3),
             round(med54 / med51, 3)) == (12.62, 1.07, 0.865, 0.865)
-    halves = [statistics.median(x for s, x in ch.items() if (s <= 500_000) == early)
-              for early in (True, False)]
-    stretch = [statistics.median(x for s, x in ch.items() if a < s <= a + 100_000)
-               for a in range(0, 1_000_000, 100_000)]
+    halves, stretch, rise = _chunk_course(ch)
     assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
-            round(med / statistics.mean([ch[20_000], ch[30_000]]), 3)) == (
-        [12.63, 12.61], 12.56, 12.75, 1.002)
+            round(rise, 3)) == ([12.63, 12.61], 12.56, 12.75, 1.002)
     first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
     first51, lastrow51 = _time_s(train51, 10_000), _time_s(train51, 1_000_000)
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
