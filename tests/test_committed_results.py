@@ -1733,16 +1733,17 @@ S51 = "h200-2026-12-22/table2"  # session 51's TQC block of seeds 0-4, to 1M, on
 
 def _tqc_block(exp: str, part: str, method: str = "tqc", calls: int = 3
                ) -> tuple[int, float, float, float, dict[int, dict]]:
-    """A table2 TQC (or ``method``'s) block that tools/gpu_detached.sh ran to 1M in ``calls``
-    calls on one machine (docs/runs/<exp>/call1.log on: all but the last left it going, the
-    last saw it end): the runner's count, summary.json's wall time, the setup before the
-    trainer's clock (the count less the wall time), the run's end after its last row (the wall
-    time less that row's time_s) and its train rows."""
+    """A TQC (or ``method``'s) block of the protocol that <exp> names (its folder: table2,
+    table3-...) that tools/gpu_detached.sh ran to 1M in ``calls`` calls on one machine
+    (docs/runs/<exp>/call1.log on: all but the last left it going, the last saw it end): the
+    runner's count, summary.json's wall time, the setup before the trainer's clock (the count
+    less the wall time), the run's end after its last row (the wall time less that row's
+    time_s) and its train rows."""
     d = ROOT / "docs/runs" / exp
     for i in range(1, calls):
         assert "the run goes on: make the next call now" in (d / f"call{i}.log").read_text()
     assert "the run ended: rc 0" in (d / f"call{calls}.log").read_text()
-    count = _runner_seconds(d / f"call{calls}.log", "table2", method)
+    count = _runner_seconds(d / f"call{calls}.log", d.name.split("-")[0], method)
     wall = json.loads((d / f"{method}/{part}/summary.json").read_text())["wall_time_s"]
     train = _run(f"{exp}/{method}/{part}")[1]
     return count, wall, count - wall, wall - _time_s(train, 1_000_000), train
@@ -2418,8 +2419,6 @@ def test_session54_times_and_calls_from_the_committed_logs():
           "Session 54's 4-seed block of TQC took 1,382 s of the runner's time, 5 s under that "
           "projection (its chunk 10.20 s), and 1,507 s (25.1 min) of device time after a start "
           "of about 85 s",
-          "planned as session 51's TQC block, which fits a start of up to about 190 s (1,800 s "
-          "less its 1,610 s beyond its start of about 73 s), 18 s more than session 53's 172 s",
           "no later than 226 s after the process's start")
     assert "sent 20:05:24" in log and round(1_800 - beyond - start53) == 18
 
@@ -2609,8 +2608,8 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert (round(lastrow - first, 1), round(med / (10 * row50), 3)) == (787.0, 1.095)
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
-    others = [x for r, x in rise.items()  # the others as of session 56 (57's: 1.002)
-              if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4")]
+    others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002)
+              if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -3088,14 +3087,6 @@ def test_session56_times_and_calls_from_the_committed_logs():
           "so the case that may not fit is a slow start on a slow H200",
           "leaves room for a start of up to about 320 s with the full 30 min on such an H100 and "
           "of up to about 230 s with 1,709 s",
-          "so it is the plan only for a try that has 1,709 s but not the full 30 min",
-          "with 1,709 s (28.5 min) or more but less than the full 30 min (a second try after a "
-          "first that failed in 90 or 91 s), its seeds 0 to 3 (`--seeds 4 --first-seed 0`), which "
-          "leaves seed 4 alone (`--seeds 1 --first-seed 4`) to a later try with 1,709 s or more",
-
-          "TQC's 5-seed block with the full 30 min (or its seeds 0 to 3 with 1,709 s or more)",
-          "plan them: `SPECS=\"table3 tqc 30000 5\" bash tools/gpu_chunk_times.sh`, whose setup "
-          "and end session 56's shorter run did not reach",
           "carry `[\".site\", \".assets\"]` on every call, a warm one's too",
           "logged all ten rows, those with updates at 1.221 s per 1k on an H100",
           "it departed from the plan's 30k and its `RUN_TIMEOUT` of 300 s or more",
@@ -3314,7 +3305,7 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
           "at 10.1, 14.3 and 25.1 times the paper's failures, where the paper orders them "
           "SAAC-MSD < TQC-CVaR < TQC: ours put SAAC-MSD's above TQC's (1.39 times) and "
           "TQC-CVaR's (1.29 times) and TQC-CVaR's level with TQC's (1.08 times), each within "
-          "noise", "its SAC and Table 3 are not run.",
+          "noise",
           "TQC's, TQC-CVaR's and SAAC-MSD's 9 seeds (sessions 51, 54, 57, 56 and 55)")
 
 
@@ -3431,7 +3422,7 @@ def test_session57_times_and_calls_from_the_committed_logs():
     _says(text, "| 57 (2026-12-25) | none | 0 | table2's TQC-CVaR, the block of seeds 0 to 4, to "
                 "1M (an H100 to a call naming `nvidia-h200`, 00:59-01:28, started with 30.0 min "
                 f"left; four calls, {held:,} s); {1_800 - sum(cost)} s left |",
-          f"session 56's H100 its six, 1,746 s, and session 57's H100 its four, {held:,} s)",
+          f"session 56's H100 its six, 1,746 s, session 57's H100 its four, {held:,} s",
           f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
           f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the run went "
           "on past both", f"after {count:,} s of the runner's time, and cost {cost[3]} s",
@@ -3442,27 +3433,270 @@ def test_session57_times_and_calls_from_the_committed_logs():
           "the third call's pack had every train row to 1M but its evaluations only to 900k",
           "the third's `WAIT_S` capped at the device time left less about 25 s, with its "
           "`timeout_s` to match", "as an end as long as session 51's 141.7 s would",
-          "and table2's SAAC-MSD in a 10k program took 102.9 s (session 50) against table3's "
-          "79.3 s, so the room on an H100 is a guess, roughly 70 to 100 s",
           "are each the same command (calls 2 and 3 with `WAIT_S=585`) after the prefix",
           "and left room for a start of about 96 s, not the plan's 108 s",
           "Session 57's 5-seed block of TQC-CVaR, on an H100, took 1,659 s of the runner's time, "
           "8 s over that projection of 1,651 s (its chunk 12.62 s, 1.070 times session 51's "
           "11.79 s", "and 1,734 s (28.9 min) of device time in four calls after a start of about "
           "30 s, so it left room for a start of about 96 s, not 108 s",
-          "so seven remain, table2's SAC and six of table3's",
-          "table3's TQC in a block of seeds 0 to 4 (`bash tools/gpu_detached.sh table3 --methods "
-          "tqc --seeds 5 --first-seed 0 --no-report`, three calls, the second and third with "
-          "`WAIT_S=585`", "and on an H100 as session 57's TQC-CVaR block, which left room for a "
-          "start of about 96 s", "which would leave an H100 room for a start of about 78 s",
           "and session 57's started one that ran its seeds 0 to 4 to 1M (its bullet), which "
-          "completes TQC-CVaR's row",
-          "time seed 4's block alone next (`SPECS=\"table3 tqc 30000 1\"`)")
-    assert round(1_800 - (held - start) - 17.8) == 78  # table3's SAAC-MSD setup, 17.8 s more
-    assert ("--seeds 5 --first-seed 0 --no-report  # call 1: 540 s\nWAIT_S=585 bash "
-            "tools/gpu_detached.sh table3 --methods tqc --seeds 5 --first-seed 0 --no-report  "
-            "# calls 2 and 3") in (ROOT / "docs/results.md").read_text()
+          "completes TQC-CVaR's row")
     assert "sent 00:59:40" in log
+
+
+S58 = "h100-2026-12-25/table3"  # session 58's table3 TQC block of seeds 0-4, to 1M, on an H100
+
+
+def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path):
+    """docs/results.md's Table 3 TQC row (seeds 0-4 of 9) and its paragraph "TQC's seeds 0 to
+    4, to 1M": the block's config (table2's TQC block's but for the task); 158,279.60 ±
+    5,664.59 failures at c = 0.7 (13.5x the paper's, +147.2σ, 15.8 % of the steps, a
+    t-interval of 150,416 to 166,143), 98.2 % joint-angle and 2.1 % joint-velocity ones (the
+    bounds 42° and 60°); no burst chunk, the counts by 100k, 300k, 500k, 700k and the last
+    100k; c = 1's 1,976.20 (0.0125 of the count, 0.17 times the paper's); the evaluation's
+    failing steps at 1M; the return's course and the final return; the block's own report
+    (rebuilt), the status, the plan's count of parts left and "Results that do not match"."""
+    import math
+
+    from envs import EPISODE_LENGTH, constraints
+    d = ROOT / "docs/runs" / S58
+    cfg, train, ev = _run(f"{S58}/tqc/seeds-0-4")
+    cfg51 = _run(f"{S51}/tqc/seeds-0-4")[0]
+    assert {k for k in cfg.keys() | cfg51.keys() if cfg.get(k) != cfg51.get(k)} == {
+        "run_dir", "task"}
+    assert (cfg["task"], cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"],
+            max(train), max(ev), min(ev), len(train)) == (
+        "quadruped_joint_walk", "tqc", 0, 5, [], 1_000_000, 1_000_000, 10_000, 100)
+    _one_program_on(d, "tqc/seeds-0-4", "NVIDIA H100 80GB HBM3")
+    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
+    # failures at c = 0.7, against the paper, by constraint
+    f = _fails(train, 1_000_000)
+    assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
+        (158279.6, 5664.59), 153_259, 168_412, 4)
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table3", "tqc", f)
+    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1), round(lo),
+            round(hi)) == (13.5, 13.06, 147.2, 15.8, 150_416, 166_143)
+    last = train[1_000_000]
+    ang, vel = (float(last[f"violations/joint_{k}_constraint"]) for k in ("angle", "velocity"))
+    mean = statistics.mean(f)
+    assert (ang, vel, round(100 * ang / mean, 1), round(100 * vel / mean, 1),
+            round(ang + vel - mean, 1)) == (155_392.8, 3_264.4, 98.2, 2.1, 377.6)
+    deg = lambda c: round(math.degrees(constraints.limits("quadruped", "walk", c)["joint_pos"]))
+    assert (deg(0.7), deg(1.0)) == (42, 60)
+    # their course: steady, no burst chunk
+    chunks = {s: _added(train, s) for s in train if s > 10_000}
+    assert max(max(v) for v in chunks.values()) == 4_390 == chunks[330_000][3]
+    seed_mean = [statistics.mean(v) for s, v in chunks.items() if s > 100_000]
+    by = lambda s: statistics.mean(_fails(train, s))
+    assert ([by(s) for s in (100_000, 300_000, 500_000, 700_000)],
+            round(by(1_000_000) - by(900_000), 1), round(min(seed_mean), 1),
+            round(max(seed_mean), 1)) == (
+        [8903.0, 36273.0, 69588.0, 100595.6], 21327.0, 1112.8, 2554.4)
+    assert (round(100 * by(100_000) / 100_000, 1),
+            round(100 * (by(1_000_000) - by(900_000)) / 100_000, 1)) == (8.9, 21.3)
+    # at c = 1
+    c1 = _fails_at_c1(train, 1_000_000)
+    paper = PROTOCOLS["table3"].paper_rows()["tqc"][1]
+    c1_by = lambda s: statistics.mean(_fails_at_c1(train, s))
+    assert (_mean_sd(c1), round(sum(c1) / sum(f), 4), round(statistics.mean(c1) / paper, 2),
+            c1_by(300_000), c1_by(500_000)) == ((1976.2, 961.6), 0.0125, 0.17, 38.6, 1013.8)
+    assert statistics.mean(c1) < paper < mean
+    # the evaluation: its failing steps at 1M, the return
+    fails = ev[1_000_000]["failures"]
+    assert (round(statistics.mean(fails), 1), round(min(fails)), round(max(fails)),
+            EPISODE_LENGTH) == (541.9, 156, 974, 1_000)
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    assert ([_first_at(returns, x) for x in (950, 990)],
+            min((round(m[s], 1), s) for s in m if s > 230_000),
+            min((round(m[s], 1), s) for s in m if s >= 500_000),
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        [80_000, 230_000], (844.2, 350_000), (885.3, 860_000), 979.8)
+    final = ev[1_000_000]["return"]
+    assert (_mean_sd(final), [round(x, 1) for x in final]) == (
+        (961.65, 59.56), [998.9, 999.0, 845.1, 998.5, 966.7])
+    # the block's own report, rebuilt, and the committed one
+    alone = tmp_path / "table3"
+    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md"))
+    rep = report.write_report(alone).read_text()
+    assert rep == (d / "report.md").read_text()
+    _says(rep, "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
+          "| TQC | 1,976.20 ± 961.60 |", "- seeds used: 5 per method (PRNG seeds 0..4)",
+          "Efficiency not computed: efficiency is relative to 'sac', which is not among the "
+          "methods ['tqc'].")
+    text = _doc("results.md")
+    _says(text,
+          "| TQC (seeds 0-4 of 9) | ×1.07 | n/a (SAC not run) | 11738.57 ± 995.62 | 158,279.60 ± "
+          "5,664.59 | 961.65 ± 59.56 |",
+          "Ours, **partial**: one part of six, TQC's seeds 0 to 4 of 9, to 1M on an H100 "
+          "(session 58, `docs/runs/h100-2026-12-25/table3/`",
+          "SAC, SAAC-MSD, TQC's seeds 5 to 8 and TQC-CVaR are not run, so no efficiency and no "
+          "claim of the paper's Table 3 can be judged yet",
+          "At c = 0.7 it has 158,279.60 ± 5,664.59 training failures per seed, 13.5 times the "
+          "paper's 11,738.57 ± 995.62 (the report flags the row at +147.2σ, in the paper's σ): "
+          "15.8 % of the training steps, its seeds 153,259 to 168,412, so the lowest, seed 4, is "
+          "13.06 times the paper's mean, and a 95 % t-interval of 150,416 to 166,143 per seed",
+          "98.2 % of them are joint-angle violations (155,392.8 per seed: some hinge beyond 60·c "
+          "= 42°", "2.1 % joint-velocity ones (3,264.4; 377.6 steps per seed violate both)",
+          "by 100k each seed has 8,903.0 on average (8.9 % of those steps), by 300k 36,273.0, by "
+          "500k 69,588.0, by 700k 100,595.6, and the last 100k add 21,327.0 (21.3 % of those "
+          "steps); after 100k the seed mean adds 1,112.8 to 2,554.4 in a 10k chunk, and no seed "
+          "adds more than 4,390 (seed 3, in the chunk that ends at 330k)",
+          "At RWRL's c = 1, a bound of 60°, the same steps give 1,976.20 ± 961.60, 0.0125 of the "
+          "count at 0.7 and 0.17 times the paper's",
+          "the paper's lies between ours at the two bounds (at c = 1 each seed has 38.6 on "
+          "average by 300k and 1,013.8 by 500k)",
+          "fail in 541.9 of their 1,000 steps on average (156 to 974 by seed)",
+          "first passes 950 at 80k and 990 at 230k, falls to 844.2 at 350k, and from 500k on "
+          "stays at 885.3 or more (its lowest at 860k); the final return is 961.65 ± 59.56 (seed "
+          "2 at 845.1, the others 966.7 to 999.0), and the last five evaluations' seed means "
+          "average 979.8",
+          "Table 3 has one of its six parts, TQC's seeds 0 to 4 of 9, from session 58, and "
+          "timing runs.", "the parts of fourteen sessions have run, nine on an NVIDIA H200 and "
+          "five on an NVIDIA H100",
+          "and table3's TQC block of seeds 0 to 4 have run (sessions 51, 54, 55, 56, 57 and 58; "
+          "Tables 2 and 3, below), so six remain, table2's SAC and five of table3's",
+          "its SAC is not run. Table 3 has TQC's seeds 0 to 4 of 9, at 13.5 times the paper's "
+          "failures at c = 0.7 and 0.17 times them at c = 1, 98 % of them joint-angle "
+          "violations", "(runs/h100-2026-12-25/table3/failures.png)")
+
+
+def test_session58_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 58 section and Table 3's part-by-part table, and
+    docs/results.md's session 58 row, bullet, machines kept and plan: the calls' costs
+    (table3/call.log: 578 + 593 + 489 + 3, 137 s left; a start of about 30 s); the block's
+    chunk against session 57's table2 TQC-CVaR block on an H100 (0.997), its course and its
+    slowest chunk, its first row, setup and end against that block's (73 s under it, split
+    four ways); its device time (1,660 s), the room it left for a start (about 170 s) and after
+    a start as slow as session 53's; the calls' waits against the run's end (about 1,613 s);
+    the next parts' plans: TQC-CVaR's 5-seed block on an H200 like session 51's (about 252 s
+    of room) and TQC's 4-seed block (1,418 s, 1,462 s beyond its start, 247 s of room with
+    1,709 s)."""
+    d = ROOT / "docs/runs" / S58
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([578, 593, 489, 3], 137, [547.8, 586.6, 481.6])
+    start = cost[0] - walls[0]
+    count, wall, setup, end, train = _tqc_block(S58, "seeds-0-4")
+    count57, wall57, setup57, end57, train57 = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
+    train51, train56 = (_run(p)[1] for p in (f"{S51}/tqc/seeds-0-4", f"{S56}/tqc-cvar/seeds-5-8"))
+    ch = _chunks_at(train)
+    med, top = statistics.median(ch.values()), sorted(ch.values())
+    med57, med51, med56 = (statistics.median(_chunks_at(t).values())
+                           for t in (train57, train51, train56))
+    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
+            max(ch, key=ch.get), round(top[-1] - med, 2), round(top[-2] - med, 2),
+            round(med / 10_000 * 1e3, 2), round(med / med57, 3)) == (
+        12.59, 12.54, 13.87, 99, 120_000, 1.28, 0.14, 1.26, 0.997)
+    halves, stretch, rise = _chunk_course(ch)
+    assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
+            round(rise, 3)) == ([12.61, 12.57], 12.55, 12.62, 1.002)
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    first57, lastrow57 = _time_s(train57, 10_000), _time_s(train57, 1_000_000)
+    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
+            round(end, 1), round(count / 60, 2)) == (
+        133.0, 1380.6, 1509.9, 1_586, 76.1, 129.3, 26.43)
+    split = [lastrow - first - (lastrow57 - first57), first - first57, setup - setup57,
+             end - end57]
+    assert ([round(x, 1) for x in split], round(sum(split)), count - count57,
+            round(sum(split[1:]))) == ([-5.2, -65.8, -38.3, 36.4], -73, -73, -68)
+    assert round(lastrow - first, 1) == 1247.6
+    # device time, the room for a start, the calls' waits
+    held = sum(cost[:3])
+    beyond = held - start
+    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
+    assert (round(start), held, round(held / 60, 1), held - count, round(beyond, 1),
+            round(1_800 - beyond), round(beyond + cost53[0] - walls53[0])) == (
+        30, 1_660, 27.7, 74, 1629.8, 170, 1_802)
+    stamp, started = _stamps(d, "tqc/seeds-0-4")
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("02:24:33", "02:26:11", 98)
+    log = (d / "call.log").read_text()
+    begins = [_clock(x) for x in re.findall(r"its driver began at ([\d:]+)", log)]
+    drivers = [int(re.search(r"call wall time: (\d+) s", (d / f"call{i}.log").read_text())[1])
+               for i in (1, 2, 3)]
+    ends = [_clock(stamp) + drivers[0], begins[0] + drivers[1]]
+    assert (drivers, [b - e for b, e in zip(begins, ends)], begins[1] - _clock(stamp)) == (
+        [543, 586, 481], [7, 7], 1_143)
+    assert "summary.json is dated 02:51:26" in log and "sent 02:23:56" in log
+    assert (_clock("02:51:26") - _clock(stamp), 543 + 7 + 586 + 7 + 586) == (1_613, 1_729)
+    # the next parts' plans: TQC-CVaR's 5-seed block on an H200 like session 51's, TQC's
+    # 4-seed block (4 seeds' chunks 0.865 times 5 seeds', session 56's against 57's)
+    h200 = 99 * med * (1 - med51 / med57)
+    four = 99 * med * (1 - med56 / med57)
+    assert (round(1_800 - (beyond - h200)), round(med56 / med57, 3), round(count - four),
+            round(beyond - four), round(1_709 - (beyond - four))) == (252, 0.865, 1_418, 1_462,
+                                                                       247)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 12.59 s (12.54, 13.87; 99): 1.26 ms per env step | 12.62 s |",
+          "| 133.0 s | 198.8 s |", "| 76.1 s / 129.3 s | 114.4 s / 92.9 s |",
+          "| 1,380.6 s / 1,509.9 s / 1,586 s | 1,451.6 s / 1,544.6 s / 1,659 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | 139 s |",
+          "| 1,660 s (27.7 min) in three calls, after a start and transfers of about 30 s | "
+          "1,734 s in four calls, after about 30 s |",
+          "The block ran 1M steps in 1,586 s of the runner's time, 26.43 min, 73 s under session "
+          "57's 1,659 s: the chunks took 5.2 s less (1,247.6 s from the 10k row to the 1M row "
+          "against 1,252.8 s), the first row 65.8 s less (133.0 s against 198.8 s) and the setup "
+          "38.3 s less (76.1 s against 114.4 s), while the end took 36.4 s more (129.3 s against "
+          "92.9 s; session 51's was 141.7 s)",
+          "0.997 times session 57's median on another H100, and the time outside them moved by "
+          "about 68 s net",
+          "(the median 12.61 s to 500k, 12.57 s after; each 100k stretch's median 12.55 to 12.62 "
+          "s; the median chunk 1.002 times the first two)",
+          "(13.87 s, 1.28 s over the median, the next slowest 0.14 s over it)",
+          "The device counted 578 s for the first call's 547.8 s of command, so the start and "
+          "the transfers took about 30 s, then 593 s and 489 s for the others' 586.6 s and 481.6 "
+          "s: 1,660 s from the machine's start, 27.7 min, 74 s beyond the runner's count",
+          "The run ended about 1,613 s after the driver's start (its `summary.json` was written "
+          "at 02:51:26), inside the third call's wait: the first two calls' waits and the gaps "
+          "after them came to 1,143 s (543 + 7 + 586 + 7 s)",
+          "left room for a start of about 170 s (1,800 s less the 1,629.8 s beyond this one's "
+          "start), where the plan had guessed roughly 70 to 100 s; after a start as slow as "
+          "session 53's (about 172 s) it would need about 1,802 s",
+          "| TQC, seeds 0-4 (session 58) | NVIDIA H100 80GB HBM3 | 1,586 s | 1,509.9 s | 1,660 s |",
+          "Five parts remain: SAC alone, SAAC-MSD alone, TQC's seeds 5 to 8 and TQC-CVaR's two "
+          "blocks")
+    text = _doc("results.md")
+    _says(text, "| 58 (2026-12-25) | none | 0 | table3's TQC, the block of seeds 0 to 4, to 1M (an "
+                "H100 to a call naming `nvidia-h200`, 02:23-02:51, started with 30.0 min left; "
+                f"three calls, {held:,} s); {1_800 - sum(cost)} s left |",
+          f"session 57's H100 its four, 1,734 s, and session 58's H100 its three, {held:,} s)",
+          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second of "
+          f"them saw the run end at 1M after {count:,} s of the runner's time, about 1,613 s "
+          "after the driver started it", f"{held:,} s from the machine's start",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "at 02:23:56 with 1,800 s left",
+          "table3's setup before the clock took 76.1 s and its first row came at 133.0 s, against "
+          "114.4 s and 198.8 s for session 57's table2 block on an H100",
+          "Session 58's 5-seed block of table3's TQC, on an H100, took 1,586 s of the runner's "
+          "time, 73 s under session 57's table2 TQC-CVaR block on an H100 (its chunk 12.59 s, "
+          "0.997 times that block's 12.62 s",
+          "and 1,660 s (27.7 min) of device time in three calls after a start of about 30 s, so "
+          "it left room for a start of about 170 s, where the plan had guessed roughly 70 to 100 "
+          "s", "after a start as slow as session 53's (about 172 s) it would need about 1,802 s",
+          "(`WAIT_S=585` on the second and third calls reaches about 1,729 s)",
+          "with the full 30 min (a session's first try), table3's TQC-CVaR in a block of seeds 0 "
+          "to 4 (`bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 5 --first-seed 0 "
+          "--no-report`, three calls, the second and third with `WAIT_S=585`; the third's "
+          "`WAIT_S` capped at the device time left less about 25 s, with its `timeout_s` to "
+          "match", "as an end as long as session 51's 141.7 s would), planned as session 58's "
+          "TQC block", "which leaves room for a start of about 170 s on an H100 like session "
+          "58's and, with its chunks as much shorter on an H200 like session 51's as table2's "
+          "were (11.79 s against 12.62 s), about 252 s there",
+          "table3's TQC in the block of seeds 5 to 8 (`--methods tqc --seeds 4 --first-seed 5`), "
+          "planned as session 58's block with its chunks 0.865 times as long (4 seeds against 5, "
+          "on both kinds of card), about 1,418 s of the runner's time and 1,462 s beyond its "
+          "start, which leaves room for a start of about 247 s with 1,709 s",
+          "so it was the plan only for a try that had 1,709 s but not the full 30 min while no "
+          "4-seed block was left; with table3's TQC seeds 5 to 8 left, such a try sends that "
+          "block, and no block is split",
+          "and session 58's started one that ran table3's TQC seeds 0 to 4 to 1M (its bullet)",
+          "With table3's TQC seeds 0 to 4 run, the blocks left come in this order: TQC-CVaR's "
+          "5-seed block with the full 30 min, then TQC's 4-seed block and TQC-CVaR's with 1,709 "
+          "s or more", "`SPECS=\"table3 tqc-cvar 30000 5\" bash tools/gpu_chunk_times.sh`, "
+          "table3's TQC-CVaR, which no run has timed yet")
+    assert ("--seeds 5 --first-seed 0 --no-report  # call 1: 540 s\nWAIT_S=585 bash "
+            "tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 5 --first-seed 0 "
+            "--no-report  # calls 2 and 3") in (ROOT / "docs/results.md").read_text()
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
@@ -3477,16 +3711,16 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     "h200-2026-12-21/table1/saac-cvar": 120_000, f"{S51}/tqc/seeds-0-4": 120_000,
     f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000,
     f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000,
-    f"{S57}/tqc-cvar/seeds-0-4": 120_000}
+    f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
     """docs/benchmarks.md's "One chunk in every run": in each GPU run in the tables' layout
     committed past 120k that ran in one program with no checkpoint before its end, the
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
-    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD), 0.88 to 2.19 s (10 to 22 %) over the run's
-    median (2.19 s in session 57's block, at most 1.47 s in the others), the next slowest at
-    most 0.34 s over it;
+    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD, table3's TQC), 0.88 to 2.19 s (10 to
+    22 %) over the run's median (2.19 s in session 57's block, at most 1.47 s in the others),
+    the next slowest at most 0.34 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
@@ -3522,10 +3756,10 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 14
+    assert len(over) == len(GPU_RUNS) == 15
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
                   120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "tqc-cvar"),
-                            ("table2", "saac-msd")}}
+                            ("table2", "saac-msd"), ("table3", "tqc")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
             round(max(second), 2)) == (0.88, 2.19, 10, 22, 0.34)
     assert round(sorted(over)[-2], 2) == 1.47
@@ -3533,17 +3767,17 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the fourteen GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the fifteen GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
-          "table1's SAAC-CVaR and table2's TQC, TQC-CVaR and SAAC-MSD",
+          "table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC.",
           "It is 0.88 to 2.19 s (10 to 22 "
           "%) over its run's median chunk (2.19 s in session 57's TQC-CVaR block, 0.88 to 1.47 s "
           "in the others), where each run's next slowest is at most 0.34 s over it",
           "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
-          "for table1's SAAC-CVaR and table2's TQC, TQC-CVaR and SAAC-MSD, "
+          "for table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC, "
           "which save none and have no step-0 evaluation, it is the 10k one, at 110k, read in "
           "the chunk that ends at 120k",
           "their slowest chunks are those that hold a checkpoint or a resume, at or just after "
@@ -3755,15 +3989,15 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     started an H200 (taken back in its second call, on the warm machine: not a try), and
     session 54's first started an H200 that kept its four calls; session 55's first two
     failed and its third started an H200 that kept its three calls; session 56's first (naming
-    nvidia-h200) started an H100 that kept its six calls, and session 57's one that kept its
-    four.
+    nvidia-h200) started an H100 that kept its six calls, session 57's one that kept its
+    four and session 58's one that kept its three.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 58)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54, 56, 57)] == [
-        (0, [])] * 6
+    assert set(range(13, 59)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54, 56, 57, 58)] == [
+        (0, [])] * 7
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
         (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
@@ -3772,7 +4006,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert [(n, pools) for k, n, pools in stretches if k == 55] == [
         (2, [(2, "H200", "91 s, 90 s")])]
     starts = {"H100": [15, 47],  # a try each
-              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57]}
+              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -3792,13 +4026,14 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert f"a gap at p = {ps[1]:.2f} from session 28 on but {ps[0]:.2f} from 13 on" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (15, 164)
+    assert f"a gap at p = {ps[1]:.2f} from session 28 on and {ps[0]:.2f} from 13 on" in para
+    assert max(ps) < 0.05 and "the first time both starting points are under 0.05" in para
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (16, 165)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 17)
-    assert ("So four of the seventeen machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 18)
+    assert ("So four of the eighteen machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -3807,7 +4042,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "H200s), and session 52's five, the first of them at 30 min, did not, and session "
             "53's first, at 30 min, started an H200, and so did session 54's, and session "
             "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, and "
-            "session 56's first, at 30 min, did, and so did session 57's") in para
+            "session 56's first, at 30 min, did, and so did session 57's, and session 58's") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
