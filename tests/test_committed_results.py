@@ -3494,6 +3494,8 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
         [8903.0, 36273.0, 69588.0, 100595.6], 21327.0, 1112.8, 2554.4)
     assert (round(100 * by(100_000) / 100_000, 1),
             round(100 * (by(1_000_000) - by(900_000)) / 100_000, 1)) == (8.9, 21.3)
+    stretch = [by(a + 100_000) - by(a) for a in range(300_000, 800_000, 100_000)]
+    assert round(stretch[0], 1) == 18718.8 > max(stretch[1:])  # not monotone
     # at c = 1
     c1 = _fails_at_c1(train, 1_000_000)
     paper = PROTOCOLS["table3"].paper_rows()["tqc"][1]
@@ -3505,6 +3507,15 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     fails = ev[1_000_000]["failures"]
     assert (round(statistics.mean(fails), 1), round(min(fails)), round(max(fails)),
             EPISODE_LENGTH) == (541.9, 156, 974, 1_000)
+    fm = {s: statistics.mean(ev[s]["failures"]) for s in ev}
+    top = sorted(fm, key=fm.get, reverse=True)
+    assert (round(statistics.mean(ev[1_000_000]["violations/joint_angle_constraint"]), 1), len(ev),
+            top[:2], round(fm[350_000], 1),
+            round(statistics.mean(fm[s] for s in ev if s >= 500_000), 1),
+            round(fm[980_000], 1), round(fm[990_000], 1)) == (
+        541.1, 100, [350_000, 1_000_000], 543.3, 283.8, 298.7, 301.2)
+    vel = lambda c: constraints.limits("quadruped", "walk", c)["joint_velocity"]
+    assert (vel(0.7), vel(1.0)) == (14.0, 20.0)
     returns = _returns(ev)
     m = {s: statistics.mean(v) for s, v in returns.items()}
     assert ([_first_at(returns, x) for x in (950, 990)],
@@ -3542,11 +3553,17 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
           "500k 69,588.0, by 700k 100,595.6, and the last 100k add 21,327.0 (21.3 % of those "
           "steps); after 100k the seed mean adds 1,112.8 to 2,554.4 in a 10k chunk, and no seed "
           "adds more than 4,390 (seed 3, in the chunk that ends at 330k)",
-          "At RWRL's c = 1, a bound of 60°, the same steps give 1,976.20 ± 961.60, 0.0125 of the "
-          "count at 0.7 and 0.17 times the paper's",
-          "the paper's lies between ours at the two bounds (at c = 1 each seed has 38.6 on "
-          "average by 300k and 1,013.8 by 500k)",
-          "fail in 541.9 of their 1,000 steps on average (156 to 974 by seed)",
+          "At RWRL's c = 1, bounds of 60° and 20 rad/s, the same steps give 1,976.20 ± 961.60, "
+          "0.0125 of the count at 0.7 and 0.17 times the paper's",
+          "the paper's lies between ours at the two bounds (no bound between them was counted, "
+          "so this does not tell which c the paper used; at c = 1 each seed has 38.6 on average "
+          "by 300k and 1,013.8 by 500k)",
+          "and broadly faster as training goes on, though not monotonely (the 100k stretch from "
+          "300k to 400k adds 18,718.8 per seed, more than any of the next four)",
+          "fail in 541.9 of their 1,000 steps on average (156 to 974 by seed; 541.1 of them with "
+          "some hinge beyond 42°), but 1M is the second highest of the 100 evaluations (350k's "
+          "543.3 is the highest): from 500k on the seed mean averages 283.8 failing steps, 28 % "
+          "of an episode, and 980k and 990k have 298.7 and 301.2",
           "first passes 950 at 80k and 990 at 230k, falls to 844.2 at 350k, and from 500k on "
           "stays at 885.3 or more (its lowest at 860k); the final return is 961.65 ± 59.56 (seed "
           "2 at 845.1, the others 966.7 to 999.0), and the last five evaluations' seed means "
@@ -3557,8 +3574,9 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
           "and table3's TQC block of seeds 0 to 4 have run (sessions 51, 54, 55, 56, 57 and 58; "
           "Tables 2 and 3, below), so six remain, table2's SAC and five of table3's",
           "its SAC is not run. Table 3 has TQC's seeds 0 to 4 of 9, at 13.5 times the paper's "
-          "failures at c = 0.7 and 0.17 times them at c = 1, 98 % of them joint-angle "
-          "violations", "(runs/h100-2026-12-25/table3/failures.png)")
+          "failures at c = 0.7 (98 % of them joint-angle violations, which come steadily, broadly "
+          "faster as training goes on) and 0.17 times them at c = 1",
+          "(runs/h100-2026-12-25/table3/failures.png)")
 
 
 def test_session58_times_and_calls_from_the_committed_logs():
@@ -3623,8 +3641,20 @@ def test_session58_times_and_calls_from_the_committed_logs():
     h200 = 99 * med * (1 - med51 / med57)
     four = 99 * med * (1 - med56 / med57)
     assert (round(1_800 - (beyond - h200)), round(med56 / med57, 3), round(count - four),
-            round(beyond - four), round(1_709 - (beyond - four))) == (252, 0.865, 1_418, 1_462,
-                                                                       247)
+            round(beyond - four), round(1_709 - (beyond - four)),
+            round(1_800 - FIRST_FAIL - (beyond - four))) == (252, 0.865, 1_418, 1_462, 247, 157)
+    # the same with the time outside the chunks (setup, first row, end) of session 57's
+    # 5-seed block and of session 54's 4-seed one, where session 58's took 338.4 s
+    outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
+    block54 = _tqc_block(S54, "seeds-5-8")
+    more57, more54 = (outside(b) - outside((count, wall, setup, end, train))
+                      for b in ((count57, wall57, setup57, end57, train57), block54))
+    assert ([round(outside(b), 1) for b in ((count, wall, setup, end, train),
+                                            (count57, wall57, setup57, end57, train57), block54)],
+            round(1_800 - beyond - more57), round(1_800 - (beyond - h200) - more57),
+            round(1_709 - (beyond - four) - more54),
+            round(1_800 - FIRST_FAIL - (beyond - four) - more54)) == (
+        [338.4, 406.2, 369.1], 102, 184, 217, 127)
     bench = _doc("benchmarks.md")
     _says(bench, "| 12.59 s (12.54, 13.87; 99): 1.26 ms per env step | 12.62 s |",
           "| 133.0 s | 198.8 s |", "| 76.1 s / 129.3 s | 114.4 s / 92.9 s |",
@@ -3637,8 +3667,8 @@ def test_session58_times_and_calls_from_the_committed_logs():
           "against 1,252.8 s), the first row 65.8 s less (133.0 s against 198.8 s) and the setup "
           "38.3 s less (76.1 s against 114.4 s), while the end took 36.4 s more (129.3 s against "
           "92.9 s; session 51's was 141.7 s)",
-          "0.997 times session 57's median on another H100, and the time outside them moved by "
-          "about 68 s net",
+          "So the chunks are those of table2's TQC-CVaR block, 0.997 times session 57's median "
+          "on another H100, and the time outside them moved by about 68 s net",
           "(the median 12.61 s to 500k, 12.57 s after; each 100k stretch's median 12.55 to 12.62 "
           "s; the median chunk 1.002 times the first two)",
           "(13.87 s, 1.28 s over the median, the next slowest 0.14 s over it)",
@@ -3679,21 +3709,33 @@ def test_session58_times_and_calls_from_the_committed_logs():
           "--no-report`, three calls, the second and third with `WAIT_S=585`; the third's "
           "`WAIT_S` capped at the device time left less about 25 s, with its `timeout_s` to "
           "match", "as an end as long as session 51's 141.7 s would), planned as session 58's "
-          "TQC block", "which leaves room for a start of about 170 s on an H100 like session "
-          "58's and, with its chunks as much shorter on an H200 like session 51's as table2's "
-          "were (11.79 s against 12.62 s), about 252 s there",
+          "TQC block", "that leaves room for a start of about 102 to 170 s on an H100 like "
+          "session 58's (170 s if its setup, first row and end take session 58's 338.4 s, 102 s "
+          "if they take session 57's TQC-CVaR block's 406.2 s) and, with its chunks as much "
+          "shorter on an H200 like session 51's as table2's were (11.79 s against 12.62 s), "
+          "about 184 to 252 s there",
+          "since table3's TQC chunk on an H100 matched table2's TQC-CVaR one (12.59 s against "
+          "session 57's 12.62 s)", "though table3's TQC-CVaR itself is untimed",
+          "(table2's projection; table3's 4-seed block, from session 58's below, would leave "
+          "about 127 to 157 s, still under the slowest start seen, so the threshold stays at "
+          "1,709 s)",
+          "on an H200 like session 51's it has room for about 190 s (1,800 s less that block's "
+          "1,610 s beyond its start of about 73 s)",
           "table3's TQC in the block of seeds 5 to 8 (`--methods tqc --seeds 4 --first-seed 5`), "
           "planned as session 58's block with its chunks 0.865 times as long (4 seeds against 5, "
           "on both kinds of card), about 1,418 s of the runner's time and 1,462 s beyond its "
-          "start, which leaves room for a start of about 247 s with 1,709 s",
+          "start, which leaves room for a start of about 217 to 247 s with 1,709 s (247 s with "
+          "session 58's time outside the chunks, 217 s with the 369.1 s of session 54's 4-seed "
+          "block)",
           "so it was the plan only for a try that had 1,709 s but not the full 30 min while no "
           "4-seed block was left; with table3's TQC seeds 5 to 8 left, such a try sends that "
           "block, and no block is split",
           "and session 58's started one that ran table3's TQC seeds 0 to 4 to 1M (its bullet)",
           "With table3's TQC seeds 0 to 4 run, the blocks left come in this order: TQC-CVaR's "
-          "5-seed block with the full 30 min, then TQC's 4-seed block and TQC-CVaR's with 1,709 "
-          "s or more", "`SPECS=\"table3 tqc-cvar 30000 5\" bash tools/gpu_chunk_times.sh`, "
-          "table3's TQC-CVaR, which no run has timed yet")
+          "5-seed block with the full 30 min, then, with 1,709 s or more, TQC's 4-seed block "
+          "first and TQC-CVaR's after it",
+          "`SPECS=\"table3 tqc-cvar 30000 5\" bash tools/gpu_chunk_times.sh`, table3's TQC-CVaR, "
+          "which no run has timed yet")
     assert ("--seeds 5 --first-seed 0 --no-report  # call 1: 540 s\nWAIT_S=585 bash "
             "tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 5 --first-seed 0 "
             "--no-report  # calls 2 and 3") in (ROOT / "docs/results.md").read_text()
