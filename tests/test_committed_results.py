@@ -401,6 +401,26 @@ def _chunk_course(ch: dict[int, float]) -> tuple[list[float], list[float], float
     return halves, stretch, med(ch.values()) / statistics.mean([ch[20_000], ch[30_000]])
 
 
+def _chunk_stats(ch: dict[int, float]) -> tuple:
+    """A run's chunk times (``_chunks_at``) in brief: the median, the fastest and the slowest
+    chunk, how many, the step the slowest ends at, the slowest and the next slowest over the
+    median (each to 0.01 s) and the median per env step in ms (the seeds stepping together)."""
+    med, top = statistics.median(ch.values()), sorted(ch.values())
+    return (round(med, 2), round(top[0], 2), round(top[-1], 2), len(ch), max(ch, key=ch.get),
+            round(top[-1] - med, 2), round(top[-2] - med, 2), round(med / 10_000 * 1e3, 2))
+
+
+def _outside_split(block: tuple, ref: tuple) -> tuple[float, float, list[float]]:
+    """A 1M block's first (10k) and last (1M) rows' time_s, and how its runner count differs
+    from a reference block's, four ways: the chunks (10k row to 1M row), the first row, the
+    setup and the end (they add up to the difference). Both are ``_tqc_block``'s tuples."""
+    (_, _, setup, end, train), (_, _, setup_r, end_r, train_r) = block, ref
+    first, last = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    first_r, last_r = _time_s(train_r, 10_000), _time_s(train_r, 1_000_000)
+    return first, last, [last - first - (last_r - first_r), first - first_r, setup - setup_r,
+                         end - end_r]
+
+
 def _chunk_times(rows: dict[int, dict], keep=lambda s: True, width: int = 10_000) -> list[float]:
     """``_chunks_at``'s chunk times, of the chunks ending at a kept step."""
     return [x for s, x in _chunks_at(rows, width).items() if keep(s)]
@@ -1894,10 +1914,8 @@ def test_session51_times_and_calls_from_the_committed_logs():
     count, wall, setup, end, train = _tqc_block(S51, "seeds-0-4")
     ch = _chunks_at(train)
     med = statistics.median(ch.values())
-    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch)) == (
-        11.79, 11.76, 13.17, 99)
+    assert _chunk_stats(ch) == (11.79, 11.76, 13.17, 99, 120_000, 1.38, 0.25, 1.18)
     assert {s: round(x, 2) for s, x in ch.items() if x > 11.91} == {120_000: 13.17, 570_000: 12.04}
-    assert round(med / 10_000 * 1e3, 2) == 1.18  # ms per env step, the seeds stepping together
     halves = _chunk_course(ch)[0]
     assert [round(x, 2) for x in halves] == [11.8, 11.79]
     first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
@@ -2081,9 +2099,7 @@ def test_session53_times_and_calls_from_the_committed_logs():
     train, train51 = _run(f"{S53}/tqc/seeds-5-8")[1], _run(f"{S51}/tqc/seeds-0-4")[1]
     ch = _chunks_at(train)
     med = statistics.median(ch.values())
-    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
-            max(ch, key=ch.get)) == (10.27, 10.23, 11.63, 30, 120_000)
-    assert round(med / 10_000 * 1e3, 2) == 1.03
+    assert _chunk_stats(ch) == (10.27, 10.23, 11.63, 30, 120_000, 1.35, 0.03, 1.03)
     ch51 = _chunks_at(train51)
     same = statistics.median(ch51[s] for s in ch)
     assert (round(same, 2), round(med / same, 3), max(ch51, key=ch51.get)) == (
@@ -2327,9 +2343,7 @@ def test_session54_times_and_calls_from_the_committed_logs():
     train53 = _run(f"{S53}/tqc/seeds-5-8")[1]
     ch, ch51, ch53 = _chunks_at(train), _chunks_at(train51), _chunks_at(train53)
     med, med53 = statistics.median(ch.values()), statistics.median(ch53.values())
-    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
-            max(ch, key=ch.get)) == (10.2, 10.15, 11.39, 99, 120_000)
-    assert round(med / 10_000 * 1e3, 2) == 1.02
+    assert _chunk_stats(ch) == (10.2, 10.15, 11.39, 99, 120_000, 1.19, 0.17, 1.02)
     halves = _chunk_course(ch)[0]
     assert [round(x, 2) for x in halves] == [10.2, 10.21]
     same = statistics.median(ch[s] for s in ch53)
@@ -2588,9 +2602,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
         1_083, 18.1, 1021.5, 61.5, 122.6, 909.6, 111.9)
     ch = _chunks_at(train)
     med = statistics.median(ch.values())
-    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
-            max(ch, key=ch.get), round(max(ch.values()) - med, 2), round(med / 10_000 * 1e3, 2)
-            ) == (7.94, 7.79, 9.19, 99, 120_000, 1.24, 0.79)
+    assert _chunk_stats(ch) == (7.94, 7.79, 9.19, 99, 120_000, 1.24, 0.34, 0.79)
     stretch = _chunk_course(ch)[1]
     assert (round(min(stretch), 2), round(max(stretch), 2)) == (7.83, 8.03)
     # against session 50's plan: 102.9 + 118.3 + 99 x 7.25 + 111.8 = 1,051 s
@@ -2963,26 +2975,20 @@ def test_session56_times_and_calls_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost), walls) == ([570, 548, 386, 31, 27, 184, 2], 52,
                                                 [545.3, 541.6, 376.2, 20.6, 19.4, 177.0])
     start = cost[0] - walls[0]
-    count, wall, setup, end, train = _tqc_block(S56, "seeds-5-8", "tqc-cvar")
-    count54, wall54, setup54, end54, train54 = _tqc_block(S54, "seeds-5-8")
+    block, block54 = _tqc_block(S56, "seeds-5-8", "tqc-cvar"), _tqc_block(S54, "seeds-5-8")
+    (count, wall, setup, end, train), (count54, wall54, *_, train54) = block, block54
     ch, ch54 = _chunks_at(train), _chunks_at(train54)
     med, med54 = statistics.median(ch.values()), statistics.median(ch54.values())
-    top = sorted(ch.values())
-    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
-            max(ch, key=ch.get), round(top[-1] - med, 2), round(med / 10_000 * 1e3, 2)) == (
-        10.92, 10.83, 12.39, 99, 120_000, 1.47, 1.09)
+    assert _chunk_stats(ch) == (10.92, 10.83, 12.39, 99, 120_000, 1.47, 0.2, 1.09)
     halves, stretch, rise = _chunk_course(ch)
     assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
             round(rise, 3)) == ([10.93, 10.85], 10.84, 10.98, 1.002)
-    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
-    first54, lastrow54 = _time_s(train54, 10_000), _time_s(train54, 1_000_000)
+    first, lastrow, split = _outside_split(block, block54)
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
             round(end, 1), round(count / 60, 2)) == (
         170.6, 1252.0, 1357.4, 1_449, 91.6, 105.4, 24.15)
-    split = [lastrow - first - (lastrow54 - first54), end - end54, setup - setup54,
-             first - first54]
     assert ([round(x, 1) for x in split], round(sum(split)), count - count54) == (
-        [68.4, 8.4, -9.2, -0.7], 67, 67)
+        [68.4, -0.7, -9.2, 8.4], 67, 67)
     assert (round(lastrow - first, 1), round(med / med54, 3)) == (1081.4, 1.07)
     # device time, and the plan's rooms for a start
     held = sum(cost[:3])
@@ -3324,31 +3330,27 @@ def test_session57_times_and_calls_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost), walls) == ([579, 547, 582, 26, 3], 63,
                                                 [549.5, 542.3, 576.6, 15.7])
     start = cost[0] - walls[0]
-    count, wall, setup, end, train = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
-    count51, wall51, setup51, end51, train51 = _tqc_block(S51, "seeds-0-4")
+    block, block51 = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4), _tqc_block(S51, "seeds-0-4")
+    (count, wall, setup, end, train), (count51, wall51, setup51, end51, train51) = block, block51
     count54, wall54, *_, train54 = _tqc_block(S54, "seeds-5-8")
     count56, wall56, *_, train56 = _tqc_block(S56, "seeds-5-8", "tqc-cvar")
     ch = _chunks_at(train)
-    med, top = statistics.median(ch.values()), sorted(ch.values())
+    med = statistics.median(ch.values())
     med51, med54, med56 = (statistics.median(_chunks_at(t).values())
                            for t in (train51, train54, train56))
-    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
-            max(ch, key=ch.get), round(top[-1] - med, 2), round(top[-2] - med, 2),
-            round(med / 10_000 * 1e3, 2)) == (12.62, 12.55, 14.81, 99, 120_000, 2.19, 0.26, 1.26)
+    assert _chunk_stats(ch) == (12.62, 12.55, 14.81, 99, 120_000, 2.19, 0.26, 1.26)
     plan = med51 * med56 / med54
     assert (round(plan, 2), round(med / med51, 3), round(med56 / med, 3),
             round(med54 / med51, 3)) == (12.62, 1.07, 0.865, 0.865)
     halves, stretch, rise = _chunk_course(ch)
     assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
             round(rise, 3)) == ([12.63, 12.61], 12.56, 12.75, 1.002)
-    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
-    first51, lastrow51 = _time_s(train51, 10_000), _time_s(train51, 1_000_000)
+    first, lastrow, split = _outside_split(block, block51)
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
             round(end, 1), round(count / 60, 2)) == (
         198.8, 1451.6, 1544.6, 1_659, 114.4, 92.9, 27.65)
-    assert (round(first51, 1), round(setup51, 1), round(end51, 1)) == (160.5, 96.2, 141.7)
-    split = [lastrow - first - (lastrow51 - first51), first - first51, setup - setup51,
-             end - end51]
+    assert (round(_time_s(train51, 10_000), 1), round(setup51, 1), round(end51, 1)) == (
+        160.5, 96.2, 141.7)
     assert ([round(x, 1) for x in split], round(sum(split)), count - count51) == (
         [82.2, 38.4, 18.2, -48.8], 90, 90)
     # the plan: session 51's block with its chunks 1.070 times as long (session 56's test)
@@ -3594,27 +3596,22 @@ def test_session58_times_and_calls_from_the_committed_logs():
     cost, walls = _call_costs(d / "call.log")
     assert (cost, 1_800 - sum(cost), walls) == ([578, 593, 489, 3], 137, [547.8, 586.6, 481.6])
     start = cost[0] - walls[0]
-    count, wall, setup, end, train = _tqc_block(S58, "seeds-0-4")
-    count57, wall57, setup57, end57, train57 = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
+    block, block57 = _tqc_block(S58, "seeds-0-4"), _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
+    (count, wall, setup, end, train), (count57, *_, train57) = block, block57
     train51, train56 = (_run(p)[1] for p in (f"{S51}/tqc/seeds-0-4", f"{S56}/tqc-cvar/seeds-5-8"))
     ch = _chunks_at(train)
-    med, top = statistics.median(ch.values()), sorted(ch.values())
+    med = statistics.median(ch.values())
     med57, med51, med56 = (statistics.median(_chunks_at(t).values())
                            for t in (train57, train51, train56))
-    assert (round(med, 2), round(min(ch.values()), 2), round(max(ch.values()), 2), len(ch),
-            max(ch, key=ch.get), round(top[-1] - med, 2), round(top[-2] - med, 2),
-            round(med / 10_000 * 1e3, 2), round(med / med57, 3)) == (
-        12.59, 12.54, 13.87, 99, 120_000, 1.28, 0.14, 1.26, 0.997)
+    assert (_chunk_stats(ch), round(med / med57, 3)) == (
+        (12.59, 12.54, 13.87, 99, 120_000, 1.28, 0.14, 1.26), 0.997)
     halves, stretch, rise = _chunk_course(ch)
     assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
             round(rise, 3)) == ([12.61, 12.57], 12.55, 12.62, 1.002)
-    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
-    first57, lastrow57 = _time_s(train57, 10_000), _time_s(train57, 1_000_000)
+    first, lastrow, split = _outside_split(block, block57)
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
             round(end, 1), round(count / 60, 2)) == (
         133.0, 1380.6, 1509.9, 1_586, 76.1, 129.3, 26.43)
-    split = [lastrow - first - (lastrow57 - first57), first - first57, setup - setup57,
-             end - end57]
     assert ([round(x, 1) for x in split], round(sum(split)), count - count57,
             round(sum(split[1:]))) == ([-5.2, -65.8, -38.3, 36.4], -73, -73, -68)
     assert round(lastrow - first, 1) == 1247.6
@@ -3647,10 +3644,8 @@ def test_session58_times_and_calls_from_the_committed_logs():
     # 5-seed block and of session 54's 4-seed one, where session 58's took 338.4 s
     outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
     block54 = _tqc_block(S54, "seeds-5-8")
-    more57, more54 = (outside(b) - outside((count, wall, setup, end, train))
-                      for b in ((count57, wall57, setup57, end57, train57), block54))
-    assert ([round(outside(b), 1) for b in ((count, wall, setup, end, train),
-                                            (count57, wall57, setup57, end57, train57), block54)],
+    more57, more54 = (outside(b) - outside(block) for b in (block57, block54))
+    assert ([round(outside(b), 1) for b in (block, block57, block54)],
             round(1_800 - beyond - more57), round(1_800 - (beyond - h200) - more57),
             round(1_709 - (beyond - four) - more54),
             round(1_800 - FIRST_FAIL - (beyond - four) - more54)) == (
