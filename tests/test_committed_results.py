@@ -2080,6 +2080,26 @@ def _stamps(run: pathlib.Path, logs: str) -> tuple[str, str]:
     return driver[1], read_jsonl(run / logs / "environment.jsonl")[0]["started"][11:19]
 
 
+def _start(exp: str) -> float:
+    """The start and the transfers of the machine that docs/runs/<exp>/call.log records: its
+    first call's device cost less that call's command (wall_s)."""
+    cost, walls = _call_costs(ROOT / "docs/runs" / exp / "call.log")
+    return cost[0] - walls[0]
+
+
+def _driver_times(run: pathlib.Path, stamp: str, calls: int) -> tuple[list, list, list]:
+    """A detached part's first ``calls`` calls as their logs time them: each one's driver wait
+    (callN.log's "call wall time"), the gap from each driver's end to the next one's start
+    (call.log's "its driver began at") and each driver's start in seconds after the first's
+    (``stamp``, ``_stamps``'s)."""
+    began = re.findall(r"its driver began at ([\d:]+)", (run / "call.log").read_text())
+    starts = [_clock(x) for x in [stamp] + began[:calls - 1]]
+    drivers = [int(re.search(r"call wall time: (\d+) s", (run / f"call{i}.log").read_text())[1])
+               for i in range(1, calls + 1)]
+    gaps = [b - a - w for a, w, b in zip(starts, drivers, starts[1:])]
+    return drivers, gaps, [s - starts[0] for s in starts]
+
+
 def test_session53_times_and_calls_from_the_committed_logs():
     """docs/benchmarks.md's session 53 section and docs/results.md's session 53 row, bullet
     and plan: the calls' costs (call.log: 720 + 69 on the machine, six failed tries, 201 s
@@ -2364,8 +2384,7 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert (round(lastrow - first, 1), round(99 * med53, 1), round(setup - setup51, 1),
             round(end - end51, 1), round(setup + end, 1)) == (1012.9, 1016.9, 4.6, -44.7, 197.8)
     held = sum(cost[:3])
-    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
-    start53 = cost53[0] - walls53[0]  # session 53's start, about 172 s (its test)
+    start53 = _start(S53)  # session 53's start, about 172 s (its test)
     slow = held - start + start53
     assert (held, round(held / 60, 1), held - count, round(count / 60, 1), round(slow),
             round(slow / 60, 1)) == (1_507, 25.1, 125, 23.0, 1_594, 26.6)
@@ -2644,8 +2663,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
         9.5, 111, 79, 96)
     # device time
     held = cost[2] + cost[3]
-    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
-    slow = held - start + cost53[0] - walls53[0]
+    slow = held - start + _start(S53)
     assert (round(start), held, round(held / 60, 1), held - count, round(slow),
             round(slow / 60, 1)) == (70, 1_180, 19.7, 97, 1_283, 21.4)
     # the plan's thresholds: 1,709 s after a first try that fails in 91 s; 21.5 min
@@ -2992,8 +3010,7 @@ def test_session56_times_and_calls_from_the_committed_logs():
     assert (round(lastrow - first, 1), round(med / med54, 3)) == (1081.4, 1.07)
     # device time, and the plan's rooms for a start
     held = sum(cost[:3])
-    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
-    slow = held - start + cost53[0] - walls53[0]
+    slow = held - start + _start(S53)
     assert (round(start), held, round(held / 60, 1), held - count, round(slow),
             round(slow / 60, 1)) == (25, 1_504, 25.1, 55, 1_652, 27.5)
     cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
@@ -3360,20 +3377,15 @@ def test_session57_times_and_calls_from_the_committed_logs():
     held = sum(cost[:4])
     cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
     beyond51 = sum(cost51[:3]) - (cost51[0] - walls51[0])
-    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
     assert (round(start), held, round(held / 60, 1), held - count, held - start,
             round(1_800 - (held - start)), round(beyond51 + more), round(1_800 - beyond51 - more),
-            round(held - start + cost53[0] - walls53[0])) == (
+            round(held - start + _start(S53))) == (
         30, 1_734, 28.9, 75, 1_704.5, 96, 1_692, 108, 1_877)
     stamp, started = _stamps(d, "tqc-cvar/seeds-0-4")
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("01:00:13", "01:02:32", 139)
     log = (d / "call.log").read_text()
-    begins = [_clock(x) for x in re.findall(r"its driver began at ([\d:]+)", log)]
-    drivers = [int(re.search(r"call wall time: (\d+) s", (d / f"call{i}.log").read_text())[1])
-               for i in (1, 2, 3)]
-    ends = [_clock(stamp) + drivers[0], begins[0] + drivers[1], begins[1] + drivers[2]]
-    assert (drivers, [b - e for b, e in zip(begins, ends)], ends[2] - _clock(stamp)) == (
-        [543, 541, 576], [7, 7, 10], 1_674)
+    drivers, gaps, starts = _driver_times(d, stamp, 4)
+    assert (drivers[:3], gaps, starts[2] + drivers[2]) == ([543, 541, 576], [7, 7, 10], 1_674)
     assert "summary.json is dated 01:28:25" in log
     assert (_clock("01:28:25") - _clock(stamp), 543 + 7 + 586 + 7 + 586) == (1_692, 1_729)
     # the five parts' totals
@@ -3618,19 +3630,13 @@ def test_session58_times_and_calls_from_the_committed_logs():
     # device time, the room for a start, the calls' waits
     held = sum(cost[:3])
     beyond = held - start
-    cost53, walls53 = _call_costs(ROOT / "docs/runs" / S53 / "call.log")
     assert (round(start), held, round(held / 60, 1), held - count, round(beyond, 1),
-            round(1_800 - beyond), round(beyond + cost53[0] - walls53[0])) == (
+            round(1_800 - beyond), round(beyond + _start(S53))) == (
         30, 1_660, 27.7, 74, 1629.8, 170, 1_802)
     stamp, started = _stamps(d, "tqc/seeds-0-4")
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("02:24:33", "02:26:11", 98)
     log = (d / "call.log").read_text()
-    begins = [_clock(x) for x in re.findall(r"its driver began at ([\d:]+)", log)]
-    drivers = [int(re.search(r"call wall time: (\d+) s", (d / f"call{i}.log").read_text())[1])
-               for i in (1, 2, 3)]
-    ends = [_clock(stamp) + drivers[0], begins[0] + drivers[1]]
-    assert (drivers, [b - e for b, e in zip(begins, ends)], begins[1] - _clock(stamp)) == (
-        [543, 586, 481], [7, 7], 1_143)
+    assert _driver_times(d, stamp, 3) == ([543, 586, 481], [7, 7], [0, 550, 1_143])
     assert "summary.json is dated 02:51:26" in log and "sent 02:23:56" in log
     assert (_clock("02:51:26") - _clock(stamp), 543 + 7 + 586 + 7 + 586) == (1_613, 1_729)
     # the next parts' plans: TQC-CVaR's 5-seed block on an H200 like session 51's, TQC's
