@@ -2639,8 +2639,10 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert (round(lastrow - first, 1), round(med / (10 * row50), 3)) == (787.0, 1.095)
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
-    others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002)
-              if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4")]
+    others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002;
+              # 59's: 1.004)
+              if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
+                           f"{S59}/tqc-cvar/seeds-0-4")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -3540,11 +3542,15 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     final = ev[1_000_000]["return"]
     assert (_mean_sd(final), [round(x, 1) for x in final]) == (
         (961.65, 59.56), [998.9, 999.0, 845.1, 998.5, 966.7])
-    # the block's own report, rebuilt, and the committed one
+    # the block's own report, rebuilt without the join that session 59 added: the committed
+    # (joined) report is it with TQC-CVaR's lines added
     alone = tmp_path / "table3"
-    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md"))
+    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md", "joined.json"))
     rep = report.write_report(alone).read_text()
-    assert rep == (d / "report.md").read_text()
+    own = lambda r: [x for x in r.splitlines() if "TQC-CVaR" not in x and "joined from" not in x
+                     and "Efficiency not computed" not in x]
+    assert "joined from other experiment directories" not in rep
+    assert own(rep) == own((d / "report.md").read_text())
     _says(rep, "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
           "| TQC | 1,976.20 ± 961.60 |", "- seeds used: 5 per method (PRNG seeds 0..4)",
           "Efficiency not computed: efficiency is relative to 'sac', which is not among the "
@@ -3553,10 +3559,6 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     _says(text,
           "| TQC (seeds 0-4 of 9) | ×1.07 | n/a (SAC not run) | 11738.57 ± 995.62 | 158,279.60 ± "
           "5,664.59 | 961.65 ± 59.56 |",
-          "Ours, **partial**: one part of six, TQC's seeds 0 to 4 of 9, to 1M on an H100 "
-          "(session 58, `docs/runs/h100-2026-12-25/table3/`",
-          "SAC, SAAC-MSD, TQC's seeds 5 to 8 and TQC-CVaR are not run, so no efficiency and no "
-          "claim of the paper's Table 3 can be judged yet",
           "At c = 0.7 it has 158,279.60 ± 5,664.59 training failures per seed, 13.5 times the "
           "paper's 11,738.57 ± 995.62 (the report flags the row at +147.2σ, in the paper's σ): "
           "15.8 % of the training steps, its seeds 153,259 to 168,412, so the lowest, seed 4, is "
@@ -3582,14 +3584,6 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
           "stays at 885.3 or more (its lowest at 860k); the final return is 961.65 ± 59.56 (seed "
           "2 at 845.1, the others 966.7 to 999.0), and the last five evaluations' seed means "
           "average 979.8",
-          "Table 3 has one of its six parts, TQC's seeds 0 to 4 of 9, from session 58, and "
-          "timing runs.", "the parts of fourteen sessions have run, nine on an NVIDIA H200 and "
-          "five on an NVIDIA H100",
-          "and table3's TQC block of seeds 0 to 4 have run (sessions 51, 54, 55, 56, 57 and 58; "
-          "Tables 2 and 3, below), so six remain, table2's SAC and five of table3's",
-          "its SAC is not run. Table 3 has TQC's seeds 0 to 4 of 9, at 13.5 times the paper's "
-          "failures at c = 0.7 (98 % of them joint-angle violations, which come steadily, broadly "
-          "faster as training goes on) and 0.17 times them at c = 1",
           "(runs/h100-2026-12-25/table3/failures.png)")
 
 
@@ -3601,9 +3595,10 @@ def test_session58_times_and_calls_from_the_committed_logs():
     slowest chunk, its first row, setup and end against that block's (73 s under it, split
     four ways); its device time (1,660 s), the room it left for a start (about 170 s) and after
     a start as slow as session 53's; the calls' waits against the run's end (about 1,613 s);
-    the next parts' plans: TQC-CVaR's 5-seed block on an H200 like session 51's (about 252 s
-    of room) and TQC's 4-seed block (1,418 s, 1,462 s beyond its start, 247 s of room with
-    1,709 s)."""
+    the next parts' plans as session 58 left them: TQC-CVaR's 5-seed block on an H200 like
+    session 51's (about 252 s of room; session 59 ran it on an H100, and its test has what that
+    left) and TQC's 4-seed block (1,418 s, 1,462 s beyond its start, 247 s of room with 1,709
+    s, still the plan's)."""
     d = ROOT / "docs/runs" / S58
     cost, walls = _call_costs(d / "call.log")
     assert (cost, 1_800 - sum(cost), walls) == ([578, 593, 489, 3], 137, [547.8, 586.6, 481.6])
@@ -3682,14 +3677,12 @@ def test_session58_times_and_calls_from_the_committed_logs():
           "left room for a start of about 170 s (1,800 s less the 1,629.8 s beyond this one's "
           "start), where the plan had guessed roughly 70 to 100 s; after a start as slow as "
           "session 53's (about 172 s) it would need about 1,802 s",
-          "| TQC, seeds 0-4 (session 58) | NVIDIA H100 80GB HBM3 | 1,586 s | 1,509.9 s | 1,660 s |",
-          "Five parts remain: SAC alone, SAAC-MSD alone, TQC's seeds 5 to 8 and TQC-CVaR's two "
-          "blocks")
+          "| TQC, seeds 0-4 (session 58) | NVIDIA H100 80GB HBM3 | 1,586 s | 1,509.9 s | 1,660 s |")
     text = _doc("results.md")
     _says(text, "| 58 (2026-12-25) | none | 0 | table3's TQC, the block of seeds 0 to 4, to 1M (an "
                 "H100 to a call naming `nvidia-h200`, 02:23-02:51, started with 30.0 min left; "
                 f"three calls, {held:,} s); {1_800 - sum(cost)} s left |",
-          f"session 57's H100 its four, 1,734 s, and session 58's H100 its three, {held:,} s)",
+          f"session 57's H100 its four, 1,734 s, session 58's H100 its three, {held:,} s",
           f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
           f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second of "
           f"them saw the run end at 1M after {count:,} s of the runner's time, about 1,613 s "
@@ -3705,24 +3698,11 @@ def test_session58_times_and_calls_from_the_committed_logs():
           "it left room for a start of about 170 s, where the plan had guessed roughly 70 to 100 "
           "s", "after a start as slow as session 53's (about 172 s) it would need about 1,802 s",
           "(`WAIT_S=585` on the second and third calls reaches about 1,729 s)",
-          "with the full 30 min (a session's first try), table3's TQC-CVaR in a block of seeds 0 "
-          "to 4 (`bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 5 --first-seed 0 "
-          "--no-report`, three calls, the second and third with `WAIT_S=585`; the third's "
-          "`WAIT_S` capped at the device time left less about 25 s, with its `timeout_s` to "
-          "match", "as an end as long as session 51's 141.7 s would), planned as session 58's "
-          "TQC block", "that leaves room for a start of about 102 to 170 s on an H100 like "
-          "session 58's (170 s if its setup, first row and end take session 58's 338.4 s, 102 s "
-          "if they take session 57's TQC-CVaR block's 406.2 s) and, with its chunks as much "
-          "shorter on an H200 like session 51's as table2's were (11.79 s against 12.62 s), "
-          "about 184 to 252 s there",
-          "since table3's TQC chunk on an H100 matched table2's TQC-CVaR one (12.59 s against "
-          "session 57's 12.62 s)", "though table3's TQC-CVaR itself is untimed",
           "(table2's projection; table3's 4-seed block, from session 58's below, would leave "
           "about 127 to 157 s, still under the slowest start seen, so the threshold stays at "
           "1,709 s)",
           "on an H200 like session 51's it has room for about 190 s (1,800 s less that block's "
           "1,610 s beyond its start of about 73 s)",
-          "table3's TQC in the block of seeds 5 to 8 (`--methods tqc --seeds 4 --first-seed 5`), "
           "planned as session 58's block with its chunks 0.865 times as long (4 seeds against 5, "
           "on both kinds of card), about 1,418 s of the runner's time and 1,462 s beyond its "
           "start, which leaves room for a start of about 217 to 247 s with 1,709 s (247 s with "
@@ -3731,15 +3711,308 @@ def test_session58_times_and_calls_from_the_committed_logs():
           "so it was the plan only for a try that had 1,709 s but not the full 30 min while no "
           "4-seed block was left; with table3's TQC seeds 5 to 8 left, such a try sends that "
           "block, and no block is split",
-          "and session 58's started one that ran table3's TQC seeds 0 to 4 to 1M (its bullet)",
-          "With table3's TQC seeds 0 to 4 run, the blocks left come in this order: TQC-CVaR's "
-          "5-seed block with the full 30 min, then, with 1,709 s or more, TQC's 4-seed block "
-          "first and TQC-CVaR's after it",
-          "`SPECS=\"table3 tqc-cvar 30000 5\" bash tools/gpu_chunk_times.sh`, table3's TQC-CVaR, "
-          "which no run has timed yet")
-    assert ("--seeds 5 --first-seed 0 --no-report  # call 1: 540 s\nWAIT_S=585 bash "
-            "tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 5 --first-seed 0 "
-            "--no-report  # calls 2 and 3") in (ROOT / "docs/results.md").read_text()
+          "and session 58's started one that ran table3's TQC seeds 0 to 4 to 1M (its bullet)")
+
+
+S59 = "h100-2026-12-25/table3-tqc-cvar"  # session 59's table3 TQC-CVaR block of seeds 0-4, H100
+
+
+def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs(tmp_path):
+    """docs/results.md's Table 3 TQC-CVaR row (seeds 0-4 of 9) and its paragraph "TQC-CVaR's
+    seeds 0 to 4, to 1M": the block's config (session 58's TQC block's but for the variant);
+    114,126.80 ± 17,297.47 failures at c = 0.7 (12.7x the paper's, +103.9σ, 11.4 % of the
+    steps, a t-interval of 90,114 to 138,140), 98.4 % joint-angle and 1.7 % joint-velocity
+    ones; against TQC's seeds 0-4 (0.721 of them, the paper's 0.768; Welch's t 4.85, p 0.005,
+    an interval of -67,769 to -20,537 that holds the paper's ratio at our TQC's mean but not
+    the paper's own difference); no burst chunk, the counts by 100k, 300k, 500k, 700k and the
+    last 100k, the dip from 600k to 700k; c = 1's 1,384.60 (0.0121, 0.15x the paper's, level
+    with TQC's); the evaluation's failing steps at 1M and from 500k; the return's course and
+    the final return; the block's own report and the joined one (both rebuilt), the status,
+    the plan's count of parts left and "Results that do not match"."""
+    from scipy import stats
+
+    from envs import EPISODE_LENGTH
+    d, d58 = ROOT / "docs/runs" / S59, ROOT / "docs/runs" / S58
+    cfg, train, ev = _run(f"{S59}/tqc-cvar/seeds-0-4")
+    cfg58, train58, ev58 = _run(f"{S58}/tqc/seeds-0-4")
+    assert {k for k in cfg.keys() | cfg58.keys() if cfg.get(k) != cfg58.get(k)} == {
+        "run_dir", "variant"}
+    assert (cfg["task"], cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"],
+            max(train), max(ev), min(ev), len(train)) == (
+        "quadruped_joint_walk", "tqc-cvar", 0, 5, [], 1_000_000, 1_000_000, 10_000, 100)
+    _one_program_on(d, "tqc-cvar/seeds-0-4", "NVIDIA H100 80GB HBM3")
+    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
+    # failures at c = 0.7, against the paper, by constraint
+    f, f58 = _fails(train, 1_000_000), _fails(train58, 1_000_000)
+    assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
+        (114126.8, 17297.47), 79_980, 125_575, 2)
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table3", "tqc-cvar", f)
+    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1), round(lo),
+            round(hi)) == (12.7, 8.87, 103.9, 11.4, 90_114, 138_140)
+    last = train[1_000_000]
+    ang, vel = (float(last[f"violations/joint_{k}_constraint"]) for k in ("angle", "velocity"))
+    mean = statistics.mean(f)
+    assert (ang, vel, round(100 * ang / mean, 1), round(100 * vel / mean, 1),
+            round(ang + vel - mean, 1)) == (112_356.6, 1_915.2, 98.4, 1.7, 145.0)
+    # against TQC's seeds 0-4, and the paper's pair
+    rows = PROTOCOLS["table3"].paper_rows()
+    paper_ratio = rows["tqc-cvar"][1] / rows["tqc"][1]
+    welch = stats.ttest_ind(f58, f, equal_var=False)
+    assert (round(mean / statistics.mean(f58), 3), round(paper_ratio, 3),
+            round(mean - statistics.mean(f58), 1), round(_welch(f, f58), 2),
+            round(float(welch.pvalue), 3), _interval(f, f58)) == (
+        0.721, 0.768, -44152.8, 4.85, 0.005, (-67_769, -20_537))
+    implied = statistics.mean(f58) * (paper_ratio - 1)
+    own_diff = rows["tqc-cvar"][1] - rows["tqc"][1]
+    assert (round(implied), round(own_diff, 2)) == (-36_713, -2722.75)
+    lo_d, hi_d = _interval(f, f58)
+    assert lo_d < implied < hi_d and not lo_d < own_diff < hi_d
+    # their course: steady, no burst chunk, not monotone
+    chunks = {s: _added(train, s) for s in train if s > 10_000}
+    assert max(max(v) for v in chunks.values()) == 3_312 == chunks[910_000][3]
+    seed_mean = [statistics.mean(v) for s, v in chunks.items() if s > 100_000]
+    by = lambda s: statistics.mean(_fails(train, s))
+    assert ([round(by(s), 1) for s in (100_000, 300_000, 500_000, 700_000)],
+            round(by(1_000_000) - by(900_000), 1), round(min(seed_mean), 1),
+            round(max(seed_mean), 1)) == (
+        [6980.6, 26974.6, 49196.6, 70837.0], 17371.6, 687.4, 2340.6)
+    assert (round(100 * by(100_000) / 100_000, 1),
+            round(100 * (by(1_000_000) - by(900_000)) / 100_000, 1)) == (7.0, 17.4)
+    stretch = [by(a + 100_000) - by(a) for a in range(300_000, 700_000, 100_000)]
+    assert round(stretch[-1], 1) == 10108.4 < min(stretch[:-1])  # 600k-700k, under 300k-600k's
+    # at c = 1
+    c1, c158 = _fails_at_c1(train, 1_000_000), _fails_at_c1(train58, 1_000_000)
+    c1_by = lambda s: statistics.mean(_fails_at_c1(train, s))
+    assert (_mean_sd(c1), round(sum(c1) / sum(f), 4),
+            round(statistics.mean(c1) / rows["tqc-cvar"][1], 2), round(_welch(c1, c158), 2),
+            round(c1_by(300_000), 1), round(c1_by(500_000), 1)) == (
+        (1384.6, 1001.74), 0.0121, 0.15, 0.85, 90.2, 796.4)
+    assert statistics.mean(c1) < rows["tqc-cvar"][1] < mean
+    # the evaluation: its failing steps at 1M and from 500k (against TQC's), the return
+    fails = ev[1_000_000]["failures"]
+    assert (round(statistics.mean(fails), 1), round(min(fails)), round(max(fails)),
+            EPISODE_LENGTH) == (307.4, 70, 644, 1_000)
+    fm = {s: statistics.mean(ev[s]["failures"]) for s in ev}
+    fm58 = {s: statistics.mean(ev58[s]["failures"]) for s in ev58}
+    top = sorted(fm, key=fm.get, reverse=True)
+    assert (round(statistics.mean(ev[1_000_000]["violations/joint_angle_constraint"]), 1), len(ev),
+            top.index(1_000_000) + 1, top[0], round(fm[980_000], 1),
+            round(statistics.mean(fm[s] for s in ev if s >= 500_000), 1),
+            round(statistics.mean(fm58[s] for s in ev58 if s >= 500_000), 1)) == (
+        306.5, 100, 9, 980_000, 445.2, 226.5, 283.8)
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    assert ([_first_at(returns, x) for x in (950, 990)],
+            min((round(m[s], 1), s) for s in m if s > 210_000),
+            min((round(m[s], 1), s) for s in m if s >= 500_000),
+            min((round(m[s], 1), s) for s in m if s >= 800_000),
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        [90_000, 210_000], (875.8, 410_000), (880.3, 600_000), (986.8, 940_000), 995.6)
+    final = ev[1_000_000]["return"]
+    assert (_mean_sd(final), round(min(final), 1), round(max(final), 1)) == (
+        (998.99, 0.27), 998.5, 999.2)
+    # the block's own report, rebuilt, and the joined one (session 58's directory with this
+    # one joined), rebuilt from copies of both directories
+    alone = tmp_path / "alone"
+    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md"))
+    assert report.write_report(alone).read_text() == (d / "report.md").read_text()
+    for src in (d, d58):
+        shutil.copytree(src, tmp_path / "both" / src.name,
+                        ignore=shutil.ignore_patterns("*.png", "report.md"))
+    joined = report.write_report(tmp_path / "both" / d58.name).read_text()
+    assert joined == (d58 / "report.md").read_text()
+    assert json.loads((d58 / "joined.json").read_text()) == {"joined": ["../table3-tqc-cvar"]}
+    _says(joined, "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
+          "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
+          "| TQC-CVaR | 1,384.60 ± 1,001.74 |", "| TQC | 1,976.20 ± 961.60 |",
+          "- joined from other experiment directories: TQC-CVaR (`../table3-tqc-cvar/tqc-cvar/`)",
+          "Efficiency not computed: efficiency is relative to 'sac', which is not among the "
+          "methods ['tqc', 'tqc-cvar'].")
+    text = _doc("results.md")
+    _says(text,
+          "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | n/a (SAC not run) | 9015.82 ± 1011.31 | "
+          "114,126.80 ± 17,297.47 | 998.99 ± 0.27 |",
+          "Ours, **partial**: two parts of six, TQC's seeds 0 to 4 of 9 and TQC-CVaR's seeds 0 to "
+          "4 of 9, each to 1M on an H100 (sessions 58 and 59, `docs/runs/h100-2026-12-25/table3/` "
+          "and `table3-tqc-cvar/` beside it, joined by `python -m experiments.report "
+          "docs/runs/h100-2026-12-25/table3 --join docs/runs/h100-2026-12-25/table3-tqc-cvar`",
+          "SAC, SAAC-MSD and both methods' seeds 5 to 8 are not run, so no efficiency and no "
+          "claim of the paper's Table 3 can be judged yet; TQC-CVaR's failures lie below TQC's, "
+          "as the paper's do, in five seeds each",
+          "At c = 0.7 it has 114,126.80 ± 17,297.47 training failures per seed, 12.7 times the "
+          "paper's 9,015.82 ± 1,011.31 (the report flags the row at +103.9σ, in the paper's σ): "
+          "11.4 % of the training steps, its seeds 79,980 to 125,575, so the lowest, seed 2, is "
+          "8.87 times the paper's mean, and a 95 % t-interval of 90,114 to 138,140 per seed",
+          "98.4 % of them are joint-angle violations (112,356.6 per seed) and 1.7 % "
+          "joint-velocity ones (1,915.2; 145.0 steps per seed violate both)",
+          "Against TQC's seeds 0 to 4 it has 0.721 times the failures, where the paper's TQC-CVaR "
+          "has 0.768 times its TQC's, a difference of -44,152.8 per seed (Welch's t 4.85, p = "
+          "0.005; a 95 % interval of -67,769 to -20,537)",
+          "the difference that the paper's ratio gives at our TQC's mean, -36,713, lies inside "
+          "that interval, while the paper's own difference, -2,722.75, lies outside it",
+          "(the 100k stretch from 600k to 700k adds 10,108.4 per seed, less than each of the "
+          "three before it): by 100k each seed has 6,980.6 on average (7.0 % of those steps), by "
+          "300k 26,974.6, by 500k 49,196.6, by 700k 70,837.0, and the last 100k add 17,371.6 "
+          "(17.4 % of those steps); after 100k the seed mean adds 687.4 to 2,340.6 in a 10k "
+          "chunk, and no seed adds more than 3,312 (seed 3, in the chunk that ends at 910k)",
+          "At c = 1 the same steps give 1,384.60 ± 1,001.74, 0.0121 of the count at 0.7 and 0.15 "
+          "times the paper's, level with TQC's 1,976.20 ± 961.60 (Welch's t 0.85)",
+          "(at c = 1 each seed has 90.2 on average by 300k and 796.4 by 500k)",
+          "at 1M a seed's evaluation episodes fail in 307.4 of their 1,000 steps on average (70 "
+          "to 644 by seed; 306.5 of them with some hinge beyond 42°), the ninth highest of the "
+          "100 evaluations (980k's 445.2 is the highest), and from 500k on the seed mean "
+          "averages 226.5 failing steps, against TQC's 283.8",
+          "first passes 950 at 90k and 990 at 210k, falls to 875.8 at 410k and 880.3 at 600k, "
+          "and from 800k on stays at 986.8 or more (its lowest at 940k); the final return is "
+          "998.99 ± 0.27 (998.5 to 999.2 by seed), against TQC's 961.65 ± 59.56, and the last "
+          "five evaluations' seed means average 995.6",
+          "SAC is not run, so these counts have no SAC to set them against (TQC-CVaR's block, "
+          "below, is the one row beside them).",
+          "Table 3 has two of its six parts, TQC's seeds 0 to 4 of 9, from session 58, and "
+          "TQC-CVaR's seeds 0 to 4 of 9, from session 59, joined, and timing runs.",
+          "the parts of fifteen sessions have run, nine on an NVIDIA H200 and six on an NVIDIA "
+          "H100",
+          "and table3's TQC and TQC-CVaR blocks of seeds 0 to 4 have run (sessions 51, 54, 55, "
+          "56, 57, 58 and 59; Tables 2 and 3, below), so five remain, table2's SAC and four of "
+          "table3's",
+          "its SAC is not run. Table 3 has TQC's and TQC-CVaR's seeds 0 to 4 of 9, at 13.5 and "
+          "12.7 times the paper's failures at c = 0.7 (98 % of them joint-angle violations, which "
+          "come steadily, broadly faster as training goes on) and 0.17 and 0.15 times them at c "
+          "= 1; TQC-CVaR's are 0.72 times TQC's, the paper's order (its 0.77), at Welch's t 4.85",
+          "![Fig. 4, ours so far: evaluation return, TQC's and TQC-CVaR's seeds 0 to 4 (sessions "
+          "58 and 59)](runs/h100-2026-12-25/table3/return.png)",
+          "(runs/h100-2026-12-25/table3/failures.png)")
+
+
+def test_session59_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 59 section and Table 3's part-by-part table, and
+    docs/results.md's session 59 row, bullet, machines kept and plan: the calls' costs
+    (table3-tqc-cvar/call.log: 579 + 592 + 468 + 2, 159 s left; a start of about 34 s); the
+    block's chunk against session 58's table3 TQC block on an H100 (0.989, paired and by
+    medians), its course and slowest chunk, its first row, setup and end against that block's
+    (15 s under it, split four ways; the time outside the chunks 336.6 s against 338.4 s); its
+    device time (1,639 s) and the room it left for a start (about 195 s, above the planned
+    102 to 170 s); the calls' waits against the run's end (about 1,590 s); the next part's
+    plan: TQC's 4-seed block with 1,709 s or more, the full 30 min's room (308 to 338 s), and
+    the calls' code block."""
+    d = ROOT / "docs/runs" / S59
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([579, 592, 468, 2], 159, [545.1, 586.8, 461.6])
+    start = _start(S59)
+    block, block58 = _tqc_block(S59, "seeds-0-4", "tqc-cvar"), _tqc_block(S58, "seeds-0-4")
+    (count, wall, setup, end, train), (count58, *_, train58) = block, block58
+    ch, ch58 = _chunks_at(train), _chunks_at(train58)
+    med, med58 = (statistics.median(c.values()) for c in (ch, ch58))
+    assert (_chunk_stats(ch), round(med / med58, 3),
+            round(statistics.median(ch[s] / ch58[s] for s in ch), 3)) == (
+        (12.46, 12.4, 13.73, 99, 120_000, 1.27, 0.2, 1.25), 0.989, 0.989)
+    halves, stretch, rise = _chunk_course(ch)
+    assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
+            round(rise, 3)) == ([12.46, 12.45], 12.44, 12.46, 1.004)
+    first, lastrow, split = _outside_split(block, block58)
+    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
+            round(end, 1), round(count / 60, 2)) == (
+        128.5, 1362.9, 1497.1, 1_571, 73.9, 134.2, 26.18)
+    assert ([round(x, 1) for x in split], round(sum(split)), count - count58) == (
+        [-13.2, -4.5, -2.2, 4.9], -15, -15)
+    outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
+    assert (round(lastrow - first, 1), round(outside(block), 1), round(outside(block58), 1),
+            round(count - (lastrow - first), 1)) == (1234.4, 336.6, 338.4, 336.6)
+    # device time, the room for a start, the calls' waits
+    held = sum(cost[:3])
+    beyond = held - start
+    beyond58 = sum(_call_costs(ROOT / "docs/runs" / S58 / "call.log")[0][:3]) - _start(S58)
+    assert (round(start), held, round(held / 60, 1), held - count, round(beyond, 1),
+            round(1_800 - beyond), round(start - _start(S58))) == (
+        34, 1_639, 27.3, 68, 1605.1, 195, 4)
+    stamp, started = _stamps(d, "tqc-cvar/seeds-0-4")
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("03:42:59", "03:44:27", 88)
+    log = (d / "call.log").read_text()
+    assert _driver_times(d, stamp, 3) == ([541, 586, 461], [6, 7], [0, 547, 1_140])
+    assert "summary.json is dated 04:09:29" in log and "sent 03:42:21" in log
+    assert (_clock("04:09:29") - _clock(stamp), 541 + 6 + 586 + 7) == (1_590, 1_140)
+    # the next part's plan: TQC's 4-seed block (session 58's, its chunks 0.865 times as long),
+    # its room with the full 30 min and session 58's or session 54's time outside the chunks
+    med56, med57 = (statistics.median(_chunks_at(_run(p)[1]).values())
+                    for p in (f"{S56}/tqc-cvar/seeds-5-8", f"{S57}/tqc-cvar/seeds-0-4"))
+    four = 99 * med58 * (1 - med56 / med57)
+    more54 = outside(_tqc_block(S54, "seeds-5-8")) - outside(block58)
+    assert (round(beyond58 - four), round(1_800 - (beyond58 - four)),
+            round(1_800 - (beyond58 - four) - more54)) == (1_462, 338, 308)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 12.46 s (12.40, 13.73; 99): 1.25 ms per env step | 12.59 s |",
+          "| 128.5 s | 133.0 s |", "| 73.9 s / 134.2 s | 76.1 s / 129.3 s |",
+          "| 1,362.9 s / 1,497.1 s / 1,571 s | 1,380.6 s / 1,509.9 s / 1,586 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | 98 s |",
+          "| 1,639 s (27.3 min) in three calls, after a start and transfers of about 34 s | "
+          "1,660 s in three calls, after about 30 s |",
+          "The block ran 1M steps in 1,571 s of the runner's time, 26.18 min, 15 s under session "
+          "58's 1,586 s: the chunks took 13.2 s less (1,234.4 s from the 10k row to the 1M row "
+          "against 1,247.6 s), the first row 4.5 s less (128.5 s against 133.0 s) and the setup "
+          "2.2 s less (73.9 s against 76.1 s), while the end took 4.9 s more (134.2 s against "
+          "129.3 s)",
+          "So TQC-CVaR's chunks are TQC's, 0.989 times session 58's median on another H100 (the "
+          "paired chunks' median ratio the same)", "336.6 s against 338.4 s, is table3's",
+          "(the median 12.46 s to 500k, 12.45 s after; each 100k stretch's median 12.44 to 12.46 "
+          "s; the median chunk 1.004 times the first two)",
+          "(13.73 s, 1.27 s over the median, the next slowest 0.20 s over it)",
+          "The device counted 579 s for the first call's 545.1 s of command, so the start and "
+          "the transfers took about 34 s, then 592 s and 468 s for the others' 586.8 s and 461.6 "
+          "s: 1,639 s from the machine's start, 27.3 min, 68 s beyond the runner's count "
+          "(session 58's 74 s)",
+          "The run ended about 1,590 s after the driver's start (its `summary.json` was written "
+          "at 04:09:29), inside the third call's wait: the first two calls' waits and the gaps "
+          "after them came to 1,140 s (541 + 6 + 586 + 7 s)",
+          "left room for a start of about 195 s (1,800 s less the 1,605.1 s beyond this one's "
+          "start), above the plan's 102 to 170 s",
+          "| TQC-CVaR, seeds 0-4 (session 59) | NVIDIA H100 80GB HBM3 | 1,571 s | 1,497.1 s | "
+          "1,639 s |", "| the two | | 3,157 s (52.6 min) | 3,007.0 s | 3,299 s (55.0 min) |",
+          "Four parts remain: SAC alone, SAAC-MSD alone and the 4-seed blocks (seeds 5 to 8) of "
+          "TQC and TQC-CVaR")
+    assert (count + count58, round(wall + block58[1], 1), held + 1_660) == (3_157, 3007.0, 3_299)
+    text = _doc("results.md")
+    _says(text, "| 59 (2026-12-25) | none | 0 | table3's TQC-CVaR, the block of seeds 0 to 4, to "
+                "1M (an H100 to a call naming `nvidia-h200`, 03:42-04:09, started with 30.0 min "
+                f"left; three calls, {held:,} s); {1_800 - sum(cost)} s left |",
+          f"session 58's H100 its three, 1,660 s, and session 59's H100 its three, {held:,} s)",
+          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second of "
+          f"them saw the run end at 1M after {count:,} s of the runner's time, about 1,590 s "
+          "after the driver started it", f"{held:,} s from the machine's start",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "at 03:42:21 with 1,800 s left",
+          "The block left room for a start of about 195 s on this H100, above the 102 to 170 s "
+          "that the plan gave: its runner's count was 15 s under session 58's TQC block's (its "
+          "chunk 0.989 times that block's, 12.46 s against 12.59 s, and its time outside the "
+          "chunks 336.6 s against 338.4 s), and its device time 68 s beyond that count, against "
+          "74 s, after a start 4 s slower",
+          "Session 59's 5-seed block of table3's TQC-CVaR, on an H100, took 1,571 s of the "
+          "runner's time, 15 s under session 58's TQC block (its chunk 12.46 s, 0.989 times that "
+          "block's 12.59 s; its setup 73.9 s, its first row 128.5 s and its end 134.2 s against "
+          "76.1 s, 133.0 s and 129.3 s, its time outside the chunks 336.6 s against 338.4 s",
+          "and 1,639 s (27.3 min) of device time in three calls after a start of about 34 s, so "
+          "it left room for a start of about 195 s, above the 102 to 170 s planned",
+          "with 1,709 s (28.5 min) or more, the full 30 min included (a session's first try, or a "
+          "second after a first that failed in 90 or 91 s), table3's TQC in the block of seeds 5 "
+          "to 8 (`bash tools/gpu_detached.sh table3 --methods tqc --seeds 4 --first-seed 5 "
+          "--no-report`, three calls, the second and third with `WAIT_S=585`",
+          "and of about 308 to 338 s with the full 30 min; after it, with 270 s or more left on "
+          "the warm machine, the timing run below, its `RUN_TIMEOUT` the time left less about 30 s",
+          "once that block has run, TQC-CVaR's block of seeds 5 to 8 (`--methods tqc-cvar "
+          "--seeds 4 --first-seed 5`) in its place, planned as TQC's, since session 59's "
+          "TQC-CVaR chunk was 0.989 times session 58's TQC one",
+          "and once it has run, table3's SAC likewise (its chunk table2's: session 48)",
+          "and session 59's one that ran table3's TQC-CVaR seeds 0 to 4 to 1M (its bullet)",
+          "With both of table3's 5-seed blocks run, no 5-seed block is left, and the 4-seed "
+          "blocks come in this order: TQC's first, then TQC-CVaR's.",
+          "`SPECS=\"table3 saac-msd 30000 9\" bash tools/gpu_chunk_times.sh`, table3's SAAC-MSD "
+          "with a row every 10k as its part logs, whose plan has the thinnest margin (1,283 s "
+          "after a slow start, against the 1,290 s from which a try sends it)",
+          "session 54's table2 SAAC-MSD to 30k, cut at 240 s, logged its 30k row but not its end")
+    assert ("bash tools/gpu_detached.sh table3 --methods tqc --seeds 4 --first-seed 5 --no-report"
+            "  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 --methods tqc "
+            "--seeds 4 --first-seed 5 --no-report  # calls 2 and 3") in (
+        ROOT / "docs/results.md").read_text()
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
@@ -3754,16 +4027,17 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     "h200-2026-12-21/table1/saac-cvar": 120_000, f"{S51}/tqc/seeds-0-4": 120_000,
     f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000,
     f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000,
-    f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000}
+    f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000,
+    f"{S59}/tqc-cvar/seeds-0-4": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
     """docs/benchmarks.md's "One chunk in every run": in each GPU run in the tables' layout
     committed past 120k that ran in one program with no checkpoint before its end, the
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
-    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD, table3's TQC), 0.88 to 2.19 s (10 to
-    22 %) over the run's median (2.19 s in session 57's block, at most 1.47 s in the others),
-    the next slowest at most 0.34 s over it;
+    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD, table3's TQC and TQC-CVaR), 0.88 to 2.19
+    s (10 to 22 %) over the run's median (2.19 s in session 57's block, at most 1.47 s in the
+    others), the next slowest at most 0.34 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
@@ -3799,10 +4073,10 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 15
+    assert len(over) == len(GPU_RUNS) == 16
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
                   120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "tqc-cvar"),
-                            ("table2", "saac-msd"), ("table3", "tqc")}}
+                            ("table2", "saac-msd"), ("table3", "tqc"), ("table3", "tqc-cvar")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
             round(max(second), 2)) == (0.88, 2.19, 10, 22, 0.34)
     assert round(sorted(over)[-2], 2) == 1.47
@@ -3810,19 +4084,20 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the fifteen GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the sixteen GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
-          "table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC.",
+          "table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC and "
+          "TQC-CVaR.",
           "It is 0.88 to 2.19 s (10 to 22 "
           "%) over its run's median chunk (2.19 s in session 57's TQC-CVaR block, 0.88 to 1.47 s "
           "in the others), where each run's next slowest is at most 0.34 s over it",
           "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
-          "for table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC, "
-          "which save none and have no step-0 evaluation, it is the 10k one, at 110k, read in "
-          "the chunk that ends at 120k",
+          "for table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC and "
+          "TQC-CVaR, which save none and have no step-0 evaluation, it is the 10k one, at 110k, "
+          "read in the chunk that ends at 120k",
           "their slowest chunks are those that hold a checkpoint or a resume, at or just after "
           "a 100k mark (34 to 55 s over the median); the two of 2026-12-13 (200 envs per seed, "
           "evaluation every 100k) are of another layout")
@@ -4033,14 +4308,14 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     session 54's first started an H200 that kept its four calls; session 55's first two
     failed and its third started an H200 that kept its three calls; session 56's first (naming
     nvidia-h200) started an H100 that kept its six calls, session 57's one that kept its
-    four and session 58's one that kept its three.
+    four, session 58's one that kept its three and session 59's one that kept its three.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 59)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54, 56, 57, 58)] == [
-        (0, [])] * 7
+    assert set(range(13, 60)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54, 56, 57, 58, 59)] == [
+        (0, [])] * 8
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
         (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
@@ -4049,7 +4324,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert [(n, pools) for k, n, pools in stretches if k == 55] == [
         (2, [(2, "H200", "91 s, 90 s")])]
     starts = {"H100": [15, 47],  # a try each
-              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58]}
+              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -4070,13 +4345,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         ps.append(fisher(*counts))
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.2f} from session 28 on and {ps[0]:.2f} from 13 on" in para
-    assert max(ps) < 0.05 and "the first time both starting points are under 0.05" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (16, 165)
+    assert max(ps) < 0.05 and "both starting points under 0.05 since session 58" in para
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (17, 166)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 18)
-    assert ("So four of the eighteen machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 19)
+    assert ("So four of the nineteen machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -4085,7 +4360,8 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "H200s), and session 52's five, the first of them at 30 min, did not, and session "
             "53's first, at 30 min, started an H200, and so did session 54's, and session "
             "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, and "
-            "session 56's first, at 30 min, did, and so did session 57's, and session 58's") in para
+            "session 56's first, at 30 min, did, and so did session 57's, and session 58's, and "
+            "session 59's") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
