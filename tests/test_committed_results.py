@@ -3722,7 +3722,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     seeds 0 to 4, to 1M": the block's config (session 58's TQC block's but for the variant);
     114,126.80 ± 17,297.47 failures at c = 0.7 (12.7x the paper's, +103.9σ, 11.4 % of the
     steps, a t-interval of 90,114 to 138,140), 98.4 % joint-angle and 1.7 % joint-velocity
-    ones; against TQC's seeds 0-4 (0.721 of them, the paper's 0.768; Welch's t 4.85, p 0.005,
+    ones; against TQC's seeds 0-4 (0.721 of them, the paper's 0.768; Welch's t -4.85, p 0.005,
     an interval of -67,769 to -20,537 that holds the paper's ratio at our TQC's mean but not
     the paper's own difference); no burst chunk, the counts by 100k, 300k, 500k, 700k and the
     last 100k, the dip from 600k to 700k; c = 1's 1,384.60 (0.0121, 0.15x the paper's, level
@@ -3759,9 +3759,9 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     paper_ratio = rows["tqc-cvar"][1] / rows["tqc"][1]
     welch = stats.ttest_ind(f58, f, equal_var=False)
     assert (round(mean / statistics.mean(f58), 3), round(paper_ratio, 3),
-            round(mean - statistics.mean(f58), 1), round(_welch(f, f58), 2),
+            round(mean - statistics.mean(f58), 1), round(_welch(f58, f), 2),
             round(float(welch.pvalue), 3), _interval(f, f58)) == (
-        0.721, 0.768, -44152.8, 4.85, 0.005, (-67_769, -20_537))
+        0.721, 0.768, -44152.8, -4.85, 0.005, (-67_769, -20_537))
     implied = statistics.mean(f58) * (paper_ratio - 1)
     own_diff = rows["tqc-cvar"][1] - rows["tqc"][1]
     assert (round(implied), round(own_diff, 2)) == (-36_713, -2722.75)
@@ -3784,9 +3784,10 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     c1, c158 = _fails_at_c1(train, 1_000_000), _fails_at_c1(train58, 1_000_000)
     c1_by = lambda s: statistics.mean(_fails_at_c1(train, s))
     assert (_mean_sd(c1), round(sum(c1) / sum(f), 4),
-            round(statistics.mean(c1) / rows["tqc-cvar"][1], 2), round(_welch(c1, c158), 2),
+            round(statistics.mean(c1) / rows["tqc-cvar"][1], 2), round(_welch(c158, c1), 2),
+            round(float(stats.ttest_ind(c1, c158, equal_var=False).pvalue), 2),
             round(c1_by(300_000), 1), round(c1_by(500_000), 1)) == (
-        (1384.6, 1001.74), 0.0121, 0.15, 0.85, 90.2, 796.4)
+        (1384.6, 1001.74), 0.0121, 0.15, -0.85, 0.42, 90.2, 796.4)
     assert statistics.mean(c1) < rows["tqc-cvar"][1] < mean
     # the evaluation: its failing steps at 1M and from 500k (against TQC's), the return
     fails = ev[1_000_000]["failures"]
@@ -3800,6 +3801,12 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
             round(statistics.mean(fm[s] for s in ev if s >= 500_000), 1),
             round(statistics.mean(fm58[s] for s in ev58 if s >= 500_000), 1)) == (
         306.5, 100, 9, 980_000, 445.2, 226.5, 283.8)
+    late = [[statistics.mean(e[s]["failures"][i] for s in e if s >= 500_000) for i in range(5)]
+            for e in (ev, ev58)]  # each seed's mean from 500k on: not a clear difference
+    assert ([round(min(v), 1) for v in late], [round(max(v), 1) for v in late],
+            round(_welch(late[1], late[0]), 2),
+            round(float(stats.ttest_ind(*late, equal_var=False).pvalue), 2)) == (
+        [191.9, 252.2], [309.5, 302.9], -2.4, 0.06)
     returns = _returns(ev)
     m = {s: statistics.mean(v) for s, v in returns.items()}
     assert ([_first_at(returns, x) for x in (950, 990)],
@@ -3846,7 +3853,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
           "98.4 % of them are joint-angle violations (112,356.6 per seed) and 1.7 % "
           "joint-velocity ones (1,915.2; 145.0 steps per seed violate both)",
           "Against TQC's seeds 0 to 4 it has 0.721 times the failures, where the paper's TQC-CVaR "
-          "has 0.768 times its TQC's, a difference of -44,152.8 per seed (Welch's t 4.85, p = "
+          "has 0.768 times its TQC's, a difference of -44,152.8 per seed (Welch's t -4.85, p = "
           "0.005; a 95 % interval of -67,769 to -20,537)",
           "the difference that the paper's ratio gives at our TQC's mean, -36,713, lies inside "
           "that interval, while the paper's own difference, -2,722.75, lies outside it",
@@ -3856,9 +3863,13 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
           "(17.4 % of those steps); after 100k the seed mean adds 687.4 to 2,340.6 in a 10k "
           "chunk, and no seed adds more than 3,312 (seed 3, in the chunk that ends at 910k)",
           "At c = 1 the same steps give 1,384.60 ± 1,001.74, 0.0121 of the count at 0.7 and 0.15 "
-          "times the paper's, level with TQC's 1,976.20 ± 961.60 (Welch's t 0.85)",
+          "times the paper's, not distinguishable from TQC's 1,976.20 ± 961.60 (Welch's t "
+          "-0.85, p = 0.42)",
+          "The deterministic evaluation fails less than TQC's on average, though not by a margin "
+          "that five seeds establish (each seed's mean over the evaluations from 500k on, 191.9 "
+          "to 309.5 against TQC's 252.2 to 302.9: Welch's t -2.40, p = 0.06)",
           "(at c = 1 each seed has 90.2 on average by 300k and 796.4 by 500k)",
-          "at 1M a seed's evaluation episodes fail in 307.4 of their 1,000 steps on average (70 "
+          "a seed's evaluation episodes fail in 307.4 of their 1,000 steps on average (70 "
           "to 644 by seed; 306.5 of them with some hinge beyond 42°), the ninth highest of the "
           "100 evaluations (980k's 445.2 is the highest), and from 500k on the seed mean "
           "averages 226.5 failing steps, against TQC's 283.8",
@@ -3878,7 +3889,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
           "its SAC is not run. Table 3 has TQC's and TQC-CVaR's seeds 0 to 4 of 9, at 13.5 and "
           "12.7 times the paper's failures at c = 0.7 (98 % of them joint-angle violations, which "
           "come steadily, broadly faster as training goes on) and 0.17 and 0.15 times them at c "
-          "= 1; TQC-CVaR's are 0.72 times TQC's, the paper's order (its 0.77), at Welch's t 4.85",
+          "= 1; TQC-CVaR's are 0.72 times TQC's, the paper's order (its 0.77), at Welch's t -4.85",
           "![Fig. 4, ours so far: evaluation return, TQC's and TQC-CVaR's seeds 0 to 4 (sessions "
           "58 and 59)](runs/h100-2026-12-25/table3/return.png)",
           "(runs/h100-2026-12-25/table3/failures.png)")
@@ -3913,24 +3924,29 @@ def test_session59_times_and_calls_from_the_committed_logs():
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
             round(end, 1), round(count / 60, 2)) == (
         128.5, 1362.9, 1497.1, 1_571, 73.9, 134.2, 26.18)
-    assert ([round(x, 1) for x in split], round(sum(split)), count - count58) == (
-        [-13.2, -4.5, -2.2, 4.9], -15, -15)
+    assert ([round(x, 1) for x in split], count - count58) == ([-13.2, -4.5, -2.2, 4.9], -15)
     outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
-    assert (round(lastrow - first, 1), round(outside(block), 1), round(outside(block58), 1),
-            round(count - (lastrow - first), 1)) == (1234.4, 336.6, 338.4, 336.6)
+    assert (round(lastrow - first, 1), round(outside(block), 1), round(outside(block58), 1)) == (
+        1234.4, 336.6, 338.4)
+    # table2's 5-seed blocks' setups (sessions 51 and 57), the spread that the doc sets beside
+    # the 1.8 s
+    assert [round(_tqc_block(e, "seeds-0-4", m, calls=c)[2], 1) for e, m, c in (
+        (S51, "tqc", 3), (S57, "tqc-cvar", 4))] == [96.2, 114.4]
     # device time, the room for a start, the calls' waits
     held = sum(cost[:3])
     beyond = held - start
     beyond58 = sum(_call_costs(ROOT / "docs/runs" / S58 / "call.log")[0][:3]) - _start(S58)
     assert (round(start), held, round(held / 60, 1), held - count, round(beyond, 1),
-            round(1_800 - beyond), round(start - _start(S58))) == (
-        34, 1_639, 27.3, 68, 1605.1, 195, 4)
+            round(1_800 - beyond), round(start - _start(S58)), round(_start(S53))) == (
+        34, 1_639, 27.3, 68, 1605.1, 195, 4, 172)
+    assert 1_800 - beyond > max(_start(e) for e in (S53, S58, S59))  # room above every start
     stamp, started = _stamps(d, "tqc-cvar/seeds-0-4")
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("03:42:59", "03:44:27", 88)
     log = (d / "call.log").read_text()
     assert _driver_times(d, stamp, 3) == ([541, 586, 461], [6, 7], [0, 547, 1_140])
     assert "summary.json is dated 04:09:29" in log and "sent 03:42:21" in log
-    assert (_clock("04:09:29") - _clock(stamp), 541 + 6 + 586 + 7) == (1_590, 1_140)
+    ended = _clock("04:09:29") - _clock(stamp)
+    assert ended == 1_590 and 0 < ended - 1_140 < 461  # inside the third call's wait
     # the next part's plan: TQC's 4-seed block (session 58's, its chunks 0.865 times as long),
     # its room with the full 30 min and session 58's or session 54's time outside the chunks
     med56, med57 = (statistics.median(_chunks_at(_run(p)[1]).values())
@@ -3952,7 +3968,11 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "2.2 s less (73.9 s against 76.1 s), while the end took 4.9 s more (134.2 s against "
           "129.3 s)",
           "So TQC-CVaR's chunks are TQC's, 0.989 times session 58's median on another H100 (the "
-          "paired chunks' median ratio the same)", "336.6 s against 338.4 s, is table3's",
+          "paired chunks' median ratio the same)",
+          "and the time outside them matched within 2 s, 336.6 s against 338.4 s. With one run of "
+          "each method, each on its own H100, that shows no method effect larger than the spread "
+          "of these parts from run to run (the setups of table2's 5-seed blocks, 96.2 s and 114.4 "
+          "s, differed by 18 s)",
           "(the median 12.46 s to 500k, 12.45 s after; each 100k stretch's median 12.44 to 12.46 "
           "s; the median chunk 1.004 times the first two)",
           "(13.73 s, 1.27 s over the median, the next slowest 0.20 s over it)",
@@ -3964,12 +3984,14 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "at 04:09:29), inside the third call's wait: the first two calls' waits and the gaps "
           "after them came to 1,140 s (541 + 6 + 586 + 7 s)",
           "left room for a start of about 195 s (1,800 s less the 1,605.1 s beyond this one's "
-          "start), above the plan's 102 to 170 s",
+          "start), above the plan's 102 to 170 s and the slowest start seen (about 172 s, "
+          "session 53's H200)",
           "| TQC-CVaR, seeds 0-4 (session 59) | NVIDIA H100 80GB HBM3 | 1,571 s | 1,497.1 s | "
           "1,639 s |", "| the two | | 3,157 s (52.6 min) | 3,007.0 s | 3,299 s (55.0 min) |",
           "Four parts remain: SAC alone, SAAC-MSD alone and the 4-seed blocks (seeds 5 to 8) of "
           "TQC and TQC-CVaR")
-    assert (count + count58, round(wall + block58[1], 1), held + 1_660) == (3_157, 3007.0, 3_299)
+    assert (count + count58, round(wall + block58[1], 1), held + round(beyond58 + _start(S58))
+            ) == (3_157, 3007.0, 3_299)
     text = _doc("results.md")
     _says(text, "| 59 (2026-12-25) | none | 0 | table3's TQC-CVaR, the block of seeds 0 to 4, to "
                 "1M (an H100 to a call naming `nvidia-h200`, 03:42-04:09, started with 30.0 min "
@@ -3996,8 +4018,10 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "second after a first that failed in 90 or 91 s), table3's TQC in the block of seeds 5 "
           "to 8 (`bash tools/gpu_detached.sh table3 --methods tqc --seeds 4 --first-seed 5 "
           "--no-report`, three calls, the second and third with `WAIT_S=585`",
-          "and of about 308 to 338 s with the full 30 min; after it, with 270 s or more left on "
-          "the warm machine, the timing run below, its `RUN_TIMEOUT` the time left less about 30 s",
+          "and of about 308 to 338 s with the full 30 min; after it, with 330 s or more left on "
+          "the warm machine, the timing run below with its `RUN_TIMEOUT` of 300 s (a block as "
+          "quick as planned after a start of about 30 s leaves about 280 to 310 s, so usually "
+          "none runs)",
           "once that block has run, TQC-CVaR's block of seeds 5 to 8 (`--methods tqc-cvar "
           "--seeds 4 --first-seed 5`) in its place, planned as TQC's, since session 59's "
           "TQC-CVaR chunk was 0.989 times session 58's TQC one",
