@@ -421,6 +421,22 @@ def _outside_split(block: tuple, ref: tuple) -> tuple[float, float, list[float]]
                          end - end_r]
 
 
+def _block_times(block: tuple, ref: tuple) -> tuple:
+    """A 1M block's times as the docs round them (both blocks are ``_tqc_block``'s tuples):
+    its chunk course (``_chunk_course``: the halves' medians, the 100k stretches' lowest and
+    highest median, to 0.01 s, the median over the first two chunks, to 0.001); its first
+    row, last row, wall time, runner's count, setup and end (0.1 s) and the count in minutes;
+    and ``_outside_split``'s four parts against ``ref`` (0.1 s)."""
+    count, wall, setup, end, train = block
+    halves, stretch, rise = _chunk_course(_chunks_at(train))
+    first, last, split = _outside_split(block, ref)
+    return (([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
+             round(rise, 3)),
+            (round(first, 1), round(last, 1), round(wall, 1), count, round(setup, 1),
+             round(end, 1), round(count / 60, 2)),
+            [round(x, 1) for x in split])
+
+
 def _chunk_times(rows: dict[int, dict], keep=lambda s: True, width: int = 10_000) -> list[float]:
     """``_chunks_at``'s chunk times, of the chunks ending at a kept step."""
     return [x for s, x in _chunks_at(rows, width).items() if keep(s)]
@@ -2996,20 +3012,15 @@ def test_session56_times_and_calls_from_the_committed_logs():
                                                 [545.3, 541.6, 376.2, 20.6, 19.4, 177.0])
     start = cost[0] - walls[0]
     block, block54 = _tqc_block(S56, "seeds-5-8", "tqc-cvar"), _tqc_block(S54, "seeds-5-8")
-    (count, wall, setup, end, train), (count54, wall54, *_, train54) = block, block54
+    (count, wall, *_, train), (count54, wall54, *_, train54) = block, block54
     ch, ch54 = _chunks_at(train), _chunks_at(train54)
     med, med54 = statistics.median(ch.values()), statistics.median(ch54.values())
     assert _chunk_stats(ch) == (10.92, 10.83, 12.39, 99, 120_000, 1.47, 0.2, 1.09)
-    halves, stretch, rise = _chunk_course(ch)
-    assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
-            round(rise, 3)) == ([10.93, 10.85], 10.84, 10.98, 1.002)
-    first, lastrow, split = _outside_split(block, block54)
-    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
-            round(end, 1), round(count / 60, 2)) == (
-        170.6, 1252.0, 1357.4, 1_449, 91.6, 105.4, 24.15)
-    assert ([round(x, 1) for x in split], round(sum(split)), count - count54) == (
-        [68.4, -0.7, -9.2, 8.4], 67, 67)
-    assert (round(lastrow - first, 1), round(med / med54, 3)) == (1081.4, 1.07)
+    assert _block_times(block, block54) == (
+        ([10.93, 10.85], 10.84, 10.98, 1.002), (170.6, 1252.0, 1357.4, 1_449, 91.6, 105.4, 24.15),
+        [68.4, -0.7, -9.2, 8.4])
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    assert (count - count54, round(lastrow - first, 1), round(med / med54, 3)) == (67, 1081.4, 1.07)
     # device time, and the plan's rooms for a start
     held = sum(cost[:3])
     slow = held - start + _start(S53)
@@ -3350,7 +3361,7 @@ def test_session57_times_and_calls_from_the_committed_logs():
                                                 [549.5, 542.3, 576.6, 15.7])
     start = cost[0] - walls[0]
     block, block51 = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4), _tqc_block(S51, "seeds-0-4")
-    (count, wall, setup, end, train), (count51, wall51, setup51, end51, train51) = block, block51
+    (count, wall, _, _, train), (count51, wall51, setup51, end51, train51) = block, block51
     count54, wall54, *_, train54 = _tqc_block(S54, "seeds-5-8")
     count56, wall56, *_, train56 = _tqc_block(S56, "seeds-5-8", "tqc-cvar")
     ch = _chunks_at(train)
@@ -3361,17 +3372,11 @@ def test_session57_times_and_calls_from_the_committed_logs():
     plan = med51 * med56 / med54
     assert (round(plan, 2), round(med / med51, 3), round(med56 / med, 3),
             round(med54 / med51, 3)) == (12.62, 1.07, 0.865, 0.865)
-    halves, stretch, rise = _chunk_course(ch)
-    assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
-            round(rise, 3)) == ([12.63, 12.61], 12.56, 12.75, 1.002)
-    first, lastrow, split = _outside_split(block, block51)
-    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
-            round(end, 1), round(count / 60, 2)) == (
-        198.8, 1451.6, 1544.6, 1_659, 114.4, 92.9, 27.65)
-    assert (round(_time_s(train51, 10_000), 1), round(setup51, 1), round(end51, 1)) == (
-        160.5, 96.2, 141.7)
-    assert ([round(x, 1) for x in split], round(sum(split)), count - count51) == (
-        [82.2, 38.4, 18.2, -48.8], 90, 90)
+    assert _block_times(block, block51) == (
+        ([12.63, 12.61], 12.56, 12.75, 1.002), (198.8, 1451.6, 1544.6, 1_659, 114.4, 92.9, 27.65),
+        [82.2, 38.4, 18.2, -48.8])
+    assert (round(_time_s(train51, 10_000), 1), round(setup51, 1), round(end51, 1),
+            count - count51) == (160.5, 96.2, 141.7, 90)
     # the plan: session 51's block with its chunks 1.070 times as long (session 56's test)
     more = 99 * med51 * (med56 / med54 - 1)
     assert (round(count51 + more), count - round(count51 + more)) == (1_651, 8)
@@ -3463,6 +3468,56 @@ def test_session57_times_and_calls_from_the_committed_logs():
 S58 = "h100-2026-12-25/table3"  # session 58's table3 TQC block of seeds 0-4, to 1M, on an H100
 
 
+def _table3_block(logs: str, ref: str, differ: set, method: str) -> tuple:
+    """A table3 block of seeds 0-4 that ran to 1M on an H100 (``logs`` under docs/runs, e.g.
+    f"{S58}/tqc/seeds-0-4"): its config differs from the run ``ref``'s in ``differ`` only, it
+    is ``method`` on quadruped_joint_walk with 5 seeds from 0, no states saved, 100 train rows
+    and evaluations from 10k to 1M, one program on the H100, one seed block [0, 5]. Returns
+    its config, train rows and evaluations."""
+    cfg, train, ev = _run(logs)
+    cfg_ref = _run(ref)[0]
+    assert {k for k in cfg.keys() | cfg_ref.keys() if cfg.get(k) != cfg_ref.get(k)} == differ
+    assert (cfg["task"], cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"],
+            max(train), max(ev), min(ev), len(train)) == (
+        "quadruped_joint_walk", method, 0, 5, [], 1_000_000, 1_000_000, 10_000, 100)
+    exp = ROOT / "docs/runs" / logs.split(f"/{method}/")[0]
+    _one_program_on(exp, logs.split("/", 2)[2], "NVIDIA H100 80GB HBM3")
+    assert json.loads((exp / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
+    return cfg, train, ev
+
+
+def _table3_course(train: dict[int, dict]) -> tuple:
+    """A table3 block's failures at c = 0.7 over training, as the docs round them: the seed
+    mean by 100k, 300k, 500k and 700k (0.1), what the last 100k add, the lowest and highest
+    seed-mean 10k chunk after 100k, the first and last 100k's % of their steps; and the
+    largest one-seed 10k chunk with the step it ends at and its seed (no burst)."""
+    chunks = {s: _added(train, s) for s in train if s > 10_000}
+    seed_mean = [statistics.mean(v) for s, v in chunks.items() if s > 100_000]
+    by = lambda s: statistics.mean(_fails(train, s))
+    top = max((x, s, i) for s, v in chunks.items() for i, x in enumerate(v))
+    return ([round(by(s), 1) for s in (100_000, 300_000, 500_000, 700_000)],
+            round(by(1_000_000) - by(900_000), 1), round(min(seed_mean), 1),
+            round(max(seed_mean), 1), round(100 * by(100_000) / 100_000, 1),
+            round(100 * (by(1_000_000) - by(900_000)) / 100_000, 1), top)
+
+
+def _table3_failures(train: dict[int, dict], method: str) -> tuple:
+    """A table3 block's failures at c = 0.7 at 1M against the paper, and by constraint: the
+    seeds' mean and σ, the lowest and highest seed and the lowest's index; `_against_paper`'s
+    figures, rounded as the docs give them (ratio, lowest over the paper's mean, σ distance,
+    % of the steps, the t-interval); the joint-angle and joint-velocity counts per seed, their
+    % of the mean and the steps that violate both."""
+    f = _fails(train, 1_000_000)
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table3", method, f)
+    last, mean = train[1_000_000], statistics.mean(f)
+    ang, vel = (float(last[f"violations/joint_{k}_constraint"]) for k in ("angle", "velocity"))
+    return ((_mean_sd(f), min(f), max(f), f.index(min(f))),
+            (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1), round(lo),
+             round(hi)),
+            (ang, vel, round(100 * ang / mean, 1), round(100 * vel / mean, 1),
+             round(ang + vel - mean, 1)))
+
+
 def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path):
     """docs/results.md's Table 3 TQC row (seeds 0-4 of 9) and its paragraph "TQC's seeds 0 to
     4, to 1M": the block's config (table2's TQC block's but for the task); 158,279.60 ±
@@ -3476,40 +3531,20 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
 
     from envs import EPISODE_LENGTH, constraints
     d = ROOT / "docs/runs" / S58
-    cfg, train, ev = _run(f"{S58}/tqc/seeds-0-4")
-    cfg51 = _run(f"{S51}/tqc/seeds-0-4")[0]
-    assert {k for k in cfg.keys() | cfg51.keys() if cfg.get(k) != cfg51.get(k)} == {
-        "run_dir", "task"}
-    assert (cfg["task"], cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"],
-            max(train), max(ev), min(ev), len(train)) == (
-        "quadruped_joint_walk", "tqc", 0, 5, [], 1_000_000, 1_000_000, 10_000, 100)
-    _one_program_on(d, "tqc/seeds-0-4", "NVIDIA H100 80GB HBM3")
-    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
+    cfg, train, ev = _table3_block(f"{S58}/tqc/seeds-0-4", f"{S51}/tqc/seeds-0-4",
+                                   {"run_dir", "task"}, "tqc")
     # failures at c = 0.7, against the paper, by constraint
+    assert _table3_failures(train, "tqc") == (
+        ((158279.6, 5664.59), 153_259, 168_412, 4), (13.5, 13.06, 147.2, 15.8, 150_416, 166_143),
+        (155_392.8, 3_264.4, 98.2, 2.1, 377.6))
     f = _fails(train, 1_000_000)
-    assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
-        (158279.6, 5664.59), 153_259, 168_412, 4)
-    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table3", "tqc", f)
-    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1), round(lo),
-            round(hi)) == (13.5, 13.06, 147.2, 15.8, 150_416, 166_143)
-    last = train[1_000_000]
-    ang, vel = (float(last[f"violations/joint_{k}_constraint"]) for k in ("angle", "velocity"))
     mean = statistics.mean(f)
-    assert (ang, vel, round(100 * ang / mean, 1), round(100 * vel / mean, 1),
-            round(ang + vel - mean, 1)) == (155_392.8, 3_264.4, 98.2, 2.1, 377.6)
     deg = lambda c: round(math.degrees(constraints.limits("quadruped", "walk", c)["joint_pos"]))
     assert (deg(0.7), deg(1.0)) == (42, 60)
     # their course: steady, no burst chunk
-    chunks = {s: _added(train, s) for s in train if s > 10_000}
-    assert max(max(v) for v in chunks.values()) == 4_390 == chunks[330_000][3]
-    seed_mean = [statistics.mean(v) for s, v in chunks.items() if s > 100_000]
+    assert _table3_course(train) == ([8903.0, 36273.0, 69588.0, 100595.6], 21327.0, 1112.8,
+                                     2554.4, 8.9, 21.3, (4_390, 330_000, 3))
     by = lambda s: statistics.mean(_fails(train, s))
-    assert ([by(s) for s in (100_000, 300_000, 500_000, 700_000)],
-            round(by(1_000_000) - by(900_000), 1), round(min(seed_mean), 1),
-            round(max(seed_mean), 1)) == (
-        [8903.0, 36273.0, 69588.0, 100595.6], 21327.0, 1112.8, 2554.4)
-    assert (round(100 * by(100_000) / 100_000, 1),
-            round(100 * (by(1_000_000) - by(900_000)) / 100_000, 1)) == (8.9, 21.3)
     stretch = [by(a + 100_000) - by(a) for a in range(300_000, 800_000, 100_000)]
     assert round(stretch[0], 1) == 18718.8 > max(stretch[1:])  # not monotone
     # at c = 1
@@ -3604,7 +3639,7 @@ def test_session58_times_and_calls_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost), walls) == ([578, 593, 489, 3], 137, [547.8, 586.6, 481.6])
     start = cost[0] - walls[0]
     block, block57 = _tqc_block(S58, "seeds-0-4"), _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
-    (count, wall, setup, end, train), (count57, *_, train57) = block, block57
+    (count, *_, train), (count57, *_, train57) = block, block57
     train51, train56 = (_run(p)[1] for p in (f"{S51}/tqc/seeds-0-4", f"{S56}/tqc-cvar/seeds-5-8"))
     ch = _chunks_at(train)
     med = statistics.median(ch.values())
@@ -3612,16 +3647,12 @@ def test_session58_times_and_calls_from_the_committed_logs():
                            for t in (train57, train51, train56))
     assert (_chunk_stats(ch), round(med / med57, 3)) == (
         (12.59, 12.54, 13.87, 99, 120_000, 1.28, 0.14, 1.26), 0.997)
-    halves, stretch, rise = _chunk_course(ch)
-    assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
-            round(rise, 3)) == ([12.61, 12.57], 12.55, 12.62, 1.002)
-    first, lastrow, split = _outside_split(block, block57)
-    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
-            round(end, 1), round(count / 60, 2)) == (
-        133.0, 1380.6, 1509.9, 1_586, 76.1, 129.3, 26.43)
-    assert ([round(x, 1) for x in split], round(sum(split)), count - count57,
-            round(sum(split[1:]))) == ([-5.2, -65.8, -38.3, 36.4], -73, -73, -68)
-    assert round(lastrow - first, 1) == 1247.6
+    course, times, split = _block_times(block, block57)
+    assert (course, times, split) == (
+        ([12.61, 12.57], 12.55, 12.62, 1.002), (133.0, 1380.6, 1509.9, 1_586, 76.1, 129.3, 26.43),
+        [-5.2, -65.8, -38.3, 36.4])
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    assert (count - count57, round(sum(split[1:])), round(lastrow - first, 1)) == (-73, -68, 1247.6)
     # device time, the room for a start, the calls' waits
     held = sum(cost[:3])
     beyond = held - start
@@ -3725,35 +3756,24 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     ones; against TQC's seeds 0-4 (0.721 of them, the paper's 0.768; Welch's t -4.85, p 0.005,
     an interval of -67,769 to -20,537 that holds the paper's ratio at our TQC's mean but not
     the paper's own difference); no burst chunk, the counts by 100k, 300k, 500k, 700k and the
-    last 100k, the dip from 600k to 700k; c = 1's 1,384.60 (0.0121, 0.15x the paper's, level
-    with TQC's); the evaluation's failing steps at 1M and from 500k; the return's course and
-    the final return; the block's own report and the joined one (both rebuilt), the status,
+    last 100k, the dip from 600k to 700k; c = 1's 1,384.60 (0.0121, 0.15x the paper's, not
+    distinguishable from TQC's); the evaluation's failing steps at 1M and from 500k (not a
+    clear difference from TQC's); the return's course and the final return; the block's own
+    report and the joined one (both rebuilt), the status,
     the plan's count of parts left and "Results that do not match"."""
     from scipy import stats
 
     from envs import EPISODE_LENGTH
     d, d58 = ROOT / "docs/runs" / S59, ROOT / "docs/runs" / S58
-    cfg, train, ev = _run(f"{S59}/tqc-cvar/seeds-0-4")
+    cfg, train, ev = _table3_block(f"{S59}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
+                                   {"run_dir", "variant"}, "tqc-cvar")
     cfg58, train58, ev58 = _run(f"{S58}/tqc/seeds-0-4")
-    assert {k for k in cfg.keys() | cfg58.keys() if cfg.get(k) != cfg58.get(k)} == {
-        "run_dir", "variant"}
-    assert (cfg["task"], cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"],
-            max(train), max(ev), min(ev), len(train)) == (
-        "quadruped_joint_walk", "tqc-cvar", 0, 5, [], 1_000_000, 1_000_000, 10_000, 100)
-    _one_program_on(d, "tqc-cvar/seeds-0-4", "NVIDIA H100 80GB HBM3")
-    assert json.loads((d / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
     # failures at c = 0.7, against the paper, by constraint
+    assert _table3_failures(train, "tqc-cvar") == (
+        ((114126.8, 17297.47), 79_980, 125_575, 2), (12.7, 8.87, 103.9, 11.4, 90_114, 138_140),
+        (112_356.6, 1_915.2, 98.4, 1.7, 145.0))
     f, f58 = _fails(train, 1_000_000), _fails(train58, 1_000_000)
-    assert (_mean_sd(f), min(f), max(f), f.index(min(f))) == (
-        (114126.8, 17297.47), 79_980, 125_575, 2)
-    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table3", "tqc-cvar", f)
-    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1), round(lo),
-            round(hi)) == (12.7, 8.87, 103.9, 11.4, 90_114, 138_140)
-    last = train[1_000_000]
-    ang, vel = (float(last[f"violations/joint_{k}_constraint"]) for k in ("angle", "velocity"))
     mean = statistics.mean(f)
-    assert (ang, vel, round(100 * ang / mean, 1), round(100 * vel / mean, 1),
-            round(ang + vel - mean, 1)) == (112_356.6, 1_915.2, 98.4, 1.7, 145.0)
     # against TQC's seeds 0-4, and the paper's pair
     rows = PROTOCOLS["table3"].paper_rows()
     paper_ratio = rows["tqc-cvar"][1] / rows["tqc"][1]
@@ -3768,16 +3788,9 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     lo_d, hi_d = _interval(f, f58)
     assert lo_d < implied < hi_d and not lo_d < own_diff < hi_d
     # their course: steady, no burst chunk, not monotone
-    chunks = {s: _added(train, s) for s in train if s > 10_000}
-    assert max(max(v) for v in chunks.values()) == 3_312 == chunks[910_000][3]
-    seed_mean = [statistics.mean(v) for s, v in chunks.items() if s > 100_000]
+    assert _table3_course(train) == ([6980.6, 26974.6, 49196.6, 70837.0], 17371.6, 687.4,
+                                     2340.6, 7.0, 17.4, (3_312, 910_000, 3))
     by = lambda s: statistics.mean(_fails(train, s))
-    assert ([round(by(s), 1) for s in (100_000, 300_000, 500_000, 700_000)],
-            round(by(1_000_000) - by(900_000), 1), round(min(seed_mean), 1),
-            round(max(seed_mean), 1)) == (
-        [6980.6, 26974.6, 49196.6, 70837.0], 17371.6, 687.4, 2340.6)
-    assert (round(100 * by(100_000) / 100_000, 1),
-            round(100 * (by(1_000_000) - by(900_000)) / 100_000, 1)) == (7.0, 17.4)
     stretch = [by(a + 100_000) - by(a) for a in range(300_000, 700_000, 100_000)]
     assert round(stretch[-1], 1) == 10108.4 < min(stretch[:-1])  # 600k-700k, under 300k-600k's
     # at c = 1
@@ -3911,20 +3924,17 @@ def test_session59_times_and_calls_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost), walls) == ([579, 592, 468, 2], 159, [545.1, 586.8, 461.6])
     start = _start(S59)
     block, block58 = _tqc_block(S59, "seeds-0-4", "tqc-cvar"), _tqc_block(S58, "seeds-0-4")
-    (count, wall, setup, end, train), (count58, *_, train58) = block, block58
+    (count, wall, *_, train), (count58, *_, train58) = block, block58
     ch, ch58 = _chunks_at(train), _chunks_at(train58)
     med, med58 = (statistics.median(c.values()) for c in (ch, ch58))
     assert (_chunk_stats(ch), round(med / med58, 3),
             round(statistics.median(ch[s] / ch58[s] for s in ch), 3)) == (
         (12.46, 12.4, 13.73, 99, 120_000, 1.27, 0.2, 1.25), 0.989, 0.989)
-    halves, stretch, rise = _chunk_course(ch)
-    assert ([round(x, 2) for x in halves], round(min(stretch), 2), round(max(stretch), 2),
-            round(rise, 3)) == ([12.46, 12.45], 12.44, 12.46, 1.004)
-    first, lastrow, split = _outside_split(block, block58)
-    assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
-            round(end, 1), round(count / 60, 2)) == (
-        128.5, 1362.9, 1497.1, 1_571, 73.9, 134.2, 26.18)
-    assert ([round(x, 1) for x in split], count - count58) == ([-13.2, -4.5, -2.2, 4.9], -15)
+    assert _block_times(block, block58) == (
+        ([12.46, 12.45], 12.44, 12.46, 1.004), (128.5, 1362.9, 1497.1, 1_571, 73.9, 134.2, 26.18),
+        [-13.2, -4.5, -2.2, 4.9])
+    first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
+    assert count - count58 == -15
     outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
     assert (round(lastrow - first, 1), round(outside(block), 1), round(outside(block58), 1)) == (
         1234.4, 336.6, 338.4)
