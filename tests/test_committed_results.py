@@ -1754,6 +1754,25 @@ def test_session50_times_calls_and_table2_rows_from_the_committed_logs():
     assert sum(cost[:4]) == 1_746
 
 
+def _parts_total(parts: list[tuple]) -> tuple:
+    """A part-by-part wall-time table's sum row (docs/benchmarks.md) from its parts' (runner's
+    count, `summary.json`'s wall time, device time from the machine's start): the count and
+    its minutes, the wall time (0.1 s), the device time and its minutes (0.1 min)."""
+    counts, walls, devs = zip(*parts)
+    return (sum(counts), round(sum(counts) / 60, 1), round(sum(walls), 1), sum(devs),
+            round(sum(devs) / 60, 1))
+
+
+def _s55_part() -> tuple[int, float, int]:
+    """Session 55's table2 SAAC-MSD part (two calls to 1M after its failed tries): the
+    runner's count, `summary.json`'s wall time and its device time from the machine's start
+    (call.log's third and fourth costs)."""
+    d = ROOT / "docs/runs" / S55
+    cost = _call_costs(d / "call.log")[0]
+    return (_runner_seconds(d / "call2.log", "table2", "saac-msd"),
+            json.loads((d / "saac-msd/summary.json").read_text())["wall_time_s"], cost[2] + cost[3])
+
+
 def _one_program_on(exp: pathlib.Path, logs: str, card: str) -> None:
     """A GPU part's run (``logs`` under the experiment directory ``exp``) ran as one program
     on ``card`` with the device's CUDA 13 and jax 0.11.2 (its environment.jsonl holds that one
@@ -2103,6 +2122,12 @@ def _start(exp: str) -> float:
     return cost[0] - walls[0]
 
 
+def _device_beyond_start(exp: str, calls: int = 3) -> float:
+    """The device time of a part's first ``calls`` calls (docs/runs/<exp>/call.log) beyond its
+    machine's start (``_start``): what a session needs besides the start to run it."""
+    return sum(_call_costs(ROOT / "docs/runs" / exp / "call.log")[0][:calls]) - _start(exp)
+
+
 def _driver_times(run: pathlib.Path, stamp: str, calls: int) -> tuple[list, list, list]:
     """A detached part's first ``calls`` calls as their logs time them: each one's driver wait
     (callN.log's "call wall time"), the gap from each driver's end to the next one's start
@@ -2148,12 +2173,12 @@ def test_session53_times_and_calls_from_the_committed_logs():
     assert waits == [91, 116]
     # the projection: session 51's time outside the rows and its device time beyond the
     # runner's count (and its start), with this block's first row and chunk
-    cost51, walls51 = _call_costs(d51 / "call.log")
+    cost51 = _call_costs(d51 / "call.log")[0]
     count51, _, setup51, end51, _ = _tqc_block(S51, "seeds-0-4")
     outside = setup51 + end51
     runner = _time_s(train, 10_000) + 99 * med + outside
     quick = runner + sum(cost51[:3]) - count51
-    slow = quick - (cost51[0] - walls51[0]) + start
+    slow = quick - _start(S51) + start
     assert (round(outside, 1), round(runner), round(runner / 60, 1), round(quick),
             round(quick / 60, 1)) == (237.9, 1_387, 23.1, 1_501, 25.0)
     second = [1_800 - FIRST_FAIL, 1_800 - 90]
@@ -2389,8 +2414,6 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert (round(first, 1), round(lastrow, 1), round(wall, 1), count, round(setup, 1),
             round(end, 1)) == (171.3, 1184.2, 1281.2, 1_382, 100.8, 97.0)
     # against session 53's plan: its first row and chunk, session 51's time outside the rows
-    d51 = ROOT / "docs/runs" / S51
-    cost51, walls51 = _call_costs(d51 / "call.log")
     outside = setup51 + end51
     first53 = _time_s(train53, 10_000)
     plan = first53 + 99 * med53 + outside
@@ -2422,7 +2445,7 @@ def test_session54_times_and_calls_from_the_committed_logs():
     assert (round(row10, 1), round(row10 - _time_s(msd50, 10_000), 1), round(cut - row30, 1),
             round(cut - row30 + row10, 1)) == (120.3, 2.0, 105.2, 225.5)
     # the 5-seed TQC-CVaR block, planned as session 51's TQC block
-    beyond = sum(cost51[:3]) - (cost51[0] - walls51[0])
+    beyond = _device_beyond_start(S51)
     assert (round(beyond, -1), round(1_800 - beyond, -1), round(1_800 - beyond - start53, -1)) == (
         1_610, 190, 20)
     bench = _doc("benchmarks.md")
@@ -2672,8 +2695,8 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert ([round(x, 2) for x in early], round(slower, 3), round(99 * (level - 10 * row50), 1),
             round(lastrow - first - 99 * level, 1)) == ([7.79, 7.79], 1.075, 53.6, 15.4)
     # the plan: a card as slow as this one over its run, on TQC-CVaR's blocks
-    cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
-    beyond = sum(cost51[:3]) - (cost51[0] - walls51[0])
+    cost51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")[0]
+    beyond = _device_beyond_start(S51)
     card = med / (10 * row50) - 1
     more = 99 * med51 * card  # on the 5-seed block, and the start it leaves room for
     assert (round(100 * card, 1), round(more), round(1_800 - beyond - more),
@@ -2706,9 +2729,8 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert (round(row3 / row50, 3), round(10 * row3 / statistics.mean(early), 2)) == (0.992, 0.92)
     # the parts' totals
     cost54 = _call_costs(ROOT / "docs/runs" / S54 / "call.log")[0]
-    total = count51 + count54 + count
-    assert (total, round(total / 60, 1), round(wall51 + wall54 + wall, 1),
-            sum(cost51[:3]) + sum(cost54[:3]) + held) == (4_034, 67.2, 3775.5, 4_370)
+    assert _parts_total([(count51, wall51, sum(cost51[:3])), (count54, wall54, sum(cost54[:3])),
+                         (count, wall, held)])[:4] == (4_034, 67.2, 3775.5, 4_370)
     bench = _doc("benchmarks.md")
     _says(bench, "| 7.94 s (7.79, 9.19; 99): 0.79 ms per env step | 7.25 s (10 rows of 1k, "
                  "session 50) |", "| 122.6 s | 118.3 s |",
@@ -3026,8 +3048,8 @@ def test_session56_times_and_calls_from_the_committed_logs():
     slow = held - start + _start(S53)
     assert (round(start), held, round(held / 60, 1), held - count, round(slow),
             round(slow / 60, 1)) == (25, 1_504, 25.1, 55, 1_652, 27.5)
-    cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
-    beyond51 = sum(cost51[:3]) - (cost51[0] - walls51[0])
+    cost51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")[0]
+    beyond51 = _device_beyond_start(S51)
     count51, wall51, *_, train51 = _tqc_block(S51, "seeds-0-4")
     med51 = statistics.median(_chunks_at(train51).values())
     more = 99 * med51 * (med / med54 - 1)
@@ -3059,15 +3081,8 @@ def test_session56_times_and_calls_from_the_committed_logs():
     # a 10k program steps one evaluation slot where a 1M run steps ten (saacjax/loop.py)
     assert (_slots(10_000), _slots(1_000_000)) == (1, 10)
     # the parts' totals
-    counts = [count51, count54,
-              _runner_seconds(ROOT / "docs/runs" / S55 / "call2.log", "table2", "saac-msd"), count]
-    cost55 = _call_costs(ROOT / "docs/runs" / S55 / "call.log")[0]
-    devs = [sum(cost51[:3]), sum(cost54[:3]), cost55[2] + cost55[3], held]
-    walls_ = [wall51, wall54,
-              json.loads((ROOT / "docs/runs" / S55 / "saac-msd/summary.json").read_text())[
-                  "wall_time_s"], wall]
-    assert (sum(counts), round(sum(counts) / 60, 1), round(sum(walls_), 1), sum(devs),
-            round(sum(devs) / 60, 1)) == (5_483, 91.4, 5133.0, 5_874, 97.9)
+    assert _parts_total([(count51, wall51, sum(cost51[:3])), (count54, wall54, sum(cost54[:3])),
+                         _s55_part(), (count, wall, held)]) == (5_483, 91.4, 5133.0, 5_874, 97.9)
     bench = _doc("benchmarks.md")
     _says(bench, "| 10.92 s (10.83, 12.39; 99): 1.09 ms per env step | 10.20 s (99 chunks, "
                  "session 54's TQC on an H200) |", "| 170.6 s | 171.3 s |",
@@ -3382,8 +3397,8 @@ def test_session57_times_and_calls_from_the_committed_logs():
     assert (round(count51 + more), count - round(count51 + more)) == (1_651, 8)
     # device time, the room for a start, the calls' waits
     held = sum(cost[:4])
-    cost51, walls51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")
-    beyond51 = sum(cost51[:3]) - (cost51[0] - walls51[0])
+    cost51 = _call_costs(ROOT / "docs/runs" / S51 / "call.log")[0]
+    beyond51 = _device_beyond_start(S51)
     assert (round(start), held, round(held / 60, 1), held - count, held - start,
             round(1_800 - (held - start)), round(beyond51 + more), round(1_800 - beyond51 - more),
             round(held - start + _start(S53))) == (
@@ -3396,17 +3411,10 @@ def test_session57_times_and_calls_from_the_committed_logs():
     assert "summary.json is dated 01:28:25" in log
     assert (_clock("01:28:25") - _clock(stamp), 543 + 7 + 586 + 7 + 586) == (1_692, 1_729)
     # the five parts' totals
-    cost55 = _call_costs(ROOT / "docs/runs" / S55 / "call.log")[0]
     cost54, cost56 = (_call_costs(ROOT / "docs/runs" / s / "call.log")[0] for s in (S54, S56))
-    counts = [count51, count54,
-              _runner_seconds(ROOT / "docs/runs" / S55 / "call2.log", "table2", "saac-msd"),
-              count56, count]
-    devs = [sum(cost51[:3]), sum(cost54[:3]), cost55[2] + cost55[3], sum(cost56[:3]), held]
-    walls_ = [wall51, wall54,
-              json.loads((ROOT / "docs/runs" / S55 / "saac-msd/summary.json").read_text())[
-                  "wall_time_s"], wall56, wall]
-    assert (sum(counts), round(sum(counts) / 60, 1), round(sum(walls_), 1), sum(devs),
-            round(sum(devs) / 60, 1)) == (7_142, 119.0, 6677.5, 7_608, 126.8)
+    assert _parts_total([(count51, wall51, sum(cost51[:3])), (count54, wall54, sum(cost54[:3])),
+                         _s55_part(), (count56, wall56, sum(cost56[:3])), (count, wall, held)]
+                        ) == (7_142, 119.0, 6677.5, 7_608, 126.8)
     bench = _doc("benchmarks.md")
     _says(bench, "| 12.62 s (12.55, 14.81; 99): 1.26 ms per env step | 12.62 s (session 51's "
                  "11.79 s, 1.070 times) |", "| 198.8 s | 160.5 s |",
@@ -3945,7 +3953,7 @@ def test_session59_times_and_calls_from_the_committed_logs():
     # device time, the room for a start, the calls' waits
     held = sum(cost[:3])
     beyond = held - start
-    beyond58 = sum(_call_costs(ROOT / "docs/runs" / S58 / "call.log")[0][:3]) - _start(S58)
+    beyond58 = _device_beyond_start(S58)
     assert (round(start), held, round(held / 60, 1), held - count, round(beyond, 1),
             round(1_800 - beyond), round(start - _start(S58)), round(_start(S53))) == (
         34, 1_639, 27.3, 68, 1605.1, 195, 4, 172)
@@ -4000,8 +4008,8 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "1,639 s |", "| the two | | 3,157 s (52.6 min) | 3,007.0 s | 3,299 s (55.0 min) |",
           "Four parts remain: SAC alone, SAAC-MSD alone and the 4-seed blocks (seeds 5 to 8) of "
           "TQC and TQC-CVaR")
-    assert (count + count58, round(wall + block58[1], 1), held + round(beyond58 + _start(S58))
-            ) == (3_157, 3007.0, 3_299)
+    assert _parts_total([(count58, block58[1], round(beyond58 + _start(S58))),
+                         (count, wall, held)]) == (3_157, 52.6, 3007.0, 3_299, 55.0)
     text = _doc("results.md")
     _says(text, "| 59 (2026-12-25) | none | 0 | table3's TQC-CVaR, the block of seeds 0 to 4, to "
                 "1M (an H100 to a call naming `nvidia-h200`, 03:42-04:09, started with 30.0 min "
