@@ -2679,9 +2679,9 @@ def test_session55_times_and_calls_from_the_committed_logs():
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
     others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002;
-              # 59's: 1.004)
+              # 59's: 1.004; 60's: 0.995)
               if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
-                           f"{S59}/tqc-cvar/seeds-0-4")]
+                           f"{S59}/tqc-cvar/seeds-0-4", f"{S60}/tqc/seeds-5-8")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -3476,21 +3476,22 @@ def test_session57_times_and_calls_from_the_committed_logs():
 S58 = "h100-2026-12-25/table3"  # session 58's table3 TQC block of seeds 0-4, to 1M, on an H100
 
 
-def _table3_block(logs: str, ref: str, differ: set, method: str) -> tuple:
-    """A table3 block of seeds 0-4 that ran to 1M on an H100 (``logs`` under docs/runs, e.g.
-    f"{S58}/tqc/seeds-0-4"): its config differs from the run ``ref``'s in ``differ`` only, it
-    is ``method`` on quadruped_joint_walk with 5 seeds from 0, no states saved, 100 train rows
-    and evaluations from 10k to 1M, one program on the H100, one seed block [0, 5]. Returns
-    its config, train rows and evaluations."""
+def _table3_block(logs: str, ref: str, differ: set, method: str, first: int = 0,
+                  seeds: int = 5, card: str = "NVIDIA H100 80GB HBM3") -> tuple:
+    """A table3 block that ran to 1M (``logs`` under docs/runs, e.g. f"{S58}/tqc/seeds-0-4"):
+    its config differs from the run ``ref``'s in ``differ`` only, it is ``method`` on
+    quadruped_joint_walk with ``seeds`` seeds from ``first`` (seeds 0-4 by default), no states
+    saved, 100 train rows and evaluations from 10k to 1M, one program on ``card`` (an H100 by
+    default), one seed block [first, seeds]. Returns its config, train rows and evaluations."""
     cfg, train, ev = _run(logs)
     cfg_ref = _run(ref)[0]
     assert {k for k in cfg.keys() | cfg_ref.keys() if cfg.get(k) != cfg_ref.get(k)} == differ
     assert (cfg["task"], cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"],
             max(train), max(ev), min(ev), len(train)) == (
-        "quadruped_joint_walk", method, 0, 5, [], 1_000_000, 1_000_000, 10_000, 100)
+        "quadruped_joint_walk", method, first, seeds, [], 1_000_000, 1_000_000, 10_000, 100)
     exp = ROOT / "docs/runs" / logs.split(f"/{method}/")[0]
-    _one_program_on(exp, logs.split("/", 2)[2], "NVIDIA H100 80GB HBM3")
-    assert json.loads((exp / "protocol.json").read_text())["seed_blocks"] == [[0, 5]]
+    _one_program_on(exp, logs.split("/", 2)[2], card)
+    assert json.loads((exp / "protocol.json").read_text())["seed_blocks"] == [[first, seeds]]
     return cfg, train, ev
 
 
@@ -3527,14 +3528,14 @@ def _table3_failures(train: dict[int, dict], method: str) -> tuple:
 
 
 def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path):
-    """docs/results.md's Table 3 TQC row (seeds 0-4 of 9) and its paragraph "TQC's seeds 0 to
-    4, to 1M": the block's config (table2's TQC block's but for the task); 158,279.60 ±
-    5,664.59 failures at c = 0.7 (13.5x the paper's, +147.2σ, 15.8 % of the steps, a
-    t-interval of 150,416 to 166,143), 98.2 % joint-angle and 2.1 % joint-velocity ones (the
-    bounds 42° and 60°); no burst chunk, the counts by 100k, 300k, 500k, 700k and the last
-    100k; c = 1's 1,976.20 (0.0125 of the count, 0.17 times the paper's); the evaluation's
-    failing steps at 1M; the return's course and the final return; the block's own report
-    (rebuilt), the status, the plan's count of parts left and "Results that do not match"."""
+    """docs/results.md's Table 3 paragraph "TQC's seeds 0 to 4, to 1M" (the row is the 9 seeds'
+    since session 60: its test): the block's config (table2's TQC block's but for the task);
+    158,279.60 ± 5,664.59 failures at c = 0.7 (13.5x the paper's, +147.2σ, 15.8 % of the steps,
+    a t-interval of 150,416 to 166,143), 98.2 % joint-angle and 2.1 % joint-velocity ones (the
+    bounds 42° and 60°); no burst chunk, the counts by 100k, 300k, 500k, 700k and the last 100k;
+    c = 1's 1,976.20 (0.0125 of the count, 0.17 times the paper's); the evaluation's failing
+    steps at 1M; the return's course and the final return; the block's own report (rebuilt; the
+    committed one, joined, matches it but for its rows, seeds and joins)."""
     import math
 
     from envs import EPISODE_LENGTH, constraints
@@ -3585,13 +3586,15 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     final = ev[1_000_000]["return"]
     assert (_mean_sd(final), [round(x, 1) for x in final]) == (
         (961.65, 59.56), [998.9, 999.0, 845.1, 998.5, 966.7])
-    # the block's own report, rebuilt without the join that session 59 added: the committed
-    # (joined) report is it with TQC-CVaR's lines added
+    # the block's own report, rebuilt without the joins that sessions 59 and 60 added: the
+    # committed (joined) report is it but for the lines of its rows, seeds and joins (session
+    # 60's test rebuilds that one whole)
     alone = tmp_path / "table3"
     shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md", "joined.json"))
     rep = report.write_report(alone).read_text()
-    own = lambda r: [x for x in r.splitlines() if "TQC-CVaR" not in x and "joined from" not in x
-                     and "Efficiency not computed" not in x]
+    own = lambda r: [x for x in r.splitlines() if not any(
+        k in x for k in ("TQC", "joined from", "Efficiency not computed", "seeds used",
+                         "**Warning: not the paper's protocol**"))]
     assert "joined from other experiment directories" not in rep
     assert own(rep) == own((d / "report.md").read_text())
     _says(rep, "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
@@ -3600,8 +3603,6 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
           "methods ['tqc'].")
     text = _doc("results.md")
     _says(text,
-          "| TQC (seeds 0-4 of 9) | ×1.07 | n/a (SAC not run) | 11738.57 ± 995.62 | 158,279.60 ± "
-          "5,664.59 | 961.65 ± 59.56 |",
           "At c = 0.7 it has 158,279.60 ± 5,664.59 training failures per seed, 13.5 times the "
           "paper's 11,738.57 ± 995.62 (the report flags the row at +147.2σ, in the paper's σ): "
           "15.8 % of the training steps, its seeds 153,259 to 168,412, so the lowest, seed 4, is "
@@ -3641,7 +3642,7 @@ def test_session58_times_and_calls_from_the_committed_logs():
     the next parts' plans as session 58 left them: TQC-CVaR's 5-seed block on an H200 like
     session 51's (about 252 s of room; session 59 ran it on an H100, and its test has what that
     left) and TQC's 4-seed block (1,418 s, 1,462 s beyond its start, 247 s of room with 1,709
-    s, still the plan's)."""
+    s, the plan's until session 60 ran it)."""
     d = ROOT / "docs/runs" / S58
     cost, walls = _call_costs(d / "call.log")
     assert (cost, 1_800 - sum(cost), walls) == ([578, 593, 489, 3], 137, [547.8, 586.6, 481.6])
@@ -3742,11 +3743,6 @@ def test_session58_times_and_calls_from_the_committed_logs():
           "1,709 s)",
           "on an H200 like session 51's it has room for about 190 s (1,800 s less that block's "
           "1,610 s beyond its start of about 73 s)",
-          "planned as session 58's block with its chunks 0.865 times as long (4 seeds against 5, "
-          "on both kinds of card), about 1,418 s of the runner's time and 1,462 s beyond its "
-          "start, which leaves room for a start of about 217 to 247 s with 1,709 s (247 s with "
-          "session 58's time outside the chunks, 217 s with the 369.1 s of session 54's 4-seed "
-          "block)",
           "so it was the plan only for a try that had 1,709 s but not the full 30 min while no "
           "4-seed block was left; with table3's TQC seeds 5 to 8 left, such a try sends that "
           "block, and no block is split",
@@ -3767,8 +3763,9 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     last 100k, the dip from 600k to 700k; c = 1's 1,384.60 (0.0121, 0.15x the paper's, not
     distinguishable from TQC's); the evaluation's failing steps at 1M and from 500k (not a
     clear difference from TQC's); the return's course and the final return; the block's own
-    report and the joined one (both rebuilt), the status,
-    the plan's count of parts left and "Results that do not match"."""
+    report and the joined one as session 59 left it, with this block alone joined (both
+    rebuilt; the committed one, with session 60's block joined too, matches it but for TQC's
+    lines, the seeds and the joins)."""
     from scipy import stats
 
     from envs import EPISODE_LENGTH
@@ -3844,12 +3841,18 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     alone = tmp_path / "alone"
     shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md"))
     assert report.write_report(alone).read_text() == (d / "report.md").read_text()
-    for src in (d, d58):
+    for src in (d, d58):  # session 58's directory as session 59 left it: this one joined
         shutil.copytree(src, tmp_path / "both" / src.name,
-                        ignore=shutil.ignore_patterns("*.png", "report.md"))
-    joined = report.write_report(tmp_path / "both" / d58.name).read_text()
-    assert joined == (d58 / "report.md").read_text()
-    assert json.loads((d58 / "joined.json").read_text()) == {"joined": ["../table3-tqc-cvar"]}
+                        ignore=shutil.ignore_patterns("*.png", "report.md", "joined.json"))
+    joined = report.write_report(tmp_path / "both" / d58.name,
+                                 join=[tmp_path / "both" / d.name]).read_text()
+    assert json.loads((tmp_path / "both" / d58.name / "joined.json").read_text()) == {
+        "joined": ["../table3-tqc-cvar"]}
+    # the committed report, with session 60's block joined too, differs from it in TQC's
+    # lines, the seeds and the joins only (session 60's test rebuilds it whole)
+    own = lambda r: [x for x in r.splitlines() if not any(
+        k in x for k in ("| TQC |", "seeds used", "joined from", "**Warning: not the paper's"))]
+    assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
           "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
           "| TQC-CVaR | 1,384.60 ± 1,001.74 |", "| TQC | 1,976.20 ± 961.60 |",
@@ -3860,13 +3863,6 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     _says(text,
           "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | n/a (SAC not run) | 9015.82 ± 1011.31 | "
           "114,126.80 ± 17,297.47 | 998.99 ± 0.27 |",
-          "Ours, **partial**: two parts of six, TQC's seeds 0 to 4 of 9 and TQC-CVaR's seeds 0 to "
-          "4 of 9, each to 1M on an H100 (sessions 58 and 59, `docs/runs/h100-2026-12-25/table3/` "
-          "and `table3-tqc-cvar/` beside it, joined by `python -m experiments.report "
-          "docs/runs/h100-2026-12-25/table3 --join docs/runs/h100-2026-12-25/table3-tqc-cvar`",
-          "SAC, SAAC-MSD and both methods' seeds 5 to 8 are not run, so no efficiency and no "
-          "claim of the paper's Table 3 can be judged yet; TQC-CVaR's failures lie below TQC's, "
-          "as the paper's do, in five seeds each",
           "At c = 0.7 it has 114,126.80 ± 17,297.47 training failures per seed, 12.7 times the "
           "paper's 9,015.82 ± 1,011.31 (the report flags the row at +103.9σ, in the paper's σ): "
           "11.4 % of the training steps, its seeds 79,980 to 125,575, so the lowest, seed 2, is "
@@ -3900,19 +3896,6 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
           "five evaluations' seed means average 995.6",
           "SAC is not run, so these counts have no SAC to set them against (TQC-CVaR's block, "
           "below, is the one row beside them).",
-          "Table 3 has two of its six parts, TQC's seeds 0 to 4 of 9, from session 58, and "
-          "TQC-CVaR's seeds 0 to 4 of 9, from session 59, joined, and timing runs.",
-          "the parts of fifteen sessions have run, nine on an NVIDIA H200 and six on an NVIDIA "
-          "H100",
-          "and table3's TQC and TQC-CVaR blocks of seeds 0 to 4 have run (sessions 51, 54, 55, "
-          "56, 57, 58 and 59; Tables 2 and 3, below), so five remain, table2's SAC and four of "
-          "table3's",
-          "its SAC is not run. Table 3 has TQC's and TQC-CVaR's seeds 0 to 4 of 9, at 13.5 and "
-          "12.7 times the paper's failures at c = 0.7 (98 % of them joint-angle violations, which "
-          "come steadily, broadly faster as training goes on) and 0.17 and 0.15 times them at c "
-          "= 1; TQC-CVaR's are 0.72 times TQC's, the paper's order (its 0.77), at Welch's t -4.85",
-          "![Fig. 4, ours so far: evaluation return, TQC's and TQC-CVaR's seeds 0 to 4 (sessions "
-          "58 and 59)](runs/h100-2026-12-25/table3/return.png)",
           "(runs/h100-2026-12-25/table3/failures.png)")
 
 
@@ -3925,8 +3908,9 @@ def test_session59_times_and_calls_from_the_committed_logs():
     (15 s under it, split four ways; the time outside the chunks 336.6 s against 338.4 s); its
     device time (1,639 s) and the room it left for a start (about 195 s, above the planned
     102 to 170 s); the calls' waits against the run's end (about 1,590 s); the next part's
-    plan: TQC's 4-seed block with 1,709 s or more, the full 30 min's room (308 to 338 s), and
-    the calls' code block."""
+    plan as session 59 left it: TQC's 4-seed block with 1,709 s or more, 1,462 s beyond its
+    start, the full 30 min's room (308 to 338 s; session 60 ran it, and its test has the plan
+    that replaced this one)."""
     d = ROOT / "docs/runs" / S59
     cost, walls = _call_costs(d / "call.log")
     assert (cost, 1_800 - sum(cost), walls) == ([579, 592, 468, 2], 159, [545.1, 586.8, 461.6])
@@ -4005,16 +3989,14 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "start), above the plan's 102 to 170 s and the slowest start seen (about 172 s, "
           "session 53's H200)",
           "| TQC-CVaR, seeds 0-4 (session 59) | NVIDIA H100 80GB HBM3 | 1,571 s | 1,497.1 s | "
-          "1,639 s |", "| the two | | 3,157 s (52.6 min) | 3,007.0 s | 3,299 s (55.0 min) |",
-          "Four parts remain: SAC alone, SAAC-MSD alone and the 4-seed blocks (seeds 5 to 8) of "
-          "TQC and TQC-CVaR")
+          "1,639 s |")
     assert _parts_total([(count58, block58[1], round(beyond58 + _start(S58))),
                          (count, wall, held)]) == (3_157, 52.6, 3007.0, 3_299, 55.0)
     text = _doc("results.md")
     _says(text, "| 59 (2026-12-25) | none | 0 | table3's TQC-CVaR, the block of seeds 0 to 4, to "
                 "1M (an H100 to a call naming `nvidia-h200`, 03:42-04:09, started with 30.0 min "
                 f"left; three calls, {held:,} s); {1_800 - sum(cost)} s left |",
-          f"session 58's H100 its three, 1,660 s, and session 59's H100 its three, {held:,} s)",
+          f"session 58's H100 its three, 1,660 s, session 59's H100 its three, {held:,} s",
           f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
           f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second of "
           f"them saw the run end at 1M after {count:,} s of the runner's time, about 1,590 s "
@@ -4032,28 +4014,363 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "76.1 s, 133.0 s and 129.3 s, its time outside the chunks 336.6 s against 338.4 s",
           "and 1,639 s (27.3 min) of device time in three calls after a start of about 34 s, so "
           "it left room for a start of about 195 s, above the 102 to 170 s planned",
-          "with 1,709 s (28.5 min) or more, the full 30 min included (a session's first try, or a "
-          "second after a first that failed in 90 or 91 s), table3's TQC in the block of seeds 5 "
-          "to 8 (`bash tools/gpu_detached.sh table3 --methods tqc --seeds 4 --first-seed 5 "
-          "--no-report`, three calls, the second and third with `WAIT_S=585`",
-          "and of about 308 to 338 s with the full 30 min; after it, with 330 s or more left on "
-          "the warm machine, the timing run below with its `RUN_TIMEOUT` of 300 s (a block as "
-          "quick as planned after a start of about 30 s leaves about 280 to 310 s, so usually "
-          "none runs)",
-          "once that block has run, TQC-CVaR's block of seeds 5 to 8 (`--methods tqc-cvar "
-          "--seeds 4 --first-seed 5`) in its place, planned as TQC's, since session 59's "
-          "TQC-CVaR chunk was 0.989 times session 58's TQC one",
           "and once it has run, table3's SAC likewise (its chunk table2's: session 48)",
           "and session 59's one that ran table3's TQC-CVaR seeds 0 to 4 to 1M (its bullet)",
-          "With both of table3's 5-seed blocks run, no 5-seed block is left, and the 4-seed "
-          "blocks come in this order: TQC's first, then TQC-CVaR's.",
           "`SPECS=\"table3 saac-msd 30000 9\" bash tools/gpu_chunk_times.sh`, table3's SAAC-MSD "
           "with a row every 10k as its part logs, whose plan has the thinnest margin (1,283 s "
           "after a slow start, against the 1,290 s from which a try sends it)",
           "session 54's table2 SAAC-MSD to 30k, cut at 240 s, logged its 30k row but not its end")
-    assert ("bash tools/gpu_detached.sh table3 --methods tqc --seeds 4 --first-seed 5 --no-report"
-            "  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 --methods tqc "
-            "--seeds 4 --first-seed 5 --no-report  # calls 2 and 3") in (
+
+
+S60 = "h200-2026-12-25/table3"  # session 60's table3 TQC block of seeds 5-8, to 1M, on an H200
+
+
+def _mirror(tmp: pathlib.Path, exps: list[str]) -> pathlib.Path:
+    """Copies of experiment directories (docs/runs/<exp>, without their PNGs and reports)
+    under ``tmp`` in docs/runs' own layout, so that the relative paths of a joined.json among
+    them resolve as they do under docs/runs."""
+    for exp in exps:
+        shutil.copytree(ROOT / "docs/runs" / exp, tmp / exp,
+                        ignore=shutil.ignore_patterns("*.png", "report.md"))
+    return tmp
+
+
+def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_path):
+    """docs/results.md's Table 3 TQC row (9 seeds) and its paragraph "TQC's seeds 5 to 8, to
+    1M, and its 9 seeds": the block's config (session 58's TQC block's but for the seeds), one
+    program on the H200; its 140,110.75 ± 27,758.82 failures at c = 0.7 (14.0 % of the steps;
+    97.9 % joint-angle, 2.3 % joint-velocity), not distinguishable from seeds 0-4's (Welch's t
+    -1.12, p 0.34), its σ nearly five times theirs; its course (no burst chunk, 800k-900k the
+    largest stretch); the 9 seeds' 150,204.56 ± 21,019.08 (12.8x the paper's, +139.1σ, 15.0 %,
+    a t-interval of 133,068 to 167,341); c = 1's counts (the block's 3,322.00, the 9 seeds'
+    2,574.33, 0.22x the paper's); TQC-CVaR's 5 seeds against the 9 (0.760, the paper's 0.768;
+    t -3.16, p 0.011, an interval holding the paper's ratio at our mean); the evaluation's
+    failing steps and return; the block's own report and the three-way joined one (both
+    rebuilt), the status, the plan's count of parts left, "Results that do not match" and
+    Fig. 4's caption."""
+    from scipy import stats
+
+    from envs import EPISODE_LENGTH
+    d, d58 = ROOT / "docs/runs" / S60, ROOT / "docs/runs" / S58
+    cfg, train, ev = _table3_block(f"{S60}/tqc/seeds-5-8", f"{S58}/tqc/seeds-0-4",
+                                   {"run_dir", "seed", "seeds"}, "tqc", 5, 4, "NVIDIA H200")
+    _, train58, ev58 = _run(f"{S58}/tqc/seeds-0-4")
+    _, train59, ev59 = _run(f"{S59}/tqc-cvar/seeds-0-4")
+    assert _table3_failures(train, "tqc") == (
+        ((140110.75, 27758.82), 105_532, 171_511, 1), (11.9, 8.99, 128.9, 14.0, 89_107, 191_114),
+        (137_118.25, 3_289.25, 97.9, 2.3, 296.8))
+    f, f58, f59 = (_fails(t, 1_000_000) for t in (train, train58, train59))
+    p = lambda v, w: round(float(stats.ttest_ind(v, w, equal_var=False).pvalue), 3)
+    # against seeds 0-4: not distinguishable, a wider spread
+    assert (round(statistics.mean(f) - statistics.mean(f58), 1), round(_welch(f58, f), 2),
+            p(f, f58), _interval(f, f58), round(_mean_sd(f)[1] / _mean_sd(f58)[1], 1)) == (
+        -18168.9, -1.12, 0.341, (-68_277, 31_940), 4.9)
+    # their course: steady, no burst chunk; the 100k from 800k to 900k add the most
+    assert _table3_course(train) == ([8634.5, 33482.2, 61680.2, 89663.2], 16910.8, 903.2,
+                                     2856.5, 8.6, 16.9, (6_388, 830_000, 0))
+    by = lambda s: statistics.mean(_fails(train, s))
+    stretch = {a: by(a + 100_000) - by(a) for a in range(100_000, 1_000_000, 100_000)}
+    assert (max(stretch, key=stretch.get), round(max(stretch.values()), 1)) == (800_000, 17669.8)
+    # the 9 seeds against the paper
+    nine = f58 + f
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table3", "tqc", nine)
+    assert (_mean_sd(nine), nine.index(min(nine)), round(ratio, 1), round(lowest, 2),
+            round(sigmas, 1), round(pct, 1), round(lo), round(hi)) == (
+        (150204.56, 21019.08), 6, 12.8, 8.99, 139.1, 15.0, 133_068, 167_341)
+    # at c = 1
+    rows = PROTOCOLS["table3"].paper_rows()
+    c1, c158, c159 = (_fails_at_c1(t, 1_000_000) for t in (train, train58, train59))
+    assert (_mean_sd(c1), min(c1), max(c1), round(sum(c1) / sum(f), 4), round(_welch(c158, c1), 2),
+            round(p(c1, c158), 2), _mean_sd(c158 + c1),
+            round(statistics.mean(c158 + c1) / rows["tqc"][1], 2)) == (
+        (3322.0, 2725.04), 1_022, 7_864, 0.0237, 0.82, 0.46, (2574.33, 2064.29), 0.22)
+    assert statistics.mean(c158 + c1) < rows["tqc"][1] < statistics.mean(nine)
+    # TQC-CVaR's 5 seeds against TQC's 9, and the paper's pair
+    paper_ratio = rows["tqc-cvar"][1] / rows["tqc"][1]
+    implied = statistics.mean(nine) * (paper_ratio - 1)
+    lo_d, hi_d = _interval(f59, nine)
+    assert (round(statistics.mean(f59) / statistics.mean(nine), 3), round(paper_ratio, 3),
+            round(statistics.mean(f59) - statistics.mean(nine), 1), round(_welch(nine, f59), 2),
+            p(f59, nine), (lo_d, hi_d), round(implied)) == (
+        0.76, 0.768, -36077.8, -3.16, 0.011, (-61_668, -10_487), -34_840)
+    assert lo_d < implied < hi_d
+    assert (round(_welch(c158 + c1, c159), 2), round(p(c159, c158 + c1), 2)) == (-1.34, 0.2)
+    # the evaluation: its failing steps at 1M and from 500k (the 9 seeds against TQC-CVaR's)
+    fails = ev[1_000_000]["failures"]
+    assert (round(statistics.mean(fails), 1), round(min(fails)), round(max(fails)),
+            EPISODE_LENGTH) == (229.8, 80, 532, 1_000)
+    fm = {s: statistics.mean(ev[s]["failures"]) for s in ev}
+    fm58 = {s: statistics.mean(ev58[s]["failures"]) for s in ev58}
+    top = sorted(fm, key=fm.get, reverse=True)
+    assert (round(statistics.mean(ev[1_000_000]["violations/joint_angle_constraint"]), 1), len(ev),
+            top.index(1_000_000) + 1, top[0], round(fm[top[0]], 1),
+            round(statistics.mean(fm[s] for s in ev if s >= 500_000), 1),
+            round(statistics.mean(fm58[s] for s in ev58 if s >= 500_000), 1)) == (
+        227.7, 100, 47, 820_000, 633.0, 272.5, 283.8)
+    late = lambda e, n: [statistics.mean(e[s]["failures"][i] for s in e if s >= 500_000)
+                         for i in range(n)]  # each seed's mean from 500k on
+    l9, l59 = late(ev58, 5) + late(ev, 4), late(ev59, 5)
+    assert ((round(min(l9), 1), round(max(l9), 1)), (round(min(l59), 1), round(max(l59), 1)),
+            round(_welch(l9, l59), 2), round(p(l59, l9), 2)) == (
+        (183.1, 349.7), (191.9, 309.5), -1.91, 0.09)
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    assert ([_first_at(returns, x) for x in (950, 990)],
+            sorted((round(m[s], 1), s) for s in m if s > 140_000)[:2],
+            min((round(m[s], 1), s) for s in m if s >= 900_000),
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        [110_000, 140_000], [(810.1, 260_000), (835.0, 880_000)], (935.9, 930_000), 994.5)
+    final, final58 = ev[1_000_000]["return"], ev58[1_000_000]["return"]
+    others = sorted(final58 + final)[1:]
+    assert (_mean_sd(final), round(min(final), 1), round(max(final), 1), _mean_sd(final58 + final),
+            round(min(final58), 1), round(others[0], 1), round(others[-1], 1)) == (
+        (998.33, 0.52), 997.8, 999.1, (977.96, 47.99), 845.1, 966.7, 999.1)
+    # the block's own report, rebuilt, and the joined one (session 58's directory with 59's
+    # and this one joined), rebuilt from copies of the three in docs/runs' layout
+    alone = tmp_path / "alone"
+    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md"))
+    assert report.write_report(alone).read_text() == (d / "report.md").read_text()
+    _says((d / "report.md").read_text(),
+          "| TQC | n/a | 140,110.75 ± 27,758.82 | 998.33 ± 0.52 | +128.9σ **> 2σ** |",
+          "| TQC | 3,322.00 ± 2,725.04 |", "- seeds used: 4 per method (PRNG seeds 5..8)",
+          "| 1351 | cuda:0 (NVIDIA H200) |")
+    runs = _mirror(tmp_path / "runs", [S58, S59, S60])
+    joined = report.write_report(runs / S58).read_text()
+    assert joined == (d58 / "report.md").read_text()
+    assert json.loads((d58 / "joined.json").read_text()) == {
+        "joined": ["../table3-tqc-cvar", "../../h200-2026-12-25/table3"]}
+    _says(joined, "| TQC | n/a | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
+          "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
+          "| TQC | 2,574.33 ± 2,064.29 |", "| TQC-CVaR | 1,384.60 ± 1,001.74 |",
+          "- seeds used: 5, 9 per method (PRNG seeds TQC 0..8; TQC-CVaR 0..4)",
+          "- joined from other experiment directories: TQC seeds 5..8 "
+          "(`../../h200-2026-12-25/table3/tqc/seeds-5-8/`), TQC-CVaR "
+          "(`../table3-tqc-cvar/tqc-cvar/`)",
+          "| 2861 | cuda:0 (NVIDIA H100 80GB HBM3), cuda:0 (NVIDIA H200) |")
+    text = _doc("results.md")
+    _says(text,
+          "| TQC (9 seeds) | ×1.07 | n/a (SAC not run) | 11738.57 ± 995.62 | 150,204.56 ± "
+          "21,019.08 | 977.96 ± 47.99 |",
+          "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | n/a (SAC not run) | 9015.82 ± 1011.31 | "
+          "114,126.80 ± 17,297.47 | 998.99 ± 0.27 |",
+          "Ours, **partial**: three parts of six, TQC's 9 seeds, its block of seeds 0 to 4 on an "
+          "H100 and its block of seeds 5 to 8 on an H200, and TQC-CVaR's seeds 0 to 4 of 9 on an "
+          "H100, each to 1M (sessions 58, 60 and 59, `docs/runs/h100-2026-12-25/table3/`, "
+          "`docs/runs/h200-2026-12-25/table3/` and `table3-tqc-cvar/` beside the first, joined by "
+          "`python -m experiments.report docs/runs/h100-2026-12-25/table3 --join "
+          "docs/runs/h100-2026-12-25/table3-tqc-cvar --join docs/runs/h200-2026-12-25/table3`",
+          "SAC, SAAC-MSD and TQC-CVaR's seeds 5 to 8 are not run, so no efficiency and no claim "
+          "of the paper's Table 3 can be judged yet; TQC-CVaR's failures lie below TQC's, as the "
+          "paper's do, in five seeds against TQC's nine",
+          "At c = 0.7 the block has 140,110.75 ± 27,758.82 training failures per seed, its seeds "
+          "105,532 (seed 6) to 171,511 (seed 5): 14.0 % of the training steps. 97.9 % of them "
+          "are joint-angle violations (137,118.25 per seed) and 2.3 % joint-velocity ones "
+          "(3,289.25; 296.8 steps per seed violate both)",
+          "Against seeds 0 to 4 it has 18,168.9 fewer per seed, not distinguishable from them "
+          "(Welch's t -1.12, p = 0.34; a 95 % interval of -68,277 to 31,940), though its spread "
+          "across seeds is nearly five times theirs (σ 27,758.82 against 5,664.59)",
+          "by 100k each seed has 8,634.5 on average (8.6 % of those steps), by 300k 33,482.2, by "
+          "500k 61,680.2, by 700k 89,663.2, and the last 100k add 16,910.8 (16.9 % of those "
+          "steps; the 100k from 800k to 900k add the most, 17,669.8); after 100k the seed mean "
+          "adds 903.2 to 2,856.5 in a 10k chunk, and no seed adds more than 6,388 (seed 5, in the "
+          "chunk that ends at 830k)",
+          "TQC's 9 seeds have 150,204.56 ± 21,019.08 failures per seed, 12.8 times the paper's "
+          "11,738.57 ± 995.62 (the joined report flags the row at +139.1σ): 15.0 % of the "
+          "training steps, the lowest seed, 6, at 8.99 times the paper's mean, and a 95 % "
+          "t-interval of 133,068 to 167,341 per seed",
+          "At RWRL's c = 1 the block has 3,322.00 ± 2,725.04 (1,022 to 7,864 by seed; 0.0237 of "
+          "its count at 0.7), not distinguishable from seeds 0 to 4's 1,976.20 ± 961.60 (Welch's "
+          "t 0.82, p = 0.46), and the 9 seeds 2,574.33 ± 2,064.29, 0.22 times the paper's",
+          "Against TQC's 9 seeds, TQC-CVaR's 5 (above) have 0.760 times the failures, where the "
+          "paper's TQC-CVaR has 0.768 times its TQC's, a difference of -36,077.8 per seed "
+          "(Welch's t -3.16, p = 0.011; a 95 % interval of -61,668 to -10,487)",
+          "less clearly than against seeds 0 to 4 alone (t -4.85), and the difference that the "
+          "paper's ratio gives at our TQC's mean, -34,840, lies inside the interval; at c = 1 the "
+          "two are not distinguishable (1,384.60 against 2,574.33; t -1.34, p = 0.20)",
+          "at 1M a seed's evaluation episodes fail in 229.8 of their 1,000 steps on average (80 "
+          "to 532 by seed; 227.7 of them with some hinge beyond 42°), the 47th highest of the 100 "
+          "evaluations (820k's 633.0 is the highest), and from 500k on the seed mean averages "
+          "272.5 failing steps, against seeds 0 to 4's 283.8; the 9 seeds' means over those "
+          "evaluations, 183.1 to 349.7, against TQC-CVaR's 191.9 to 309.5, leave TQC-CVaR's "
+          "lower on average by a margin that five seeds against nine do not establish (Welch's t "
+          "-1.91, p = 0.09)",
+          "first passes 950 at 110k and 990 at 140k, falls to 810.1 at 260k and 835.0 at 880k, "
+          "and from 900k on stays at 935.9 or more (its lowest at 930k); the final return is "
+          "998.33 ± 0.52 (997.8 to 999.1 by seed), and the last five evaluations' seed means "
+          "average 994.5. With seeds 0 to 4 the 9 seeds' final return is 977.96 ± 47.99 (seed 2 "
+          "at 845.1, the others 966.7 to 999.1)",
+          "Table 3 has three of its six parts, TQC's 9 seeds, its blocks from sessions 58 and 60, "
+          "and TQC-CVaR's seeds 0 to 4 of 9, from session 59, joined, and timing runs.",
+          "the parts of sixteen sessions have run, ten on an NVIDIA H200 and six on an NVIDIA "
+          "H100",
+          "and table3's TQC, the block of 4 seeds (5 to 8), to the full 1M on an H200 "
+          "(2026-12-25, session 60; `docs/runs/h200-2026-12-25/table3/`)",
+          "and table3's TQC and TQC-CVaR blocks of seeds 0 to 4 and its TQC block of seeds 5 to 8 "
+          "have run (sessions 51, 54, 55, 56, 57, 58, 59 and 60; Tables 2 and 3, below), so four "
+          "remain, table2's SAC and three of table3's",
+          "its SAC is not run. Table 3 has TQC's 9 seeds and TQC-CVaR's seeds 0 to 4 of 9, at "
+          "12.8 and 12.7 times the paper's failures at c = 0.7 (98 % of them joint-angle "
+          "violations, which come steadily, broadly faster as training goes on) and 0.22 and "
+          "0.15 times them at c = 1; TQC-CVaR's are 0.76 times TQC's, the paper's order (its "
+          "0.77), at Welch's t -3.16 (against TQC's seeds 0 to 4 alone, 0.72 times at t -4.85",
+          "![Fig. 4, ours so far: evaluation return, TQC's 9 seeds (sessions 58 and 60) and "
+          "TQC-CVaR's seeds 0 to 4 (session 59)](runs/h100-2026-12-25/table3/return.png)",
+          "(runs/h100-2026-12-25/table3/failures.png)")
+
+
+def test_session60_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 60 section and Table 3's part-by-part table, and
+    docs/results.md's session 60 row, bullet, machines kept and plan: the calls' costs
+    (h200-2026-12-25/table3/call.log: 623 + 594 + 347 + 4, 232 s left; a start of about 75 s;
+    the third call's wait and timeout cut to the time left); the block's chunk on the H200
+    against session 58's 5-seed one on an H100 (0.809, not the planned 0.865) and against
+    session 54's 4-seed table2 one on an H200, its course and slowest chunk, its first row,
+    setup and end against the plan's (session 58's), the chunks 67.1 s under the plan and the
+    time outside them 98.4 s over it; its device time (1,564 s), 1,489 s beyond the start,
+    the room it left for a start (311 s, 220 s with 1,709 s); the calls' waits against the
+    run's end (about 1,476 s); the next part's plan, TQC-CVaR's 4-seed block, on an H100 too
+    (about 1,420 s), and its code block."""
+    d = ROOT / "docs/runs" / S60
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([623, 594, 347, 4], 232, [547.9, 586.8, 341.3])
+    log = (d / "call.log").read_text()
+    assert ("timeout_s 558" in log and "WAIT_S=548" in log and 1_800 - sum(cost[:2]) - 25 == 558
+            and (d / "card.txt").read_text() == "NVIDIA H200\n")
+    start = _start(S60)
+    block, block58 = _tqc_block(S60, "seeds-5-8"), _tqc_block(S58, "seeds-0-4")
+    block54 = _tqc_block(S54, "seeds-5-8")
+    (count, wall, *_, train), count58 = block, block58[0]
+    ch, ch58, ch54 = (_chunks_at(b[4]) for b in (block, block58, block54))
+    med, med58, med54 = (statistics.median(c.values()) for c in (ch, ch58, ch54))
+    med56, med57 = (statistics.median(_chunks_at(_run(p)[1]).values())
+                    for p in (f"{S56}/tqc-cvar/seeds-5-8", f"{S57}/tqc-cvar/seeds-0-4"))
+    assert (_chunk_stats(ch), round(med / med58, 3),
+            round(statistics.median(ch[s] / ch58[s] for s in ch), 3), round(med54, 2),
+            round(med58 * med56 / med57, 2)) == (
+        (10.19, 10.17, 12.32, 99, 120_000, 2.13, 0.18, 1.02), 0.809, 0.811, 10.2, 10.89)
+    assert _block_times(block, block58) == (
+        ([10.2, 10.19], 10.18, 10.27, 0.995), (208.4, 1220.5, 1350.6, 1_449, 98.4, 130.1, 24.15),
+        [-235.4, 75.4, 22.3, 0.8])
+    # against the plan (session 58's block, its chunks x med56 / med57 = 0.865)
+    outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
+    rows = lambda b: _time_s(b[4], 1_000_000) - _time_s(b[4], 10_000)
+    planned = rows(block58) * med56 / med57
+    assert (round(rows(block), 1), round(planned, 1), round(rows(block) - planned, 1),
+            round(outside(block), 1), round(outside(block) - outside(block58), 1),
+            round(count58 - (rows(block58) - planned)), count - 1_418) == (
+        1012.2, 1079.3, -67.1, 436.8, 98.4, 1_418, 31)
+    # the first row and the end against session 54's table2 block on an H200 and sessions 58-59's
+    block59 = _tqc_block(S59, "seeds-0-4", "tqc-cvar")
+    assert (round(_time_s(block54[4], 10_000), 1),
+            round(_time_s(train, 10_000) - _time_s(block54[4], 10_000), 1),
+            [round(b[3], 1) for b in (block58, block59, block, block54)]) == (
+        171.3, 37.1, [129.3, 134.2, 130.1, 97.0])
+    # device time, the room for a start, the calls' waits
+    held = sum(cost[:3])
+    beyond = _device_beyond_start(S60)
+    assert (round(start), held, round(held / 60, 1), held - count, round(beyond, 1),
+            round(beyond - _device_beyond_start(S58) + (rows(block58) - planned)),
+            round(1_800 - beyond), round(1_709 - beyond)) == (
+        75, 1_564, 26.1, 115, 1488.9, 27, 311, 220)
+    assert 1_709 - beyond > max(_start(e) for e in (S53, S58, S59, S60))  # room above every start
+    stamp, started = _stamps(d, "tqc/seeds-5-8")
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("04:58:47", "05:00:45", 118)
+    assert _driver_times(d, stamp, 3) == ([542, 586, 341], [8, 7], [0, 550, 1_143])
+    assert "summary.json is dated 05:23:23" in log and "sent 04:57:27" in log
+    ended = _clock("05:23:23") - _clock(stamp)
+    assert ended == 1_476 and 0 < ended - 1_143 < 341  # inside the third call's wait
+    # the next part: TQC-CVaR's 4-seed block, as this one on an H200, and on an H100 with
+    # session 56's 4-seed chunk and session 58's time outside the chunks
+    assert round(outside(block58) + 99 * med56) == 1_420
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 10.19 s (10.17, 12.32; 99): 1.02 ms per env step | 10.89 s |",
+          "| 208.4 s | 133.0 s |", "| 98.4 s / 130.1 s | 76.1 s / 129.3 s |",
+          "| 1,220.5 s / 1,350.6 s / 1,449 s | 1,418 s (the count) |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | 98 s |",
+          "| 1,564 s (26.1 min) in three calls, after a start and transfers of about 75 s | "
+          "1,462 s beyond the start |",
+          "The block ran 1M steps in 1,449 s of the runner's time, 24.15 min, 31 s over the "
+          "plan's 1,418 s, though not part by part: the chunks took 67.1 s less than planned "
+          "(1,012.2 s from the 10k row to the 1M row, against 1,079.3 s, session 58's 1,247.6 s "
+          "x 0.8651), and the time outside them 98.4 s more (436.8 s against session 58's 338.4 "
+          "s: the first "
+          "row 75.4 s later, 208.4 s against 133.0 s, the setup 22.3 s longer, 98.4 s against "
+          "76.1 s, and the end 0.8 s longer, 130.1 s against 129.3 s)",
+          "So this H200's 4-seed chunk is 0.809 times session 58's 5-seed one on an H100 (the "
+          "paired chunks' median ratio 0.811), not the 0.865 that the seed count alone gives, "
+          "and it is table2's 4-seed chunk on an H200 (session 54's 10.20 s",
+          "(129.3 s, 134.2 s and 130.1 s in sessions 58 to 60, against table2's 92.9 to 141.7 "
+          "s), while the first row, 37.1 s later than session 54's table2 block on an H200 "
+          "(171.3 s)",
+          "(the median 10.20 s to 500k, 10.19 s after; each 100k stretch's median 10.18 to 10.27 "
+          "s; the median chunk 0.995 times the first two)",
+          "(12.32 s, 2.13 s over the median, the next slowest 0.18 s over it)",
+          "The device counted 623 s for the first call's 547.9 s of command, so the start and "
+          "the transfers took about 75 s, then 594 s and 347 s for the others' 586.8 s and 341.3 "
+          "s: 1,564 s from the machine's start, 26.1 min, 115 s beyond the runner's count "
+          "(session 58's 74 s, session 59's 68 s, after starts of about 30 and 34 s)",
+          "The run ended about 1,476 s after the driver's start (its `summary.json` was written "
+          "at 05:23:23), inside the third call's wait: the first two calls' waits and the gaps "
+          "after them came to 1,143 s (542 + 8 + 586 + 7 s)",
+          "left room for a start of about 311 s with the full 30 min (1,800 s less the 1,488.9 s "
+          "beyond this one's start) and about 220 s with 1,709 s, inside the plan's 308 to 338 s "
+          "and 217 to 247 s",
+          "| TQC, seeds 5-8 (session 60) | NVIDIA H200 | 1,449 s | 1,350.6 s | 1,564 s |",
+          "| the three | | 4,606 s (76.8 min) | 4,357.7 s | 4,863 s (81.0 min) |",
+          "Three parts remain: SAC alone, SAAC-MSD alone and TQC-CVaR's 4-seed block (seeds 5 to "
+          "8)")
+    assert _parts_total([(count58, block58[1], round(_device_beyond_start(S58) + _start(S58))),
+                         (block59[0], block59[1], sum(_call_costs(ROOT / "docs/runs" / S59
+                                                                  / "call.log")[0][:3])),
+                         (count, wall, held)]) == (4_606, 76.8, 4357.7, 4_863, 81.0)
+    text = _doc("results.md")
+    _says(text, "| 60 (2026-12-25) | none | 0 | table3's TQC, the block of seeds 5 to 8, to 1M (an "
+                "H200 to a call naming `nvidia-h200`, 04:57-05:23, started with 30.0 min left; "
+                f"three calls, {held:,} s); {1_800 - sum(cost)} s left |",
+          f"session 59's H100 its three, 1,639 s, and session 60's H200 its three, {held:,} s)",
+          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second of "
+          f"them saw the run end at 1M after {count:,} s of the runner's time, about 1,476 s "
+          "after the driver started it", f"{held:,} s from the machine's start",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "at 04:57:27 with 1,800 s left and started an H200 (NVIDIA H200), the first H200 since "
+          "session 55's",
+          "the second with `WAIT_S=548` and a `timeout_s` of 558, the 583 s left less 25 s",
+          "The block took 31 s of the runner's time over the plan's 1,418 s and 1,489 s beyond "
+          "its start, 27 s over the plan's 1,462 s: on this H200 its chunks were quicker than "
+          "planned (10.19 s against 10.89 s, session 58's H100 chunk 0.865 times as long) and "
+          "its first row 75.4 s later (208.4 s against 133.0 s). It left room for a start of "
+          "about 311 s with the full 30 min and about 220 s with 1,709 s, inside the plan's 308 "
+          "to 338 s and 217 to 247 s. The 232 s left were too few for the plan's timing run",
+          "Session 60's 4-seed block of table3's TQC, on an H200, took 1,449 s of the runner's "
+          "time, 31 s over the plan's 1,418 s (its chunk 10.19 s, 0.809 times session 58's 12.59 "
+          "s on an H100, where the plan took 0.865 times; its first row 208.4 s, its setup 98.4 "
+          "s and its end 130.1 s against 133.0 s, 76.1 s and 129.3 s, its time outside the "
+          "chunks 436.8 s against 338.4 s",
+          "and 1,564 s (26.1 min) of device time in three calls after a start of about 75 s, "
+          "1,489 s beyond it, so it left room for a start of about 311 s with the full 30 min "
+          "and about 220 s with 1,709 s. Its run ended about 1,476 s after the driver started "
+          "it, inside the third call's wait.",
+          "with 1,709 s (28.5 min) or more, the full 30 min included (a session's first try, or a "
+          "second after a first that failed in 90 or 91 s), table3's TQC-CVaR in the block of "
+          "seeds 5 to 8 (`bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 4 "
+          "--first-seed 5 --no-report`, three calls, the second and third with `WAIT_S=585`",
+          "planned as session 60's TQC block, since session 59's TQC-CVaR chunk was 0.989 times "
+          "session 58's TQC one: on an H200 like session 60's, 1,449 s of the runner's time and "
+          "1,489 s beyond its start, and on an H100, with session 56's 4-seed TQC-CVaR chunk of "
+          "table2 (10.92 s) and session 58's time outside the chunks (338.4 s), about 1,420 s of "
+          "the runner's time, so it leaves room for a start of about 220 s with 1,709 s and of "
+          "about 311 s with the full 30 min, above the slowest start seen (about 172 s)",
+          "(session 60's block left 232 s, so usually none runs)",
+          "and session 60's an H200 that ran table3's TQC seeds 5 to 8 to 1M (its bullet), which "
+          "completes table3's TQC row",
+          "With both of table3's 5-seed blocks and TQC's 4-seed block run, TQC-CVaR's block of "
+          "seeds 5 to 8 is the one block left.",
+          "(table3's TQC and TQC-CVaR ran to 1M in sessions 58 to 60, and need none)")
+    assert round(med56, 2) == 10.92
+    assert ("bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 4 --first-seed 5 "
+            "--no-report  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 "
+            "--methods tqc-cvar --seeds 4 --first-seed 5 --no-report  # calls 2 and 3") in (
         ROOT / "docs/results.md").read_text()
 
 
@@ -4070,7 +4387,7 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000,
     f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000,
     f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000,
-    f"{S59}/tqc-cvar/seeds-0-4": 120_000}
+    f"{S59}/tqc-cvar/seeds-0-4": 120_000, f"{S60}/tqc/seeds-5-8": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
@@ -4078,8 +4395,8 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
     committed past 120k that ran in one program with no checkpoint before its end, the
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
     SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD, table3's TQC and TQC-CVaR), 0.88 to 2.19
-    s (10 to 22 %) over the run's median (2.19 s in session 57's block, at most 1.47 s in the
-    others), the next slowest at most 0.34 s over it;
+    s (10 to 22 %) over the run's median (2.19 s in session 57's block, 2.13 s in session 60's,
+    at most 1.47 s in the others), the next slowest at most 0.34 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
@@ -4115,26 +4432,27 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 16
+    assert len(over) == len(GPU_RUNS) == 17
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
                   120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "tqc-cvar"),
                             ("table2", "saac-msd"), ("table3", "tqc"), ("table3", "tqc-cvar")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
             round(max(second), 2)) == (0.88, 2.19, 10, 22, 0.34)
-    assert round(sorted(over)[-2], 2) == 1.47
+    assert [round(x, 2) for x in sorted(over)[-3:-1]] == [1.47, 2.13]
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the sixteen GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the seventeen GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
           "table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC and "
           "TQC-CVaR.",
           "It is 0.88 to 2.19 s (10 to 22 "
-          "%) over its run's median chunk (2.19 s in session 57's TQC-CVaR block, 0.88 to 1.47 s "
-          "in the others), where each run's next slowest is at most 0.34 s over it",
+          "%) over its run's median chunk (2.19 s in session 57's TQC-CVaR block and 2.13 s in "
+          "session 60's TQC block, 0.88 to 1.47 s in the others), where each run's next slowest "
+          "is at most 0.34 s over it",
           "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
           "for table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC and "
@@ -4350,14 +4668,15 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     session 54's first started an H200 that kept its four calls; session 55's first two
     failed and its third started an H200 that kept its three calls; session 56's first (naming
     nvidia-h200) started an H100 that kept its six calls, session 57's one that kept its
-    four, session 58's one that kept its three and session 59's one that kept its three.
+    four, session 58's one that kept its three and session 59's one that kept its three;
+    session 60's first started an H200 that kept its three.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 60)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
-    assert [(n, pools) for k, n, pools in stretches if k in (48, 50, 51, 54, 56, 57, 58, 59)] == [
-        (0, [])] * 8
+    assert set(range(13, 61)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    none = (48, 50, 51, 54, 56, 57, 58, 59, 60)  # sessions with no failed start
+    assert [(n, pools) for k, n, pools in stretches if k in none] == [(0, [])] * len(none)
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
         (12, [(9, "H200", "one 181 s, five 90 s, three 180 s"), (3, "H100", "90 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
@@ -4366,7 +4685,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert [(n, pools) for k, n, pools in stretches if k == 55] == [
         (2, [(2, "H200", "91 s, 90 s")])]
     starts = {"H100": [15, 47],  # a try each
-              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59]}
+              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -4388,12 +4707,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.2f} from session 28 on and {ps[0]:.2f} from 13 on" in para
     assert max(ps) < 0.05 and "both starting points under 0.05 since session 58" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (17, 166)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (18, 167)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 19)
-    assert ("So four of the nineteen machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 20)
+    assert ("So four of the twenty machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -4403,7 +4722,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "53's first, at 30 min, started an H200, and so did session 54's, and session "
             "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, and "
             "session 56's first, at 30 min, did, and so did session 57's, and session 58's, and "
-            "session 59's") in para
+            "session 59's, and session 60's, an H200") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
