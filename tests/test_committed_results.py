@@ -4062,9 +4062,11 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     f, f58, f59 = (_fails(t, 1_000_000) for t in (train, train58, train59))
     p = lambda v, w: round(float(stats.ttest_ind(v, w, equal_var=False).pvalue), 3)
     # against seeds 0-4: not distinguishable, a wider spread
+    F = statistics.variance(f) / statistics.variance(f58)  # the spreads differ
     assert (round(statistics.mean(f) - statistics.mean(f58), 1), round(_welch(f58, f), 2),
-            p(f, f58), _interval(f, f58), round(_mean_sd(f)[1] / _mean_sd(f58)[1], 1)) == (
-        -18168.9, -1.12, 0.341, (-68_277, 31_940), 4.9)
+            p(f, f58), _interval(f, f58), round(_mean_sd(f)[1] / _mean_sd(f58)[1], 1),
+            round(F, 1), round(2 * min(stats.f.sf(F, 3, 4), stats.f.cdf(F, 3, 4)), 3)) == (
+        -18168.9, -1.12, 0.341, (-68_277, 31_940), 4.9, 25.6, 0.009)
     # their course: steady, no burst chunk; the 100k from 800k to 900k add the most
     assert _table3_course(train) == ([8634.5, 33482.2, 61680.2, 89663.2], 16910.8, 903.2,
                                      2856.5, 8.6, 16.9, (6_388, 830_000, 0))
@@ -4094,6 +4096,8 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
             p(f59, nine), (lo_d, hi_d), round(implied)) == (
         0.76, 0.768, -36077.8, -3.16, 0.011, (-61_668, -10_487), -34_840)
     assert lo_d < implied < hi_d
+    assert (sum(x < min(nine) for x in f59), sum(x < y for x in f59 for y in nine),
+            round(float(stats.mannwhitneyu(f59, nine).pvalue), 2)) == (1, 38, 0.04)  # overlap
     assert (round(_welch(c158 + c1, c159), 2), round(p(c159, c158 + c1), 2)) == (-1.34, 0.2)
     # the evaluation: its failing steps at 1M and from 500k (the 9 seeds against TQC-CVaR's)
     fails = ev[1_000_000]["failures"]
@@ -4160,15 +4164,19 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
           "`python -m experiments.report docs/runs/h100-2026-12-25/table3 --join "
           "docs/runs/h100-2026-12-25/table3-tqc-cvar --join docs/runs/h200-2026-12-25/table3`",
           "SAC, SAAC-MSD and TQC-CVaR's seeds 5 to 8 are not run, so no efficiency and no claim "
-          "of the paper's Table 3 can be judged yet; TQC-CVaR's failures lie below TQC's, as the "
-          "paper's do, in five seeds against TQC's nine",
+          "of the paper's Table 3 can be judged yet; TQC-CVaR's failures lie below TQC's on "
+          "average, as the paper's do, in five seeds against TQC's nine, though the two rows' "
+          "seeds overlap",
           "At c = 0.7 the block has 140,110.75 ± 27,758.82 training failures per seed, its seeds "
           "105,532 (seed 6) to 171,511 (seed 5): 14.0 % of the training steps. 97.9 % of them "
           "are joint-angle violations (137,118.25 per seed) and 2.3 % joint-velocity ones "
           "(3,289.25; 296.8 steps per seed violate both)",
-          "Against seeds 0 to 4 it has 18,168.9 fewer per seed, not distinguishable from them "
-          "(Welch's t -1.12, p = 0.34; a 95 % interval of -68,277 to 31,940), though its spread "
-          "across seeds is nearly five times theirs (σ 27,758.82 against 5,664.59)",
+          "Against seeds 0 to 4 it has 18,168.9 fewer per seed, a difference in the mean that so "
+          "few seeds cannot tell from none (Welch's t -1.12, p = 0.34; a 95 % interval of -68,277 "
+          "to 31,940), while its spread across seeds is nearly five times theirs (σ 27,758.82 "
+          "against 5,664.59; the seeds' variances differ at F = 25.6, p = 0.009)",
+          "but they ran on two kinds of card, so a card effect, confounded with the seeds, cannot "
+          "be ruled out",
           "by 100k each seed has 8,634.5 on average (8.6 % of those steps), by 300k 33,482.2, by "
           "500k 61,680.2, by 700k 89,663.2, and the last 100k add 16,910.8 (16.9 % of those "
           "steps; the 100k from 800k to 900k add the most, 17,669.8); after 100k the seed mean "
@@ -4184,7 +4192,9 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
           "Against TQC's 9 seeds, TQC-CVaR's 5 (above) have 0.760 times the failures, where the "
           "paper's TQC-CVaR has 0.768 times its TQC's, a difference of -36,077.8 per seed "
           "(Welch's t -3.16, p = 0.011; a 95 % interval of -61,668 to -10,487)",
-          "less clearly than against seeds 0 to 4 alone (t -4.85), and the difference that the "
+          "less clearly than against seeds 0 to 4 alone (t -4.85), and the seeds overlap (TQC's "
+          "seed 6, at 105,532, is below four of TQC-CVaR's five; a TQC-CVaR seed is below a TQC "
+          "seed in 38 of the 45 pairs, Mann-Whitney p = 0.04), and the difference that the "
           "paper's ratio gives at our TQC's mean, -34,840, lies inside the interval; at c = 1 the "
           "two are not distinguishable (1,384.60 against 2,574.33; t -1.34, p = 0.20)",
           "at 1M a seed's evaluation episodes fail in 229.8 of their 1,000 steps on average (80 "
@@ -4280,8 +4290,16 @@ def test_session60_times_and_calls_from_the_committed_logs():
     ended = _clock("05:23:23") - _clock(stamp)
     assert ended == 1_476 and 0 < ended - 1_143 < 341  # inside the third call's wait
     # the next part: TQC-CVaR's 4-seed block, as this one on an H200, and on an H100 with
-    # session 56's 4-seed chunk and session 58's time outside the chunks
-    assert round(outside(block58) + 99 * med56) == 1_420
+    # session 56's 4-seed chunk, session 58's time outside the chunks (or session 57's) and
+    # session 58's device time beyond its count
+    block57 = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
+    h100, over58 = outside(block58) + 99 * med56, _device_beyond_start(S58) - count58
+    assert (round(h100), round(over58, 1), round(1_709 - h100 - over58),
+            round(1_800 - h100 - over58), round(outside(block57), 1),
+            round(1_709 - h100 - over58 - (outside(block57) - outside(block58)))) == (
+        1_420, 43.8, 246, 337, 406.2, 178)
+    assert ([round(_start(e)) for e in (S56, S57, S58, S59)], round(_start(S53))) == (
+        [25, 30, 30, 34], 172)  # the H100 starts since session 56, and the slowest start
     bench = _doc("benchmarks.md")
     _says(bench, "| 10.19 s (10.17, 12.32; 99): 1.02 ms per env step | 10.89 s |",
           "| 208.4 s | 133.0 s |", "| 98.4 s / 130.1 s | 76.1 s / 129.3 s |",
@@ -4301,7 +4319,8 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "and it is table2's 4-seed chunk on an H200 (session 54's 10.20 s",
           "(129.3 s, 134.2 s and 130.1 s in sessions 58 to 60, against table2's 92.9 to 141.7 "
           "s), while the first row, 37.1 s later than session 54's table2 block on an H200 "
-          "(171.3 s)",
+          "(171.3 s), where on the H100s session 58's table3 block's came 65.8 s earlier than "
+          "session 57's table2 block's",
           "(the median 10.20 s to 500k, 10.19 s after; each 100k stretch's median 10.18 to 10.27 "
           "s; the median chunk 0.995 times the first two)",
           "(12.32 s, 2.13 s over the median, the next slowest 0.18 s over it)",
@@ -4359,8 +4378,12 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "session 58's TQC one: on an H200 like session 60's, 1,449 s of the runner's time and "
           "1,489 s beyond its start, and on an H100, with session 56's 4-seed TQC-CVaR chunk of "
           "table2 (10.92 s) and session 58's time outside the chunks (338.4 s), about 1,420 s of "
-          "the runner's time, so it leaves room for a start of about 220 s with 1,709 s and of "
-          "about 311 s with the full 30 min, above the slowest start seen (about 172 s)",
+          "the runner's time, so on an H200 like session 60's it leaves room for a start of "
+          "about 220 s with 1,709 s and of about 311 s with the full 30 min, and on an H100, with "
+          "session 58's device time beyond its count (43.8 s), of about 246 and 337 s, or about "
+          "178 s with 1,709 s should its time outside the chunks be session 57's table2 block's "
+          "(406.2 s), against the slowest start seen, about 172 s (an H200's; the H100 starts "
+          "took about 25 to 34 s)",
           "(session 60's block left 232 s, so usually none runs)",
           "and session 60's an H200 that ran table3's TQC seeds 5 to 8 to 1M (its bullet), which "
           "completes table3's TQC row",
