@@ -2128,6 +2128,36 @@ def _device_beyond_start(exp: str, calls: int = 3) -> float:
     return sum(_call_costs(ROOT / "docs/runs" / exp / "call.log")[0][:calls]) - _start(exp)
 
 
+def _session_row(k: int, what: str, card: str, span: str, cost: list[int]) -> str:
+    """docs/results.md's session-table row for session ``k`` (2026-12-25) whose first try,
+    naming nvidia-h200 with the full 30 min, started a ``card`` that ran ``what`` to 1M in three
+    calls (call.log's ``cost``: three calls and the give-back) over ``span`` (hh:mm-hh:mm)."""
+    return (f"| {k} (2026-12-25) | none | 0 | {what}, to 1M (an {card} to a call naming "
+            f"`nvidia-h200`, {span}, started with 30.0 min left; three calls, {sum(cost[:3]):,} "
+            f"s); {1_800 - sum(cost)} s left |")
+
+
+def _table3_part(exp: str, part: str, method: str = "tqc") -> tuple[int, float, int]:
+    """A table3 part's row in docs/benchmarks.md's part-by-part table (``_parts_total``'s
+    tuple): the runner's count, summary.json's wall time and the device time of its three
+    calls from the machine's start (call.log)."""
+    count, wall, *_ = _tqc_block(exp, part, method)
+    return count, wall, sum(_call_costs(ROOT / "docs/runs" / exp / "call.log")[0][:3])
+
+
+def _bullet_calls(cost: list[int], walls: list[float], count: int, ended: int) -> list[str]:
+    """The phrases in which docs/results.md's bullet for a part run in three calls on one
+    machine gives them: call.log's costs and wall_s (the start's seconds, the first call's cost
+    less its command's), the runner's count, the run's end after the driver's start
+    (``ended``), the three calls' device time and the session's sum."""
+    return [f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the "
+            f"transfers took about {round(cost[0] - walls[0])} s",
+            f"cost {cost[1]} s and {cost[2]} s, and the second of them saw the run end at 1M "
+            f"after {count:,} s of the runner's time, about {ended:,} s after the driver "
+            "started it", f"{sum(cost[:3]):,} s from the machine's start",
+            " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}"]
+
+
 def _driver_times(run: pathlib.Path, stamp: str, calls: int) -> tuple[list, list, list]:
     """A detached part's first ``calls`` calls as their logs time them: each one's driver wait
     (callN.log's "call wall time"), the gap from each driver's end to the next one's start
@@ -3495,6 +3525,25 @@ def _table3_block(logs: str, ref: str, differ: set, method: str, first: int = 0,
     return cfg, train, ev
 
 
+def _table3_eval(ev: dict[int, dict], ev_ref: dict[int, dict]) -> tuple:
+    """A table3 block's deterministic evaluation failures (failing steps of a 1,000-step
+    episode), as the docs round them: at 1M the seed mean, the lowest and highest seed and the
+    joint-angle mean; the number of evaluations, 1M's rank among their seed means from the
+    highest, the highest's step and seed mean; the seed mean from 500k on, the block's and
+    ``ev_ref``'s (a reference block's evaluations)."""
+    from envs import EPISODE_LENGTH
+    assert EPISODE_LENGTH == 1_000
+    fm = {s: statistics.mean(ev[s]["failures"]) for s in ev}
+    top = sorted(fm, key=fm.get, reverse=True)
+    fails = ev[1_000_000]["failures"]
+    late = lambda e: round(statistics.mean(
+        statistics.mean(e[s]["failures"]) for s in e if s >= 500_000), 1)
+    return ((round(statistics.mean(fails), 1), round(min(fails)), round(max(fails)),
+             round(statistics.mean(ev[1_000_000]["violations/joint_angle_constraint"]), 1)),
+            (len(ev), top.index(1_000_000) + 1, top[0], round(fm[top[0]], 1)),
+            (late(ev), late(ev_ref)))
+
+
 def _table3_course(train: dict[int, dict]) -> tuple:
     """A table3 block's failures at c = 0.7 over training, as the docs round them: the seed
     mean by 100k, 300k, 500k and 700k (0.1), what the last 100k add, the lowest and highest
@@ -3538,7 +3587,7 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     committed one, joined, matches it but for its rows, seeds and joins)."""
     import math
 
-    from envs import EPISODE_LENGTH, constraints
+    from envs import constraints
     d = ROOT / "docs/runs" / S58
     cfg, train, ev = _table3_block(f"{S58}/tqc/seeds-0-4", f"{S51}/tqc/seeds-0-4",
                                    {"run_dir", "task"}, "tqc")
@@ -3564,16 +3613,10 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
             c1_by(300_000), c1_by(500_000)) == ((1976.2, 961.6), 0.0125, 0.17, 38.6, 1013.8)
     assert statistics.mean(c1) < paper < mean
     # the evaluation: its failing steps at 1M, the return
-    fails = ev[1_000_000]["failures"]
-    assert (round(statistics.mean(fails), 1), round(min(fails)), round(max(fails)),
-            EPISODE_LENGTH) == (541.9, 156, 974, 1_000)
+    assert _table3_eval(ev, ev) == ((541.9, 156, 974, 541.1), (100, 2, 350_000, 543.3),
+                                    (283.8, 283.8))
     fm = {s: statistics.mean(ev[s]["failures"]) for s in ev}
-    top = sorted(fm, key=fm.get, reverse=True)
-    assert (round(statistics.mean(ev[1_000_000]["violations/joint_angle_constraint"]), 1), len(ev),
-            top[:2], round(fm[350_000], 1),
-            round(statistics.mean(fm[s] for s in ev if s >= 500_000), 1),
-            round(fm[980_000], 1), round(fm[990_000], 1)) == (
-        541.1, 100, [350_000, 1_000_000], 543.3, 283.8, 298.7, 301.2)
+    assert (round(fm[980_000], 1), round(fm[990_000], 1)) == (298.7, 301.2)
     vel = lambda c: constraints.limits("quadruped", "walk", c)["joint_velocity"]
     assert (vel(0.7), vel(1.0)) == (14.0, 20.0)
     returns = _returns(ev)
@@ -3719,15 +3762,10 @@ def test_session58_times_and_calls_from_the_committed_logs():
           "session 53's (about 172 s) it would need about 1,802 s",
           "| TQC, seeds 0-4 (session 58) | NVIDIA H100 80GB HBM3 | 1,586 s | 1,509.9 s | 1,660 s |")
     text = _doc("results.md")
-    _says(text, "| 58 (2026-12-25) | none | 0 | table3's TQC, the block of seeds 0 to 4, to 1M (an "
-                "H100 to a call naming `nvidia-h200`, 02:23-02:51, started with 30.0 min left; "
-                f"three calls, {held:,} s); {1_800 - sum(cost)} s left |",
+    _says(text, _session_row(58, "table3's TQC, the block of seeds 0 to 4", "H100", "02:23-02:51",
+                             cost),
           f"session 57's H100 its four, 1,734 s, session 58's H100 its three, {held:,} s",
-          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
-          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second of "
-          f"them saw the run end at 1M after {count:,} s of the runner's time, about 1,613 s "
-          "after the driver started it", f"{held:,} s from the machine's start",
-          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          *_bullet_calls(cost, walls, count, 1_613),
           "at 02:23:56 with 1,800 s left",
           "table3's setup before the clock took 76.1 s and its first row came at 133.0 s, against "
           "114.4 s and 198.8 s for session 57's table2 block on an H100",
@@ -3768,7 +3806,6 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     lines, the seeds and the joins)."""
     from scipy import stats
 
-    from envs import EPISODE_LENGTH
     d, d58 = ROOT / "docs/runs" / S59, ROOT / "docs/runs" / S58
     cfg, train, ev = _table3_block(f"{S59}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
                                    {"run_dir", "variant"}, "tqc-cvar")
@@ -3808,17 +3845,8 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
         (1384.6, 1001.74), 0.0121, 0.15, -0.85, 0.42, 90.2, 796.4)
     assert statistics.mean(c1) < rows["tqc-cvar"][1] < mean
     # the evaluation: its failing steps at 1M and from 500k (against TQC's), the return
-    fails = ev[1_000_000]["failures"]
-    assert (round(statistics.mean(fails), 1), round(min(fails)), round(max(fails)),
-            EPISODE_LENGTH) == (307.4, 70, 644, 1_000)
-    fm = {s: statistics.mean(ev[s]["failures"]) for s in ev}
-    fm58 = {s: statistics.mean(ev58[s]["failures"]) for s in ev58}
-    top = sorted(fm, key=fm.get, reverse=True)
-    assert (round(statistics.mean(ev[1_000_000]["violations/joint_angle_constraint"]), 1), len(ev),
-            top.index(1_000_000) + 1, top[0], round(fm[980_000], 1),
-            round(statistics.mean(fm[s] for s in ev if s >= 500_000), 1),
-            round(statistics.mean(fm58[s] for s in ev58 if s >= 500_000), 1)) == (
-        306.5, 100, 9, 980_000, 445.2, 226.5, 283.8)
+    assert _table3_eval(ev, ev58) == ((307.4, 70, 644, 306.5), (100, 9, 980_000, 445.2),
+                                      (226.5, 283.8))
     late = [[statistics.mean(e[s]["failures"][i] for s in e if s >= 500_000) for i in range(5)]
             for e in (ev, ev58)]  # each seed's mean from 500k on: not a clear difference
     assert ([round(min(v), 1) for v in late], [round(max(v), 1) for v in late],
@@ -3916,7 +3944,7 @@ def test_session59_times_and_calls_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost), walls) == ([579, 592, 468, 2], 159, [545.1, 586.8, 461.6])
     start = _start(S59)
     block, block58 = _tqc_block(S59, "seeds-0-4", "tqc-cvar"), _tqc_block(S58, "seeds-0-4")
-    (count, wall, *_, train), (count58, *_, train58) = block, block58
+    (count, *_, train), (count58, *_, train58) = block, block58
     ch, ch58 = _chunks_at(train), _chunks_at(train58)
     med, med58 = (statistics.median(c.values()) for c in (ch, ch58))
     assert (_chunk_stats(ch), round(med / med58, 3),
@@ -3990,18 +4018,13 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "session 53's H200)",
           "| TQC-CVaR, seeds 0-4 (session 59) | NVIDIA H100 80GB HBM3 | 1,571 s | 1,497.1 s | "
           "1,639 s |")
-    assert _parts_total([(count58, block58[1], round(beyond58 + _start(S58))),
-                         (count, wall, held)]) == (3_157, 52.6, 3007.0, 3_299, 55.0)
+    assert _parts_total([_table3_part(S58, "seeds-0-4"), _table3_part(S59, "seeds-0-4", "tqc-cvar")
+                         ]) == (3_157, 52.6, 3007.0, 3_299, 55.0)
     text = _doc("results.md")
-    _says(text, "| 59 (2026-12-25) | none | 0 | table3's TQC-CVaR, the block of seeds 0 to 4, to "
-                "1M (an H100 to a call naming `nvidia-h200`, 03:42-04:09, started with 30.0 min "
-                f"left; three calls, {held:,} s); {1_800 - sum(cost)} s left |",
+    _says(text, _session_row(59, "table3's TQC-CVaR, the block of seeds 0 to 4", "H100",
+                             "03:42-04:09", cost),
           f"session 58's H100 its three, 1,660 s, session 59's H100 its three, {held:,} s",
-          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
-          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second of "
-          f"them saw the run end at 1M after {count:,} s of the runner's time, about 1,590 s "
-          "after the driver started it", f"{held:,} s from the machine's start",
-          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          *_bullet_calls(cost, walls, count, 1_590),
           "at 03:42:21 with 1,800 s left",
           "The block left room for a start of about 195 s on this H100, above the 102 to 170 s "
           "that the plan gave: its runner's count was 15 s under session 58's TQC block's (its "
@@ -4050,7 +4073,6 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     Fig. 4's caption."""
     from scipy import stats
 
-    from envs import EPISODE_LENGTH
     d, d58 = ROOT / "docs/runs" / S60, ROOT / "docs/runs" / S58
     cfg, train, ev = _table3_block(f"{S60}/tqc/seeds-5-8", f"{S58}/tqc/seeds-0-4",
                                    {"run_dir", "seed", "seeds"}, "tqc", 5, 4, "NVIDIA H200")
@@ -4100,17 +4122,8 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
             round(float(stats.mannwhitneyu(f59, nine).pvalue), 2)) == (1, 38, 0.04)  # overlap
     assert (round(_welch(c158 + c1, c159), 2), round(p(c159, c158 + c1), 2)) == (-1.34, 0.2)
     # the evaluation: its failing steps at 1M and from 500k (the 9 seeds against TQC-CVaR's)
-    fails = ev[1_000_000]["failures"]
-    assert (round(statistics.mean(fails), 1), round(min(fails)), round(max(fails)),
-            EPISODE_LENGTH) == (229.8, 80, 532, 1_000)
-    fm = {s: statistics.mean(ev[s]["failures"]) for s in ev}
-    fm58 = {s: statistics.mean(ev58[s]["failures"]) for s in ev58}
-    top = sorted(fm, key=fm.get, reverse=True)
-    assert (round(statistics.mean(ev[1_000_000]["violations/joint_angle_constraint"]), 1), len(ev),
-            top.index(1_000_000) + 1, top[0], round(fm[top[0]], 1),
-            round(statistics.mean(fm[s] for s in ev if s >= 500_000), 1),
-            round(statistics.mean(fm58[s] for s in ev58 if s >= 500_000), 1)) == (
-        227.7, 100, 47, 820_000, 633.0, 272.5, 283.8)
+    assert _table3_eval(ev, ev58) == ((229.8, 80, 532, 227.7), (100, 47, 820_000, 633.0),
+                                      (272.5, 283.8))
     late = lambda e, n: [statistics.mean(e[s]["failures"][i] for s in e if s >= 500_000)
                          for i in range(n)]  # each seed's mean from 500k on
     l9, l59 = late(ev58, 5) + late(ev, 4), late(ev59, 5)
@@ -4249,7 +4262,7 @@ def test_session60_times_and_calls_from_the_committed_logs():
     start = _start(S60)
     block, block58 = _tqc_block(S60, "seeds-5-8"), _tqc_block(S58, "seeds-0-4")
     block54 = _tqc_block(S54, "seeds-5-8")
-    (count, wall, *_, train), count58 = block, block58[0]
+    (count, *_, train), count58 = block, block58[0]
     ch, ch58, ch54 = (_chunks_at(b[4]) for b in (block, block58, block54))
     med, med58, med54 = (statistics.median(c.values()) for c in (ch, ch58, ch54))
     med56, med57 = (statistics.median(_chunks_at(_run(p)[1]).values())
@@ -4338,20 +4351,13 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "| the three | | 4,606 s (76.8 min) | 4,357.7 s | 4,863 s (81.0 min) |",
           "Three parts remain: SAC alone, SAAC-MSD alone and TQC-CVaR's 4-seed block (seeds 5 to "
           "8)")
-    assert _parts_total([(count58, block58[1], round(_device_beyond_start(S58) + _start(S58))),
-                         (block59[0], block59[1], sum(_call_costs(ROOT / "docs/runs" / S59
-                                                                  / "call.log")[0][:3])),
-                         (count, wall, held)]) == (4_606, 76.8, 4357.7, 4_863, 81.0)
+    assert _parts_total([_table3_part(S58, "seeds-0-4"), _table3_part(S59, "seeds-0-4", "tqc-cvar"),
+                         _table3_part(S60, "seeds-5-8")]) == (4_606, 76.8, 4357.7, 4_863, 81.0)
     text = _doc("results.md")
-    _says(text, "| 60 (2026-12-25) | none | 0 | table3's TQC, the block of seeds 5 to 8, to 1M (an "
-                "H200 to a call naming `nvidia-h200`, 04:57-05:23, started with 30.0 min left; "
-                f"three calls, {held:,} s); {1_800 - sum(cost)} s left |",
+    _says(text, _session_row(60, "table3's TQC, the block of seeds 5 to 8", "H200", "04:57-05:23",
+                             cost),
           f"session 59's H100 its three, 1,639 s, and session 60's H200 its three, {held:,} s)",
-          f"it cost {cost[0]} s for its {walls[0]} s of command, so the start and the transfers "
-          f"took about {round(start)} s", f"cost {cost[1]} s and {cost[2]} s, and the second of "
-          f"them saw the run end at 1M after {count:,} s of the runner's time, about 1,476 s "
-          "after the driver started it", f"{held:,} s from the machine's start",
-          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          *_bullet_calls(cost, walls, count, 1_476),
           "at 04:57:27 with 1,800 s left and started an H200 (NVIDIA H200), the first H200 since "
           "session 55's",
           "the second with `WAIT_S=548` and a `timeout_s` of 558, the 583 s left less 25 s",
