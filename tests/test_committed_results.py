@@ -38,6 +38,19 @@ def _tables(text: str) -> list[list[str]]:
     return out
 
 
+def _copies(tmp: pathlib.Path, exps: list[str] | None = None, joins: bool = True
+            ) -> pathlib.Path:
+    """Copies of docs/runs' experiment directories ``exps`` (paths under docs/runs; None: the
+    whole tree) under ``tmp``, in docs/runs' own layout, without their PNGs and reports (and,
+    with ``joins`` false, their joined.json), so that a report rebuilt there reads only the
+    logs, and the relative paths of a joined.json among them resolve as under docs/runs.
+    Returns ``tmp``."""
+    skip = ("*.png", "report.md") + (() if joins else ("joined.json",))
+    for exp in exps or [""]:
+        shutil.copytree(ROOT / "docs/runs" / exp, tmp / exp, ignore=shutil.ignore_patterns(*skip))
+    return tmp
+
+
 def test_some_results_are_committed():
     assert COMMITTED, "no protocol run under docs/runs/*/*/protocol.json"
 
@@ -47,10 +60,7 @@ def test_committed_report_rebuilds_from_the_committed_logs(exp, tmp_path):
     committed = (exp / "report.md").read_text()
     # the whole docs/runs tree (a few MB of logs), so that the directories a report joins
     # (its joined.json, relative paths) come along
-    runs = ROOT / "docs" / "runs"
-    shutil.copytree(runs, tmp_path / "runs", ignore=shutil.ignore_patterns("*.png",
-                                                                          "report.md"))
-    copy = tmp_path / "runs" / exp.relative_to(runs)
+    copy = _copies(tmp_path / "runs") / exp.relative_to(ROOT / "docs" / "runs")
     rebuilt = report.write_report(copy).read_text()
     want, got = _tables(committed), _tables(rebuilt)
     assert want and got == want
@@ -342,6 +352,12 @@ def _welch(v: list[float], w: list[float]) -> float:
         statistics.variance(v) / len(v) + statistics.variance(w) / len(w))
 
 
+def _welch_p(v: list[float], w: list[float]) -> float:
+    """The two-sided p of Welch's t test of v against w (scipy)."""
+    from scipy import stats
+    return float(stats.ttest_ind(v, w, equal_var=False).pvalue)
+
+
 def _interval(v: list[float], w: list[float]) -> tuple[int, int]:
     """The 95 % Welch interval of mean(v) - mean(w), rounded."""
     from scipy import stats
@@ -419,6 +435,12 @@ def _outside_split(block: tuple, ref: tuple) -> tuple[float, float, list[float]]
     first_r, last_r = _time_s(train_r, 10_000), _time_s(train_r, 1_000_000)
     return first, last, [last - first - (last_r - first_r), first - first_r, setup - setup_r,
                          end - end_r]
+
+
+def _outside(block: tuple) -> float:
+    """A 1M block's time outside its chunks (``_tqc_block``'s tuple): the setup before the
+    trainer's clock, the run's end after its last row and its first row's time_s."""
+    return block[2] + block[3] + _time_s(block[4], 10_000)
 
 
 def _block_times(block: tuple, ref: tuple) -> tuple:
@@ -1896,9 +1918,7 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path
         996.7, 992.2)
     # the block's own report: the row, its flag and no efficiency without SAC (its
     # directory's report.md is now the 9-seed table that session 54's join made)
-    alone = tmp_path / "table2"
-    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md", "joined.json"))
-    rep = report.write_report(alone).read_text()
+    rep = report.write_report(_copies(tmp_path, [S51], joins=False) / S51).read_text()
     assert "joined from other experiment directories" not in rep
     _says(rep, "| TQC | n/a | 70,827.80 ± 44,402.28 | 973.19 ± 50.90 | +89.6σ **> 2σ** |",
                "| TQC | 69,345.60 ± 43,504.39 |", "Efficiency not computed: efficiency is "
@@ -3632,9 +3652,7 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     # the block's own report, rebuilt without the joins that sessions 59 and 60 added: the
     # committed (joined) report is it but for the lines of its rows, seeds and joins (session
     # 60's test rebuilds that one whole)
-    alone = tmp_path / "table3"
-    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md", "joined.json"))
-    rep = report.write_report(alone).read_text()
+    rep = report.write_report(_copies(tmp_path, [S58], joins=False) / S58).read_text()
     own = lambda r: [x for x in r.splitlines() if not any(
         k in x for k in ("TQC", "joined from", "Efficiency not computed", "seeds used",
                          "**Warning: not the paper's protocol**"))]
@@ -3726,10 +3744,9 @@ def test_session58_times_and_calls_from_the_committed_logs():
             round(1_800 - FIRST_FAIL - (beyond - four))) == (252, 0.865, 1_418, 1_462, 247, 157)
     # the same with the time outside the chunks (setup, first row, end) of session 57's
     # 5-seed block and of session 54's 4-seed one, where session 58's took 338.4 s
-    outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
     block54 = _tqc_block(S54, "seeds-5-8")
-    more57, more54 = (outside(b) - outside(block) for b in (block57, block54))
-    assert ([round(outside(b), 1) for b in (block, block57, block54)],
+    more57, more54 = (_outside(b) - _outside(block) for b in (block57, block54))
+    assert ([round(_outside(b), 1) for b in (block, block57, block54)],
             round(1_800 - beyond - more57), round(1_800 - (beyond - h200) - more57),
             round(1_709 - (beyond - four) - more54),
             round(1_800 - FIRST_FAIL - (beyond - four) - more54)) == (
@@ -3804,8 +3821,6 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     report and the joined one as session 59 left it, with this block alone joined (both
     rebuilt; the committed one, with session 60's block joined too, matches it but for TQC's
     lines, the seeds and the joins)."""
-    from scipy import stats
-
     d, d58 = ROOT / "docs/runs" / S59, ROOT / "docs/runs" / S58
     cfg, train, ev = _table3_block(f"{S59}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
                                    {"run_dir", "variant"}, "tqc-cvar")
@@ -3819,10 +3834,9 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     # against TQC's seeds 0-4, and the paper's pair
     rows = PROTOCOLS["table3"].paper_rows()
     paper_ratio = rows["tqc-cvar"][1] / rows["tqc"][1]
-    welch = stats.ttest_ind(f58, f, equal_var=False)
     assert (round(mean / statistics.mean(f58), 3), round(paper_ratio, 3),
             round(mean - statistics.mean(f58), 1), round(_welch(f58, f), 2),
-            round(float(welch.pvalue), 3), _interval(f, f58)) == (
+            round(_welch_p(f58, f), 3), _interval(f, f58)) == (
         0.721, 0.768, -44152.8, -4.85, 0.005, (-67_769, -20_537))
     implied = statistics.mean(f58) * (paper_ratio - 1)
     own_diff = rows["tqc-cvar"][1] - rows["tqc"][1]
@@ -3840,7 +3854,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     c1_by = lambda s: statistics.mean(_fails_at_c1(train, s))
     assert (_mean_sd(c1), round(sum(c1) / sum(f), 4),
             round(statistics.mean(c1) / rows["tqc-cvar"][1], 2), round(_welch(c158, c1), 2),
-            round(float(stats.ttest_ind(c1, c158, equal_var=False).pvalue), 2),
+            round(_welch_p(c1, c158), 2),
             round(c1_by(300_000), 1), round(c1_by(500_000), 1)) == (
         (1384.6, 1001.74), 0.0121, 0.15, -0.85, 0.42, 90.2, 796.4)
     assert statistics.mean(c1) < rows["tqc-cvar"][1] < mean
@@ -3851,7 +3865,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
             for e in (ev, ev58)]  # each seed's mean from 500k on: not a clear difference
     assert ([round(min(v), 1) for v in late], [round(max(v), 1) for v in late],
             round(_welch(late[1], late[0]), 2),
-            round(float(stats.ttest_ind(*late, equal_var=False).pvalue), 2)) == (
+            round(_welch_p(*late), 2)) == (
         [191.9, 252.2], [309.5, 302.9], -2.4, 0.06)
     returns = _returns(ev)
     m = {s: statistics.mean(v) for s, v in returns.items()}
@@ -3866,15 +3880,12 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
         (998.99, 0.27), 998.5, 999.2)
     # the block's own report, rebuilt, and the joined one (session 58's directory with this
     # one joined), rebuilt from copies of both directories
-    alone = tmp_path / "alone"
-    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md"))
-    assert report.write_report(alone).read_text() == (d / "report.md").read_text()
-    for src in (d, d58):  # session 58's directory as session 59 left it: this one joined
-        shutil.copytree(src, tmp_path / "both" / src.name,
-                        ignore=shutil.ignore_patterns("*.png", "report.md", "joined.json"))
-    joined = report.write_report(tmp_path / "both" / d58.name,
-                                 join=[tmp_path / "both" / d.name]).read_text()
-    assert json.loads((tmp_path / "both" / d58.name / "joined.json").read_text()) == {
+    rebuilt = report.write_report(_copies(tmp_path / "alone", [S59]) / S59).read_text()
+    assert rebuilt == (d / "report.md").read_text()
+    # session 58's directory as session 59 left it: this one joined
+    both = _copies(tmp_path / "both", [S58, S59], joins=False)
+    joined = report.write_report(both / S58, join=[both / S59]).read_text()
+    assert json.loads((both / S58 / "joined.json").read_text()) == {
         "joined": ["../table3-tqc-cvar"]}
     # the committed report, with session 60's block joined too, differs from it in TQC's
     # lines, the seeds and the joins only (session 60's test rebuilds it whole)
@@ -3955,8 +3966,8 @@ def test_session59_times_and_calls_from_the_committed_logs():
         [-13.2, -4.5, -2.2, 4.9])
     first, lastrow = _time_s(train, 10_000), _time_s(train, 1_000_000)
     assert count - count58 == -15
-    outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
-    assert (round(lastrow - first, 1), round(outside(block), 1), round(outside(block58), 1)) == (
+    assert (round(lastrow - first, 1), round(_outside(block), 1),
+            round(_outside(block58), 1)) == (
         1234.4, 336.6, 338.4)
     # table2's 5-seed blocks' setups (sessions 51 and 57), the spread that the doc sets beside
     # the 1.8 s
@@ -3982,7 +3993,7 @@ def test_session59_times_and_calls_from_the_committed_logs():
     med56, med57 = (statistics.median(_chunks_at(_run(p)[1]).values())
                     for p in (f"{S56}/tqc-cvar/seeds-5-8", f"{S57}/tqc-cvar/seeds-0-4"))
     four = 99 * med58 * (1 - med56 / med57)
-    more54 = outside(_tqc_block(S54, "seeds-5-8")) - outside(block58)
+    more54 = _outside(_tqc_block(S54, "seeds-5-8")) - _outside(block58)
     assert (round(beyond58 - four), round(1_800 - (beyond58 - four)),
             round(1_800 - (beyond58 - four) - more54)) == (1_462, 338, 308)
     bench = _doc("benchmarks.md")
@@ -4048,16 +4059,6 @@ def test_session59_times_and_calls_from_the_committed_logs():
 S60 = "h200-2026-12-25/table3"  # session 60's table3 TQC block of seeds 5-8, to 1M, on an H200
 
 
-def _mirror(tmp: pathlib.Path, exps: list[str]) -> pathlib.Path:
-    """Copies of experiment directories (docs/runs/<exp>, without their PNGs and reports)
-    under ``tmp`` in docs/runs' own layout, so that the relative paths of a joined.json among
-    them resolve as they do under docs/runs."""
-    for exp in exps:
-        shutil.copytree(ROOT / "docs/runs" / exp, tmp / exp,
-                        ignore=shutil.ignore_patterns("*.png", "report.md"))
-    return tmp
-
-
 def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_path):
     """docs/results.md's Table 3 TQC row (9 seeds) and its paragraph "TQC's seeds 5 to 8, to
     1M, and its 9 seeds": the block's config (session 58's TQC block's but for the seeds), one
@@ -4082,7 +4083,7 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
         ((140110.75, 27758.82), 105_532, 171_511, 1), (11.9, 8.99, 128.9, 14.0, 89_107, 191_114),
         (137_118.25, 3_289.25, 97.9, 2.3, 296.8))
     f, f58, f59 = (_fails(t, 1_000_000) for t in (train, train58, train59))
-    p = lambda v, w: round(float(stats.ttest_ind(v, w, equal_var=False).pvalue), 3)
+    p = lambda v, w: round(_welch_p(v, w), 3)
     # against seeds 0-4: not distinguishable, a wider spread
     F = statistics.variance(f) / statistics.variance(f58)  # the spreads differ
     assert (round(statistics.mean(f) - statistics.mean(f58), 1), round(_welch(f58, f), 2),
@@ -4144,14 +4145,13 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
         (998.33, 0.52), 997.8, 999.1, (977.96, 47.99), 845.1, 966.7, 999.1)
     # the block's own report, rebuilt, and the joined one (session 58's directory with 59's
     # and this one joined), rebuilt from copies of the three in docs/runs' layout
-    alone = tmp_path / "alone"
-    shutil.copytree(d, alone, ignore=shutil.ignore_patterns("*.png", "report.md"))
-    assert report.write_report(alone).read_text() == (d / "report.md").read_text()
+    rebuilt = report.write_report(_copies(tmp_path / "alone", [S60]) / S60).read_text()
+    assert rebuilt == (d / "report.md").read_text()
     _says((d / "report.md").read_text(),
           "| TQC | n/a | 140,110.75 ± 27,758.82 | 998.33 ± 0.52 | +128.9σ **> 2σ** |",
           "| TQC | 3,322.00 ± 2,725.04 |", "- seeds used: 4 per method (PRNG seeds 5..8)",
           "| 1351 | cuda:0 (NVIDIA H200) |")
-    runs = _mirror(tmp_path / "runs", [S58, S59, S60])
+    runs = _copies(tmp_path / "runs", [S58, S59, S60])
     joined = report.write_report(runs / S58).read_text()
     assert joined == (d58 / "report.md").read_text()
     assert json.loads((d58 / "joined.json").read_text()) == {
@@ -4275,11 +4275,10 @@ def test_session60_times_and_calls_from_the_committed_logs():
         ([10.2, 10.19], 10.18, 10.27, 0.995), (208.4, 1220.5, 1350.6, 1_449, 98.4, 130.1, 24.15),
         [-235.4, 75.4, 22.3, 0.8])
     # against the plan (session 58's block, its chunks x med56 / med57 = 0.865)
-    outside = lambda b: b[2] + b[3] + _time_s(b[4], 10_000)
     rows = lambda b: _time_s(b[4], 1_000_000) - _time_s(b[4], 10_000)
     planned = rows(block58) * med56 / med57
     assert (round(rows(block), 1), round(planned, 1), round(rows(block) - planned, 1),
-            round(outside(block), 1), round(outside(block) - outside(block58), 1),
+            round(_outside(block), 1), round(_outside(block) - _outside(block58), 1),
             round(count58 - (rows(block58) - planned)), count - 1_418) == (
         1012.2, 1079.3, -67.1, 436.8, 98.4, 1_418, 31)
     # the first row and the end against session 54's table2 block on an H200 and sessions 58-59's
@@ -4306,10 +4305,10 @@ def test_session60_times_and_calls_from_the_committed_logs():
     # session 56's 4-seed chunk, session 58's time outside the chunks (or session 57's) and
     # session 58's device time beyond its count
     block57 = _tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)
-    h100, over58 = outside(block58) + 99 * med56, _device_beyond_start(S58) - count58
+    h100, over58 = _outside(block58) + 99 * med56, _device_beyond_start(S58) - count58
     assert (round(h100), round(over58, 1), round(1_709 - h100 - over58),
-            round(1_800 - h100 - over58), round(outside(block57), 1),
-            round(1_709 - h100 - over58 - (outside(block57) - outside(block58)))) == (
+            round(1_800 - h100 - over58), round(_outside(block57), 1),
+            round(1_709 - h100 - over58 - (_outside(block57) - _outside(block58)))) == (
         1_420, 43.8, 246, 337, 406.2, 178)
     assert ([round(_start(e)) for e in (S56, S57, S58, S59)], round(_start(S53))) == (
         [25, 30, 30, 34], 172)  # the H100 starts since session 56, and the slowest start
