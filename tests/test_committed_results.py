@@ -2729,9 +2729,9 @@ def test_session55_times_and_calls_from_the_committed_logs():
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
     others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002;
-              # 59's: 1.004; 60's: 0.995)
+              # 59's: 1.004; 60's: 0.995; 61's: 1.013)
               if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
-                           f"{S59}/tqc-cvar/seeds-0-4", f"{S60}/tqc/seeds-5-8")]
+                           f"{S59}/tqc-cvar/seeds-0-4", f"{S60}/tqc/seeds-5-8", f"{S61}/saac-msd")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -2841,10 +2841,6 @@ def test_session55_times_and_calls_from_the_committed_logs():
           "its setup before the clock took 79.3 s, 17.8 s more than that run's 61.5 s; so its "
           "1,283 s after a slow start, 7 s under 21.5 min, is a thin margin",
           f"with {1_800 - cost[0]:,} s (28.5 min) or more",
-          "with 1,290 to 1,708 s (21.5 to 28.5 min), table3's SAAC-MSD "
-          "(`bash tools/gpu_detached.sh table3 --methods saac-msd --no-report`, two calls, the "
-          "second with `WAIT_S=575`", "the two calls' commands took 1,103 s in session 55",
-          "with 900 to 1,289 s (15 to 21.5 min), table2's SAC",
           "logged its first row at 101.0 s of the trainer's clock, stepped at 0.720 s a 1k row "
           "with updates (table2's in session 50: 0.725 s), and ended 293 s into the process")
     assert "sent 21:58:11" in (d / "call.log").read_text()
@@ -3649,12 +3645,12 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     final = ev[1_000_000]["return"]
     assert (_mean_sd(final), [round(x, 1) for x in final]) == (
         (961.65, 59.56), [998.9, 999.0, 845.1, 998.5, 966.7])
-    # the block's own report, rebuilt without the joins that sessions 59 and 60 added: the
+    # the block's own report, rebuilt without the joins that sessions 59 to 61 added: the
     # committed (joined) report is it but for the lines of its rows, seeds and joins (session
-    # 60's test rebuilds that one whole)
+    # 61's test rebuilds that one whole)
     rep = report.write_report(_copies(tmp_path, [S58], joins=False) / S58).read_text()
     own = lambda r: [x for x in r.splitlines() if not any(
-        k in x for k in ("TQC", "joined from", "Efficiency not computed", "seeds used",
+        k in x for k in ("TQC", "SAAC-MSD", "joined from", "Efficiency not computed", "seeds used",
                          "**Warning: not the paper's protocol**"))]
     assert "joined from other experiment directories" not in rep
     assert own(rep) == own((d / "report.md").read_text())
@@ -3887,10 +3883,12 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     joined = report.write_report(both / S58, join=[both / S59]).read_text()
     assert json.loads((both / S58 / "joined.json").read_text()) == {
         "joined": ["../table3-tqc-cvar"]}
-    # the committed report, with session 60's block joined too, differs from it in TQC's
-    # lines, the seeds and the joins only (session 60's test rebuilds it whole)
-    own = lambda r: [x for x in r.splitlines() if not any(
-        k in x for k in ("| TQC |", "seeds used", "joined from", "**Warning: not the paper's"))]
+    # the committed report, with session 60's block and session 61's SAAC-MSD joined too,
+    # differs from it in TQC's and SAAC-MSD's lines, the seeds, the joins and the methods
+    # that efficiency names only (session 61's test rebuilds it whole)
+    own = lambda r: [x for x in r.splitlines() if not any(k in x for k in (
+        "| TQC |", "| SAAC-MSD |", "seeds used", "joined from", "**Warning: not the paper's",
+        "Efficiency not computed"))]
     assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
           "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
@@ -4050,9 +4048,6 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "it left room for a start of about 195 s, above the 102 to 170 s planned",
           "and once it has run, table3's SAC likewise (its chunk table2's: session 48)",
           "and session 59's one that ran table3's TQC-CVaR seeds 0 to 4 to 1M (its bullet)",
-          "`SPECS=\"table3 saac-msd 30000 9\" bash tools/gpu_chunk_times.sh`, table3's SAAC-MSD "
-          "with a row every 10k as its part logs, whose plan has the thinnest margin (1,283 s "
-          "after a slow start, against the 1,290 s from which a try sends it)",
           "session 54's table2 SAAC-MSD to 30k, cut at 240 s, logged its 30k row but not its end")
 
 
@@ -4151,11 +4146,17 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
           "| TQC | n/a | 140,110.75 ± 27,758.82 | 998.33 ± 0.52 | +128.9σ **> 2σ** |",
           "| TQC | 3,322.00 ± 2,725.04 |", "- seeds used: 4 per method (PRNG seeds 5..8)",
           "| 1351 | cuda:0 (NVIDIA H200) |")
-    runs = _copies(tmp_path / "runs", [S58, S59, S60])
-    joined = report.write_report(runs / S58).read_text()
-    assert joined == (d58 / "report.md").read_text()
-    assert json.loads((d58 / "joined.json").read_text()) == {
+    # session 58's directory as session 60 left it: 59's and this one joined
+    runs = _copies(tmp_path / "runs", [S58, S59, S60], joins=False)
+    joined = report.write_report(runs / S58, join=[runs / S59, runs / S60]).read_text()
+    assert json.loads((runs / S58 / "joined.json").read_text()) == {
         "joined": ["../table3-tqc-cvar", "../../h200-2026-12-25/table3"]}
+    # the committed report, with session 61's SAAC-MSD joined too, differs from it in
+    # SAAC-MSD's lines, the seeds, the joins and the methods that efficiency names only
+    # (session 61's test rebuilds it whole)
+    own = lambda r: [x for x in r.splitlines() if not any(k in x for k in (
+        "| SAAC-MSD |", "seeds used", "joined from", "Efficiency not computed"))]
+    assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, "| TQC | n/a | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
           "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
           "| TQC | 2,574.33 ± 2,064.29 |", "| TQC-CVaR | 1,384.60 ± 1,001.74 |",
@@ -4170,16 +4171,8 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
           "21,019.08 | 977.96 ± 47.99 |",
           "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | n/a (SAC not run) | 9015.82 ± 1011.31 | "
           "114,126.80 ± 17,297.47 | 998.99 ± 0.27 |",
-          "Ours, **partial**: three parts of six, TQC's 9 seeds, its block of seeds 0 to 4 on an "
-          "H100 and its block of seeds 5 to 8 on an H200, and TQC-CVaR's seeds 0 to 4 of 9 on an "
-          "H100, each to 1M (sessions 58, 60 and 59, `docs/runs/h100-2026-12-25/table3/`, "
-          "`docs/runs/h200-2026-12-25/table3/` and `table3-tqc-cvar/` beside the first, joined by "
-          "`python -m experiments.report docs/runs/h100-2026-12-25/table3 --join "
-          "docs/runs/h100-2026-12-25/table3-tqc-cvar --join docs/runs/h200-2026-12-25/table3`",
-          "SAC, SAAC-MSD and TQC-CVaR's seeds 5 to 8 are not run, so no efficiency and no claim "
-          "of the paper's Table 3 can be judged yet; TQC-CVaR's failures lie below TQC's on "
-          "average, as the paper's do, in five seeds against TQC's nine, though the two rows' "
-          "seeds overlap",
+          "TQC-CVaR's failures lie below TQC's on average, as the paper's do, in five seeds "
+          "against TQC's nine, though the two rows' seeds overlap",
           "At c = 0.7 the block has 140,110.75 ± 27,758.82 training failures per seed, its seeds "
           "105,532 (seed 6) to 171,511 (seed 5): 14.0 % of the training steps. 97.9 % of them "
           "are joint-angle violations (137,118.25 per seed) and 2.3 % joint-velocity ones "
@@ -4222,22 +4215,10 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
           "998.33 ± 0.52 (997.8 to 999.1 by seed), and the last five evaluations' seed means "
           "average 994.5. With seeds 0 to 4 the 9 seeds' final return is 977.96 ± 47.99 (seed 2 "
           "at 845.1, the others 966.7 to 999.1)",
-          "Table 3 has three of its six parts, TQC's 9 seeds, its blocks from sessions 58 and 60, "
-          "and TQC-CVaR's seeds 0 to 4 of 9, from session 59, joined, and timing runs.",
-          "the parts of sixteen sessions have run, ten on an NVIDIA H200 and six on an NVIDIA "
-          "H100",
           "and table3's TQC, the block of 4 seeds (5 to 8), to the full 1M on an H200 "
           "(2026-12-25, session 60; `docs/runs/h200-2026-12-25/table3/`)",
-          "and table3's TQC and TQC-CVaR blocks of seeds 0 to 4 and its TQC block of seeds 5 to 8 "
-          "have run (sessions 51, 54, 55, 56, 57, 58, 59 and 60; Tables 2 and 3, below), so four "
-          "remain, table2's SAC and three of table3's",
-          "its SAC is not run. Table 3 has TQC's 9 seeds and TQC-CVaR's seeds 0 to 4 of 9, at "
-          "12.8 and 12.7 times the paper's failures at c = 0.7 (98 % of them joint-angle "
-          "violations, which come steadily, broadly faster as training goes on) and 0.22 and "
-          "0.15 times them at c = 1; TQC-CVaR's are 0.76 times TQC's, the paper's order (its "
-          "0.77), at Welch's t -3.16 (against TQC's seeds 0 to 4 alone, 0.72 times at t -4.85",
-          "![Fig. 4, ours so far: evaluation return, TQC's 9 seeds (sessions 58 and 60) and "
-          "TQC-CVaR's seeds 0 to 4 (session 59)](runs/h100-2026-12-25/table3/return.png)",
+          "TQC-CVaR's are 0.76 times TQC's, the paper's order (its 0.77), at Welch's t -3.16 "
+          "(against TQC's seeds 0 to 4 alone, 0.72 times at t -4.85",
           "(runs/h100-2026-12-25/table3/failures.png)")
 
 
@@ -4346,16 +4327,13 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "left room for a start of about 311 s with the full 30 min (1,800 s less the 1,488.9 s "
           "beyond this one's start) and about 220 s with 1,709 s, inside the plan's 308 to 338 s "
           "and 217 to 247 s",
-          "| TQC, seeds 5-8 (session 60) | NVIDIA H200 | 1,449 s | 1,350.6 s | 1,564 s |",
-          "| the three | | 4,606 s (76.8 min) | 4,357.7 s | 4,863 s (81.0 min) |",
-          "Three parts remain: SAC alone, SAAC-MSD alone and TQC-CVaR's 4-seed block (seeds 5 to "
-          "8)")
+          "| TQC, seeds 5-8 (session 60) | NVIDIA H200 | 1,449 s | 1,350.6 s | 1,564 s |")
     assert _parts_total([_table3_part(S58, "seeds-0-4"), _table3_part(S59, "seeds-0-4", "tqc-cvar"),
                          _table3_part(S60, "seeds-5-8")]) == (4_606, 76.8, 4357.7, 4_863, 81.0)
     text = _doc("results.md")
     _says(text, _session_row(60, "table3's TQC, the block of seeds 5 to 8", "H200", "04:57-05:23",
                              cost),
-          f"session 59's H100 its three, 1,639 s, and session 60's H200 its three, {held:,} s)",
+          f"session 59's H100 its three, 1,639 s, session 60's H200 its three, {held:,} s,",
           *_bullet_calls(cost, walls, count, 1_476),
           "at 04:57:27 with 1,800 s left and started an H200 (NVIDIA H200), the first H200 since "
           "session 55's",
@@ -4393,13 +4371,355 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "and session 60's an H200 that ran table3's TQC seeds 5 to 8 to 1M (its bullet), which "
           "completes table3's TQC row",
           "With both of table3's 5-seed blocks and TQC's 4-seed block run, TQC-CVaR's block of "
-          "seeds 5 to 8 is the one block left.",
-          "(table3's TQC and TQC-CVaR ran to 1M in sessions 58 to 60, and need none)")
+          "seeds 5 to 8 is the one block left.")
     assert round(med56, 2) == 10.92
     assert ("bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 4 --first-seed 5 "
             "--no-report  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 "
             "--methods tqc-cvar --seeds 4 --first-seed 5 --no-report  # calls 2 and 3") in (
         ROOT / "docs/results.md").read_text()
+
+
+S61 = "h200-2026-12-25/table3-saac-msd"  # session 61's table3 SAAC-MSD alone, to 1M, on an H200
+
+
+def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs(tmp_path):
+    """docs/results.md's Table 3 SAAC-MSD row and its paragraph "SAAC-MSD's 9 seeds, to 1M":
+    the config (session 55's table2 SAAC-MSD's but for the task), one program on the H200;
+    242,712.78 ± 123,087.92 failures at c = 0.7 (30.1x the paper's, +292.1σ, 24.3 % of the
+    steps; 99.7 % joint-angle); against TQC's 9 seeds (1.62x, Welch's t 2.10, p 0.068, where
+    the paper has 0.687x: every seed above that ratio at our TQC's mean), without seed 3, and
+    against TQC-CVaR's seeds 0-4 (2.13x, t 2.90); the burst chunks (140, half the failures)
+    and the course; beta's course (2.0e-4 at 40k, 42.4 at 1M), the KL estimate's negative
+    rows, alpha's and the critic loss's runaway; c = 1's counts (2.27x the paper's); the
+    evaluation's failing steps and return (seeds 3 and 7 far below); the part's own report and
+    the four-way joined one (both rebuilt), the table's header, the status, "Results that do
+    not match", the repulsion's bullet and Fig. 4's caption."""
+    from scipy import stats
+
+    d, d58 = ROOT / "docs/runs" / S61, ROOT / "docs/runs" / S58
+    cfg, train, ev = _run(f"{S61}/saac-msd")
+    cfg55 = _run(f"{S55}/saac-msd")[0]
+    assert {k for k in cfg.keys() | cfg55.keys() if cfg.get(k) != cfg55.get(k)} == {
+        "run_dir", "task"}
+    assert (cfg["task"], cfg["variant"], cfg["beta_rule"], cfg["target_kl"], cfg["init_beta"],
+            cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"], max(train), min(ev), max(ev),
+            len(train)) == ("quadruped_joint_walk", "saac-msd", "paper", None, 0.01, 0, 9, [],
+                            1_000_000, 10_000, 1_000_000, 100)
+    _one_program_on(d, "saac-msd", "NVIDIA H200")
+    (ms, lo_s, hi_s, low), paper, (ang, vel, *shares) = _table3_failures(train, "saac-msd")
+    assert ((ms, lo_s, hi_s, low), paper, round(ang, 2), round(vel, 2), shares) == (
+        ((242712.78, 123087.92), 124_208, 550_276, 1), (30.1, 15.39, 292.1, 24.3, 142_360, 343_066),
+        242033.33, 1225.22, [99.7, 0.5, 545.8])
+    f = _fails(train, 1_000_000)
+    tqc = _fails(_run(f"{S58}/tqc/seeds-0-4")[1], 1_000_000) + _fails(
+        _run(f"{S60}/tqc/seeds-5-8")[1], 1_000_000)
+    cvar = _fails(_run(f"{S59}/tqc-cvar/seeds-0-4")[1], 1_000_000)
+    mean, p = statistics.mean(f), lambda v, w: round(_welch_p(v, w), 3)
+    # against TQC's 9 seeds: above them, where the paper has SAAC-MSD at 0.687 of TQC's
+    rows = PROTOCOLS["table3"].paper_rows()
+    ratio = rows["saac-msd"][1] / rows["tqc"][1]
+    assert (round(mean / statistics.mean(tqc), 2), round(ratio, 3),
+            round(mean - statistics.mean(tqc), 1), round(_welch(tqc, f), 2), p(f, tqc),
+            _interval(f, tqc), round(ratio * statistics.mean(tqc))) == (
+        1.62, 0.687, 92508.2, 2.1, 0.068, (-8_330, 193_346), 103_255)
+    assert (min(f) > ratio * statistics.mean(tqc), sum(x < min(tqc) for x in f),
+            sum(x > max(tqc) for x in f), round(float(stats.mannwhitneyu(f, tqc).pvalue), 2)) == (
+        True, 0, 6, 0.08)
+    rest = f[:3] + f[4:]  # without seed 3
+    assert (round(100 * f[3] / 1_000_000, 1), _mean_sd(rest),
+            round(statistics.mean(rest) / statistics.mean(tqc), 2), round(_welch(tqc, rest), 2),
+            p(rest, tqc)) == (55.0, (204267.38, 61172.1), 1.36, 2.23, 0.055)
+    assert (round(mean / statistics.mean(cvar), 2),
+            round(rows["saac-msd"][1] / rows["tqc-cvar"][1], 3),
+            round(_welch(cvar, f), 2), p(f, cvar), _interval(f, cvar)) == (
+        2.13, 0.895, 2.9, 0.018, (27_533, 229_639))
+    # the bursts: over 5,000 failures in a seed's 10k chunk, and the course
+    chunks = {s: _added(train, s) for s in train if s > 10_000}
+    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
+    tqc_bursts = sum(1 for t in (_run(f"{S58}/tqc/seeds-0-4")[1], _run(f"{S60}/tqc/seeds-5-8")[1])
+                     for s in t if s > 10_000 for x in _added(t, s) if x > 5_000)
+    assert (len(burst), [sum(1 for _, i in burst if i == k) for k in range(9)],
+            round(100 * sum(burst.values()) / sum(f), 1), max(burst.values()),
+            max(burst, key=burst.get), tqc_bursts) == (
+        140, [13, 0, 9, 59, 0, 21, 14, 18, 6], 50.4, 9_992, (600_000, 5), 1)
+    assert _table3_course(train) == ([12468.9, 52733.1, 94307.9, 155815.1], 26094.7, 728.9,
+                                     4379.2, 12.5, 26.1, (9_992, 600_000, 5))
+    # the repulsion: beta falls, then rises without bound; the KL estimate's negative rows
+    col = lambda k: {s: train[s][k] for s in train}
+    beta, kl, alpha, critic = (col(k) for k in ("beta", "kl", "alpha", "critic_loss"))
+    assert (f"{beta[10_000]:.4f}", min(beta, key=beta.get), f"{min(beta.values()):.1e}",
+            min(s for s in beta if s > 40_000 and beta[s] > cfg["init_beta"]),
+            f"{beta[300_000]:.3f}", f"{beta[1_000_000]:.1f}") == (
+        "0.0113", 40_000, "2.0e-04", 210_000, "0.174", "42.4")
+    negative = [s for s in kl if kl[s] < 0]
+    assert (len(negative), min(negative), max(negative), round(kl[50_000]),
+            min(train[s]["kl_mean_term"] > 190 for s in train if s >= 20_000)) == (
+        19, 50_000, 300_000, -8_261, True)
+    assert (f"{alpha[150_000]:.3f}", f"{alpha[300_000]:.2f}", round(alpha[1_000_000]),
+            f"{critic[150_000]:.2f}", f"{critic[300_000]:.1e}", f"{critic[1_000_000]:.1e}") == (
+        "0.011", "1.98", 276, "0.65", "2.9e+05", "3.5e+08")
+    below = lambda i: min(s for s in ev if all(ev[t]["return"][i] < 700 for t in ev if t >= s))
+    assert (below(7), below(3)) == (290_000, 990_000)
+    # at c = 1
+    c1 = _fails_at_c1(train, 1_000_000)
+    c1_tqc = _fails_at_c1(_run(f"{S58}/tqc/seeds-0-4")[1], 1_000_000) + _fails_at_c1(
+        _run(f"{S60}/tqc/seeds-5-8")[1], 1_000_000)
+    assert (_mean_sd(c1), min(c1), max(c1), round(sum(c1) / sum(f), 4),
+            round(statistics.mean(c1) / rows["saac-msd"][1], 2),
+            round(statistics.mean(c1) / statistics.mean(c1_tqc), 1), round(_welch(c1_tqc, c1), 2),
+            p(c1, c1_tqc)) == ((18280.67, 20128.09), 682, 68_723, 0.0753, 2.27, 7.1, 2.2, 0.059)
+    # the evaluation: failing steps, and each seed's mean from 500k on against TQC's 9 seeds'
+    ev58, ev60 = _run(f"{S58}/tqc/seeds-0-4")[2], _run(f"{S60}/tqc/seeds-5-8")[2]
+    assert _table3_eval(ev, ev58) == ((301.5, 0, 990, 301.3), (100, 67, 870_000, 660.2),
+                                      (427.3, 283.8))
+    late = lambda e, n: [statistics.mean(e[s]["failures"][i] for s in e if s >= 500_000)
+                         for i in range(n)]
+    lm, l9 = late(ev, 9), late(ev58, 5) + late(ev60, 4)
+    assert ((round(min(lm), 1), round(max(lm), 1)), (round(min(l9), 1), round(max(l9), 1)),
+            round(_welch(l9, lm), 2), round(_welch_p(lm, l9), 2)) == (
+        (191.6, 883.1), (183.1, 349.7), 1.96, 0.08)
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    final = ev[1_000_000]["return"]
+    assert ([_first_at(returns, x) for x in (950, 990)],
+            min((round(m[s], 1), s) for s in m if s > 120_000),
+            min((round(m[s], 1), s) for s in m if s >= 900_000), _mean_sd(final),
+            [round(x, 1) for x in sorted(final)], round(final[3], 1), round(final[7], 1),
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        [80_000, 120_000], (756.7, 650_000), (878.1, 900_000), (884.72, 211.16),
+        [479.0, 500.6, 995.3, 996.0, 998.0, 998.1, 998.4, 998.5, 998.6], 479.0, 500.6, 892.9)
+    # the part's own report, rebuilt, and the joined one (session 58's directory with 59's,
+    # 60's and this one joined), rebuilt from copies of the four in docs/runs' layout
+    rebuilt = report.write_report(_copies(tmp_path / "alone", [S61]) / S61).read_text()
+    assert rebuilt == (d / "report.md").read_text()
+    row = "| SAAC-MSD | n/a | 242,712.78 ± 123,087.92 | 884.72 ± 211.16 | +292.1σ **> 2σ** |"
+    _says(rebuilt, row, "| SAAC-MSD | 18,280.67 ± 20,128.09 |",
+          "- seeds used: 9 per method (PRNG seeds 0..8)", "| 1192 | cuda:0 (NVIDIA H200) |")
+    runs = _copies(tmp_path / "runs", [S58, S59, S60, S61])
+    joined = report.write_report(runs / S58).read_text()
+    assert joined == (d58 / "report.md").read_text()
+    assert json.loads((d58 / "joined.json").read_text()) == {"joined": [
+        "../table3-tqc-cvar", "../../h200-2026-12-25/table3",
+        "../../h200-2026-12-25/table3-saac-msd"]}
+    _says(joined, row, "| TQC | n/a | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
+          "| SAAC-MSD | 18,280.67 ± 20,128.09 |",
+          "- seeds used: 5, 9 per method (PRNG seeds TQC 0..8; TQC-CVaR 0..4; SAAC-MSD 0..8)",
+          "SAAC-MSD (`../../h200-2026-12-25/table3-saac-msd/saac-msd/`)",
+          "Efficiency not computed: efficiency is relative to 'sac', which is not among the "
+          "methods ['saac-msd', 'tqc', 'tqc-cvar'].")
+    text = _doc("results.md")
+    _says(text,
+          "| SAAC-MSD | ×1.27 | n/a (SAC not run) | 8069.45 ± 803.42 | 242,712.78 ± 123,087.92 | "
+          "884.72 ± 211.16 |",
+          "Ours, **partial**: four parts of six, TQC's 9 seeds, its block of seeds 0 to 4 on an "
+          "H100 and its block of seeds 5 to 8 on an H200, TQC-CVaR's seeds 0 to 4 of 9 on an H100, "
+          "and SAAC-MSD's 9 seeds on an H200, each to 1M (sessions 58, 60, 59 and 61",
+          "`python -m experiments.report docs/runs/h100-2026-12-25/table3 --join "
+          "docs/runs/h100-2026-12-25/table3-tqc-cvar --join docs/runs/h200-2026-12-25/table3 "
+          "--join docs/runs/h200-2026-12-25/table3-saac-msd`: the first directory's `report.md` "
+          "is this table with those three rows",
+          "SAC and TQC-CVaR's seeds 5 to 8 are not run, so no efficiency can be judged yet. The "
+          "paper's claim that SAAC-MSD fails least is not reproduced: our SAAC-MSD, at the "
+          "paper's beta rule, has the most failures of the three rows, 1.62 times TQC's (Welch's "
+          "t 2.10, p = 0.068) and 2.13 times TQC-CVaR's seeds 0 to 4 (t 2.90, p = 0.018), where "
+          "the paper has 0.69 and 0.90 times",
+          "At c = 0.7 it has 242,712.78 ± 123,087.92 training failures per seed, 30.1 times the "
+          "paper's 8,069.45 ± 803.42 (the report flags the row at +292.1σ, in the paper's σ): "
+          "24.3 % of the training steps, its seeds 124,208 to 550,276, so the lowest, seed 1, is "
+          "15.39 times the paper's mean, and a 95 % t-interval of 142,360 to 343,066 per seed",
+          "99.7 % of them are joint-angle violations (242,033.33 per seed) and 0.5 % "
+          "joint-velocity ones (1,225.22; 545.8 steps per seed violate both)",
+          "Against TQC's 9 seeds it has 1.62 times the failures, where the paper's SAAC-MSD has "
+          "0.687 times its TQC's, a difference of +92,508.2 per seed (Welch's t 2.10, p = 0.068; "
+          "a 95 % interval of -8,330 to +193,346)",
+          "every one of our SAAC-MSD seeds has more than 0.687 times TQC's mean (103,255), none "
+          "is below TQC's lowest seed and six are above its highest (Mann-Whitney p = 0.08)",
+          "Seed 3 alone fails in 55.0 % of its steps; without it the other eight have 204,267.38 "
+          "± 61,172.10, 1.36 times TQC's (t 2.23, p = 0.055)",
+          "Against TQC-CVaR's seeds 0 to 4 it has 2.13 times the failures, where the paper has "
+          "0.895 times (t 2.90, p = 0.018; a 95 % interval of +27,533 to +229,639)",
+          "140 of the seeds' 10k chunks after 10k add over 5,000 failures each (TQC's 9 seeds "
+          "have one such chunk), in seven of the nine seeds (59 in seed 3, none in seeds 1 and "
+          "4), and hold 50.4 % of all the failures; none adds 10,000 (the largest, 9,992, is seed "
+          "5's chunk that ends at 600k)",
+          "By 100k each seed has 12,468.9 on average (12.5 % of those steps), by 300k 52,733.1, "
+          "by 500k 94,307.9, by 700k 155,815.1, and the last 100k add 26,094.7 (26.1 % of those "
+          "steps)",
+          "the seeds' mean beta falls from 0.0113 at 10k to 2.0e-4 at 40k and then rises, past "
+          "its initial 0.01 at 210k, to 0.174 at 300k and 42.4 at 1M",
+          "has a negative seed mean in 19 of the 100 rows, from 50k to 300k (-8,261 at 50k), "
+          "though the closed-form KL of the two pre-tanh Gaussians' means (the train logs' "
+          "`kl_mean_term`) is above 190 from 20k on; why the estimate goes negative is not "
+          "established",
+          "the seed mean of alpha rises from 0.011 at 150k to 1.98 at 300k and 276 at 1M, and of "
+          "the critic loss from 0.65 at 150k to 2.9e5 at 300k and 3.5e8 at 1M",
+          "(seed 7's evaluation return stays under 700 from 290k on, seed 3's from 990k)",
+          "At RWRL's c = 1 the same steps give 18,280.67 ± 20,128.09 (682 to 68,723 by seed; "
+          "0.0753 of the count at 0.7), 2.27 times the paper's and 7.1 times TQC's 9 seeds' "
+          "2,574.33 (Welch's t 2.20, p = 0.059)",
+          "at 1M a seed's evaluation episodes fail in 301.5 of their 1,000 steps on average (0 "
+          "to 990 by seed; 301.3 of them with some hinge beyond 42°), the 67th highest of the "
+          "100 evaluations (870k's 660.2 is the highest), and from 500k on the seed mean averages "
+          "427.3 failing steps, against TQC's seeds 0 to 4's 283.8; each seed's mean over those "
+          "evaluations, 191.6 to 883.1, against TQC's 9 seeds' 183.1 to 349.7",
+          "(Welch's t 1.96, p = 0.08)",
+          "first passes 950 at 80k and 990 at 120k, falls to 756.7 at 650k, its lowest after "
+          "that, and from 900k on stays at 878.1 or more; the final return is 884.72 ± 211.16 "
+          "(seven seeds at 995.3 to 998.6, seeds 3 and 7 at 479.0 and 500.6), and the last five "
+          "evaluations' seed means average 892.9",
+          "Table 3 has four of its six parts, TQC's 9 seeds, its blocks from sessions 58 and 60, "
+          "TQC-CVaR's seeds 0 to 4 of 9, from session 59, and SAAC-MSD's 9 seeds, from session "
+          "61, joined, and timing runs.",
+          "the parts of seventeen sessions have run, eleven on an NVIDIA H200 and six on an "
+          "NVIDIA H100",
+          "and table3's SAAC-MSD alone, 9 seeds, to the full 1M on an H200 (2026-12-25, session "
+          "61; `docs/runs/h200-2026-12-25/table3-saac-msd/`)",
+          "Table 3 has TQC's 9 seeds, TQC-CVaR's seeds 0 to 4 of 9 and SAAC-MSD's 9 seeds, at "
+          "12.8, 12.7 and 30.1 times the paper's failures at c = 0.7",
+          "and 0.22, 0.15 and 2.27 times them at c = 1",
+          "and SAAC-MSD's, 1.62 times TQC's (t 2.10) and 2.13 times TQC-CVaR's (t 2.90), reverse "
+          "the paper's order, SAAC-MSD least, while its beta, at the paper's rule, runs away",
+          "on table3's it does not fade at all, but rises from 2.0e-4 at 40k to 42.4 at 1M in the "
+          "seeds' mean",
+          "on table2's task beta stays above 1e-4 to 160k (Table 2)",
+          "![Fig. 4, ours so far: evaluation return, TQC's 9 seeds (sessions 58 and 60), "
+          "TQC-CVaR's seeds 0 to 4 (session 59) and SAAC-MSD's 9 seeds (session 61)]"
+          "(runs/h100-2026-12-25/table3/return.png)")
+    t55 = _run(f"{S55}/saac-msd")[1]  # table2's: faded
+    assert (t55[1_000_000]["beta"], max(s for s in t55 if t55[s]["beta"] > 1e-4)) == (0.0, 160_000)
+
+
+def test_session61_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 61 section and Table 3's part-by-part table, and
+    docs/results.md's session 61 row, bullet, machines kept and plan: the calls' costs
+    (table3-saac-msd/call.log: a failed try of 181 s, then 620 + 585 + 253 + 3, 158 s left;
+    a start of about 71 s; the third call's wait and timeout cut to the time left); the run's
+    chunk against session 55's table2 run on another H200 (the plan), the same, and the time
+    outside the chunks 245.4 s over it, split three ways; the end, the longest of any 1M part;
+    the device time (1,458 s), 1,387 s beyond the start, and after a slow start (1,559 s),
+    over the plan's 1,290 s; the calls' waits against the run's end (about 1,365 s); the
+    plan's new ranges and its timing run."""
+    d = ROOT / "docs/runs" / S61
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([181, 620, 585, 253, 3], 158,
+                                                [548.8, 577.4, 246.8])
+    log = (d / "call.log").read_text()
+    assert ("timeout_s 385" in log and "WAIT_S=370" in log and 1_800 - sum(cost[:3]) - 29 == 385
+            and (d / "card.txt").read_text() == "NVIDIA H200\n" and "sent 06:13:31" in log
+            and "at once, 06:16:47" in log and "by\n# 06:16:35" in log)
+    start = cost[1] - walls[0]  # the second try started the machine
+    block, block55 = _tqc_block(S61, "", "saac-msd"), _tqc_block(S55, "", "saac-msd", calls=2)
+    count, *_, train = block
+    ch, ch55 = _chunks_at(train), _chunks_at(block55[4])
+    assert (_chunk_stats(ch), round(statistics.median(ch.values()) /
+                                    statistics.median(ch55.values()), 3),
+            round(statistics.median(ch[s] / ch55[s] for s in ch), 3)) == (
+        (7.95, 7.82, 10.68, 99, 120_000, 2.73, 0.39, 0.79), 1.0, 1.002)
+    assert _block_times(block, block55) == (
+        ([7.95, 7.94], 7.87, 7.99, 1.013), (202.9, 992.5, 1191.7, 1_331, 139.3, 199.2, 22.18),
+        [2.6, 80.3, 77.8, 87.3])
+    rows = lambda b: _time_s(b[4], 1_000_000) - _time_s(b[4], 10_000)
+    assert (round(rows(block), 1), round(rows(block55), 1), round(_outside(block), 1),
+            round(_outside(block55), 1), round(_outside(block) - _outside(block55), 1),
+            count - block55[0]) == (789.7, 787.0, 541.3, 296.0, 245.4, 248)
+    ends = [_tqc_block(e, p, m)[3] for e, p, m in (
+        (S51, "seeds-0-4", "tqc"), (S54, "seeds-5-8", "tqc"), (S58, "seeds-0-4", "tqc"),
+        (S59, "seeds-0-4", "tqc-cvar"), (S60, "seeds-5-8", "tqc"))]
+    assert block[3] > max(ends + [block55[3]]) and round(max(ends), 1) == 141.7
+    stamp, started = _stamps(d, "saac-msd")
+    stamp55, started55 = _stamps(ROOT / "docs/runs" / S55, "saac-msd")
+    assert (stamp, started, _clock(started) - _clock(stamp),
+            _clock(started55) - _clock(stamp55)) == (
+        "06:18:05", "06:20:51", 166, 74)
+    assert _driver_times(d, stamp, 3) == ([541, 576, 246], [8, 8], [0, 549, 1_133])
+    assert ("summary.json is dated 06:40:50, eval.jsonl 06:40:02 and train.csv's 1M row "
+            "06:37:31") in " ".join(line.lstrip("# ") for line in log.splitlines())
+    ended = _clock("06:40:50") - _clock(stamp)
+    assert (ended, 0 < ended - 1_133 < 246, 541 + 8 + 575, _clock("06:40:02") - _clock("06:37:31"),
+            _clock("06:40:50") - _clock("06:40:02")) == (1_365, True, 1_124, 151, 48)
+    # device time, beyond the start, after a slow one, against the plan's 1,290 s
+    held = sum(cost[1:4])
+    cost55, walls55 = _call_costs(ROOT / "docs/runs" / S55 / "call.log")  # two failed tries
+    beyond, beyond55 = held - start, cost55[3] + walls55[0]  # its machine's two calls
+    assert (round(start), held, round(held / 60, 1), held - count, round(beyond), round(beyond55),
+            round(beyond - beyond55), round(beyond + _start(S53)),
+            round((beyond + _start(S53)) / 60, 1), 1_800 - cost[0]) == (
+        71, 1_458, 24.3, 127, 1_387, 1_110, 276, 1_559, 26.0, 1_619)
+    assert 1_290 < 1_800 - cost[0] < 1_709 and 1_290 < held  # the plan's range, too few for it
+    assert _parts_total([_table3_part(S58, "seeds-0-4"), _table3_part(S59, "seeds-0-4", "tqc-cvar"),
+                         _table3_part(S60, "seeds-5-8"), (count, block[1], held)]) == (
+        5_937, 99.0, 5549.4, 6_321, 105.3)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 7.95 s (7.82, 10.68; 99): 0.79 ms per env step | 7.94 s |",
+          "| 202.9 s | 122.6 s |", "| 139.3 s / 199.2 s | 61.5 s / 111.9 s |",
+          "| 992.5 s / 1,191.7 s / 1,331 s | 909.6 s / 1,021.5 s / 1,083 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | 74 s |",
+          "| 1,458 s (24.3 min) in three calls, after a start and transfers of about 71 s | 1,180 "
+          "s in two calls, after about 70 s |",
+          "The run took 1,331 s of the runner's time, 22.18 min, 248 s over the plan's 1,083 s, "
+          "nearly all of it outside the chunks: the chunks took 2.6 s more (789.7 s from the 10k "
+          "row to the 1M row, against 787.0 s), and the time outside them 245.4 s more (541.3 s "
+          "against 296.0 s: the first row 80.3 s later, 202.9 s against 122.6 s, the setup 77.8 s "
+          "longer, 139.3 s against 61.5 s, and the end 87.3 s longer, 199.2 s against 111.9 s)",
+          "(the median 1.000 times session 55's, the paired chunks' median ratio 1.002)",
+          "the last evaluation was written 151 s after the 1M row and `summary.json` 48 s after "
+          "that", "the driver's start to the run's first record took 166 s against 74 s",
+          "(7.95 s to 500k, 7.94 s after; each 100k stretch's median 7.87 to 7.99 s; the median "
+          "chunk 1.013 times the first two)",
+          "(10.68 s, 2.73 s over the median, the next slowest 0.39 s over it)",
+          "The device counted 620 s for the first call's 548.8 s of command, so the start and the "
+          "transfers took about 71 s, then 585 s and 253 s for the others' 577.4 s and 246.8 s: "
+          "1,458 s from the machine's start, 24.3 min, 127 s beyond the runner's count (session "
+          "55's 97 s, session 60's 115 s)",
+          "the first two calls' waits and the gaps after them came to 1,133 s (541 + 8 + 576 + 8 "
+          "s)", "The part needed 1,387 s beyond its start, 276 s more than session 55's 1,110 s, "
+          "so about 1,559 s (26.0 min) after a start as slow as session 53's (about 172 s), "
+          "where the plan had 1,283 s",
+          "| SAAC-MSD alone (session 61) | NVIDIA H200 | 1,331 s | 1,191.7 s | 1,458 s |",
+          "| the four | | 5,937 s (99.0 min) | 5,549.4 s | 6,321 s (105.3 min) |",
+          "Two parts remain: SAC alone and TQC-CVaR's 4-seed block (seeds 5 to 8)",
+          "TQC's seeds 5 to 8 and SAAC-MSD ran on H200s, the others on H100s.")
+    text = _doc("results.md")
+    _says(text, "| 61 (2026-12-25) | 1, 06:16 UTC: 1 H200 (181 s); 181 s | 0 | table3's SAAC-MSD "
+                "alone to 1M (an H200 to a call naming `nvidia-h200`, 06:16-06:40, started with "
+                f"27.0 min left; three calls, {held:,} s); {1_800 - sum(cost)} s left |",
+          f"session 60's H200 its three, 1,564 s, and session 61's H200 its three, {held:,} s)",
+          "session 61's first try got none, and its second, with 27.0 min left, started an H200, "
+          "which kept its three calls",
+          "went to `nvidia-h200` at 06:13:31 with 1,800 s left and failed in 181 s, both legs",
+          f"With the {1_800 - cost[0]:,} s left, under the block's 1,709 s and inside the plan's "
+          "1,290 to 1,708 s", "went to `nvidia-h200` at once, at 06:16:47, and started an H200",
+          f"it cost {cost[1]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s",
+          f"cost {cost[2]} s and left the run going, its training at 940k",
+          "with `WAIT_S=370` and a `timeout_s` of 385, the 414 s left less 29 s, cost "
+          f"{cost[3]} s and saw the run end at 1M after {count:,} s of the runner's time, about "
+          f"{ended:,} s after the driver started it",
+          f"{held:,} s from the machine's start",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "so it needed 1,387 s beyond its start, where the plan had 1,110 s and two calls, and a "
+          "try with the plan's lowest 1,290 s would not have finished it",
+          "Session 61's SAAC-MSD of table3, on an H200, took 1,331 s of the runner's time, 248 s "
+          "over the plan, session 55's table2 run on another H200 (1,083 s)",
+          "and 1,458 s (24.3 min) of device time in three calls after a start of about 71 s, "
+          "1,387 s beyond it, so about 1,559 s (26.0 min) after a start as slow as session 53's, "
+          "where the plan had 1,283 s. Its run ended about 1,365 s after the driver started it, "
+          "inside the third call's wait, where the plan's two calls reach about 1,124 s.",
+          "and table3's TQC and TQC-CVaR blocks of seeds 0 to 4, its TQC block of seeds 5 to 8 "
+          "and its SAAC-MSD have run (sessions 51, 54, 55, 56, 57, 58, 59, 60 and 61; Tables 2 "
+          "and 3, below), so three remain, table2's SAC and two of table3's, its SAC and "
+          "TQC-CVaR's block of seeds 5 to 8",
+          "with 900 to 1,708 s (15 to 28.5 min), table2's SAC (`bash tools/gpu_detached.sh "
+          "table2 --methods sac --no-report`, two calls, the second with `WAIT_S=575`, and a "
+          "short third if the run's end comes later, as session 61's did)",
+          "should its time outside the chunks run 245 s over as session 61's did on its H200, at "
+          "about 1,045 s",
+          "and session 61's second an H200 that ran table3's SAAC-MSD to 1M (its bullet)",
+          "`SPECS=\"table2 sac 30000 9\" bash tools/gpu_chunk_times.sh`, table2's SAC with a row "
+          "every 10k as its part logs",
+          "(table3's TQC, TQC-CVaR and SAAC-MSD ran to 1M in sessions 58 to 61, and need none)")
+    assert round(800 + _outside(block) - _outside(block55)) == 1_045
+    assert "1,290 to 1,708 s (21.5 to 28.5 min), table3's SAAC-MSD" not in text
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
@@ -4415,16 +4735,18 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     f"{S53}/tqc/seeds-5-8": 120_000, f"{S54}/tqc/seeds-5-8": 120_000,
     f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000,
     f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000,
-    f"{S59}/tqc-cvar/seeds-0-4": 120_000, f"{S60}/tqc/seeds-5-8": 120_000}
+    f"{S59}/tqc-cvar/seeds-0-4": 120_000, f"{S60}/tqc/seeds-5-8": 120_000,
+    f"{S61}/saac-msd": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
     """docs/benchmarks.md's "One chunk in every run": in each GPU run in the tables' layout
     committed past 120k that ran in one program with no checkpoint before its end, the
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
-    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD, table3's TQC and TQC-CVaR), 0.88 to 2.19
-    s (10 to 22 %) over the run's median (2.19 s in session 57's block, 2.13 s in session 60's,
-    at most 1.47 s in the others), the next slowest at most 0.34 s over it;
+    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD, table3's TQC, TQC-CVaR and SAAC-MSD), 0.88
+    to 2.73 s (10 to 34 %) over the run's median (2.73 s in session 61's SAAC-MSD, 2.19 s in
+    session 57's block, 2.13 s in session 60's, at most 1.47 s in the others), the next slowest
+    at most 0.39 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
@@ -4460,31 +4782,32 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 17
+    assert len(over) == len(GPU_RUNS) == 18
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
                   120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "tqc-cvar"),
-                            ("table2", "saac-msd"), ("table3", "tqc"), ("table3", "tqc-cvar")}}
+                            ("table2", "saac-msd"), ("table3", "tqc"), ("table3", "tqc-cvar"),
+                            ("table3", "saac-msd")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
-            round(max(second), 2)) == (0.88, 2.19, 10, 22, 0.34)
-    assert [round(x, 2) for x in sorted(over)[-3:-1]] == [1.47, 2.13]
+            round(max(second), 2)) == (0.88, 2.73, 10, 34, 0.39)
+    assert [round(x, 2) for x in sorted(over)[-4:-1]] == [1.47, 2.13, 2.19]
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the seventeen GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the eighteen GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
-          "table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC and "
-          "TQC-CVaR.",
-          "It is 0.88 to 2.19 s (10 to 22 "
-          "%) over its run's median chunk (2.19 s in session 57's TQC-CVaR block and 2.13 s in "
-          "session 60's TQC block, 0.88 to 1.47 s in the others), where each run's next slowest "
-          "is at most 0.34 s over it",
+          "table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC, TQC-CVaR "
+          "and SAAC-MSD.",
+          "It is 0.88 to 2.73 s (10 to 34 %) over its run's median chunk (2.73 s in session 61's "
+          "SAAC-MSD, 2.19 s in session 57's TQC-CVaR block and 2.13 s in session 60's TQC block, "
+          "0.88 to 1.47 s in the others), where each run's next slowest is at most 0.39 s over it",
           "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
-          "for table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC and "
-          "TQC-CVaR, which save none and have no step-0 evaluation, it is the 10k one, at 110k, "
+          "for table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC, "
+          "TQC-CVaR and SAAC-MSD, which save none and have no step-0 evaluation, it is the 10k "
+          "one, at 110k, "
           "read in the chunk that ends at 120k",
           "their slowest chunks are those that hold a checkpoint or a resume, at or just after "
           "a 100k mark (34 to 55 s over the median); the two of 2026-12-13 (200 envs per seed, "
@@ -4697,12 +5020,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     failed and its third started an H200 that kept its three calls; session 56's first (naming
     nvidia-h200) started an H100 that kept its six calls, session 57's one that kept its
     four, session 58's one that kept its three and session 59's one that kept its three;
-    session 60's first started an H200 that kept its three.
+    session 60's first started an H200 that kept its three; session 61's first failed and its
+    second started an H200 that kept its three.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 61)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 62)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     none = (48, 50, 51, 54, 56, 57, 58, 59, 60)  # sessions with no failed start
     assert [(n, pools) for k, n, pools in stretches if k in none] == [(0, [])] * len(none)
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
@@ -4712,8 +5036,10 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         (6, [(3, "H100", "90 s each"), (3, "H200", "180 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 55] == [
         (2, [(2, "H200", "91 s, 90 s")])]
+    assert [(n, pools) for k, n, pools in stretches if k == 61] == [(1, [(1, "H200", "181 s")])]
     starts = {"H100": [15, 47],  # a try each
-              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60]}
+              "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60,
+                       61]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -4735,12 +5061,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.2f} from session 28 on and {ps[0]:.2f} from 13 on" in para
     assert max(ps) < 0.05 and "both starting points under 0.05 since session 58" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (18, 167)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (19, 169)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 20)
-    assert ("So four of the twenty machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 21)
+    assert ("So four of the twenty-one machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -4750,7 +5076,8 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "53's first, at 30 min, started an H200, and so did session 54's, and session "
             "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, and "
             "session 56's first, at 30 min, did, and so did session 57's, and session 58's, and "
-            "session 59's, and session 60's, an H200") in para
+            "session 59's, and session 60's, an H200, and session 61's first, at 30 min, did not, "
+            "and its second, at 27.0 min, did, an H200") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
