@@ -3508,7 +3508,8 @@ def test_session57_times_and_calls_from_the_committed_logs():
           "the third call's pack had every train row to 1M but its evaluations only to 900k",
           "the third's `WAIT_S` capped at the device time left less about 25 s, with its "
           "`timeout_s` to match", "as an end as long as session 51's 141.7 s would",
-          "are each the same command (calls 2 and 3 with `WAIT_S=585`) after the prefix",
+          "are each the same command (calls 2 and 3 with `WAIT_S=585`, SAC's second with "
+          "`WAIT_S=575`) after the prefix",
           "and left room for a start of about 96 s, not the plan's 108 s",
           "Session 57's 5-seed block of TQC-CVaR, on an H100, took 1,659 s of the runner's time, "
           "8 s over that projection of 1,651 s (its chunk 12.62 s, 1.070 times session 51's "
@@ -4422,6 +4423,9 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
             round(mean - statistics.mean(tqc), 1), round(_welch(tqc, f), 2), p(f, tqc),
             _interval(f, tqc), round(ratio * statistics.mean(tqc))) == (
         1.62, 0.687, 92508.2, 2.1, 0.068, (-8_330, 193_346), 103_255)
+    lo_d, hi_d = _interval(f, tqc)  # the paper's ratio's difference at our mean lies outside
+    assert (round(statistics.mean(tqc) * (ratio - 1)), lo_d > statistics.mean(tqc) * (ratio - 1),
+            round(ratio, 4)) == (-46_949, True, 0.6874)
     assert (min(f) > ratio * statistics.mean(tqc), sum(x < min(tqc) for x in f),
             sum(x > max(tqc) for x in f), round(float(stats.mannwhitneyu(f, tqc).pvalue), 2)) == (
         True, 0, 6, 0.08)
@@ -4431,8 +4435,9 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
             p(rest, tqc)) == (55.0, (204267.38, 61172.1), 1.36, 2.23, 0.055)
     assert (round(mean / statistics.mean(cvar), 2),
             round(rows["saac-msd"][1] / rows["tqc-cvar"][1], 3),
-            round(_welch(cvar, f), 2), p(f, cvar), _interval(f, cvar)) == (
-        2.13, 0.895, 2.9, 0.018, (27_533, 229_639))
+            round(_welch(cvar, f), 2), p(f, cvar), _interval(f, cvar),
+            round(statistics.mean(cvar) * (rows["saac-msd"][1] / rows["tqc-cvar"][1] - 1))) == (
+        2.13, 0.895, 2.9, 0.018, (27_533, 229_639), -11_980)
     # the bursts: over 5,000 failures in a seed's 10k chunk, and the course
     chunks = {s: _added(train, s) for s in train if s > 10_000}
     burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
@@ -4444,22 +4449,42 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
         140, [13, 0, 9, 59, 0, 21, 14, 18, 6], 50.4, 9_992, (600_000, 5), 1)
     assert _table3_course(train) == ([12468.9, 52733.1, 94307.9, 155815.1], 26094.7, 728.9,
                                      4379.2, 12.5, 26.1, (9_992, 600_000, 5))
+    stretches = []  # runs of 10 or more consecutive burst chunks: (seed, from, to)
+    for i in range(9):
+        at = sorted(s for s, k in burst if k == i)
+        starts = [s for s in at if s - 10_000 not in at]
+        for a in starts:
+            b = a
+            while b + 10_000 in at:
+                b += 10_000
+            if (b - a) // 10_000 + 1 >= 10:
+                stretches.append((i, a - 10_000, b))
+    assert sorted(stretches) == [(0, 570_000, 700_000), (3, 350_000, 590_000),
+                                 (3, 680_000, 900_000), (7, 170_000, 330_000)]
     # the repulsion: beta falls, then rises without bound; the KL estimate's negative rows
     col = lambda k: {s: train[s][k] for s in train}
     beta, kl, alpha, critic = (col(k) for k in ("beta", "kl", "alpha", "critic_loss"))
+    steps = sorted(beta)
+    assert (sum(beta[b] < beta[a] for a, b in zip(steps, steps[1:]) if a >= 40_000),
+            cfg["beta_max"]) == (11, None)
     assert (f"{beta[10_000]:.4f}", min(beta, key=beta.get), f"{min(beta.values()):.1e}",
             min(s for s in beta if s > 40_000 and beta[s] > cfg["init_beta"]),
             f"{beta[300_000]:.3f}", f"{beta[1_000_000]:.1f}") == (
         "0.0113", 40_000, "2.0e-04", 210_000, "0.174", "42.4")
     negative = [s for s in kl if kl[s] < 0]
     assert (len(negative), min(negative), max(negative), round(kl[50_000]),
-            min(train[s]["kl_mean_term"] > 190 for s in train if s >= 20_000)) == (
-        19, 50_000, 300_000, -8_261, True)
-    assert (f"{alpha[150_000]:.3f}", f"{alpha[300_000]:.2f}", round(alpha[1_000_000]),
-            f"{critic[150_000]:.2f}", f"{critic[300_000]:.1e}", f"{critic[1_000_000]:.1e}") == (
-        "0.011", "1.98", 276, "0.65", "2.9e+05", "3.5e+08")
+            min(train[s]["kl_mean_term"] > 190 for s in train if s >= 20_000),
+            round(min(kl[s] for s in kl if s >= 310_000))) == (19, 50_000, 300_000, -8_261, True,
+                                                             10_678)
+    bkl = col("beta_kl")  # beta x the estimate: negative where the large betas are
+    assert (sum(bkl[s] < 0 for s in bkl), sum(bkl[s] < 0 and kl[s] > 12 for s in bkl)) == (94, 75)
+    assert (min(alpha, key=alpha.get), f"{min(alpha.values()):.4f}", f"{alpha[300_000]:.2f}",
+            round(alpha[1_000_000]), min(critic, key=critic.get), f"{min(critic.values()):.2f}",
+            f"{critic[300_000]:.1e}", f"{critic[1_000_000]:.1e}") == (
+        110_000, "0.0070", "1.98", 276, 110_000, "0.40", "2.9e+05", "3.5e+08")
     below = lambda i: min(s for s in ev if all(ev[t]["return"][i] < 700 for t in ev if t >= s))
-    assert (below(7), below(3)) == (290_000, 990_000)
+    late3 = [ev[s]["return"][3] for s in ev if s >= 500_000]
+    assert (below(7), sum(x < 700 for x in late3), len(late3)) == (290_000, 35, 51)
     # at c = 1
     c1 = _fails_at_c1(train, 1_000_000)
     c1_tqc = _fails_at_c1(_run(f"{S58}/tqc/seeds-0-4")[1], 1_000_000) + _fails_at_c1(
@@ -4468,6 +4493,11 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
             round(statistics.mean(c1) / rows["saac-msd"][1], 2),
             round(statistics.mean(c1) / statistics.mean(c1_tqc), 1), round(_welch(c1_tqc, c1), 2),
             p(c1, c1_tqc)) == ((18280.67, 20128.09), 682, 68_723, 0.0753, 2.27, 7.1, 2.2, 0.059)
+    t_c1 = stats.t.ppf(0.975, 8) * statistics.stdev(c1) / 3  # at c = 1 the paper's lies inside
+    assert ((round(statistics.mean(c1) - t_c1), round(statistics.mean(c1) + t_c1)),
+            sum(x < rows["saac-msd"][1] for x in c1),
+            round(float(stats.ttest_1samp(c1, rows["saac-msd"][1]).pvalue), 2)) == (
+        (1_870, 34_691), 4, 0.19)
     # the evaluation: failing steps, and each seed's mean from 500k on against TQC's 9 seeds'
     ev58, ev60 = _run(f"{S58}/tqc/seeds-0-4")[2], _run(f"{S60}/tqc/seeds-5-8")[2]
     assert _table3_eval(ev, ev58) == ((301.5, 0, 990, 301.3), (100, 67, 870_000, 660.2),
@@ -4476,8 +4506,9 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
                          for i in range(n)]
     lm, l9 = late(ev, 9), late(ev58, 5) + late(ev60, 4)
     assert ((round(min(lm), 1), round(max(lm), 1)), (round(min(l9), 1), round(max(l9), 1)),
-            round(_welch(l9, lm), 2), round(_welch_p(lm, l9), 2)) == (
-        (191.6, 883.1), (183.1, 349.7), 1.96, 0.08)
+            round(_welch(l9, lm), 2), round(_welch_p(lm, l9), 2),
+            round(statistics.mean(l9), 1)) == (
+        (191.6, 883.1), (183.1, 349.7), 1.96, 0.08, 278.8)
     returns = _returns(ev)
     m = {s: statistics.mean(v) for s, v in returns.items()}
     final = ev[1_000_000]["return"]
@@ -4532,35 +4563,49 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "Against TQC's 9 seeds it has 1.62 times the failures, where the paper's SAAC-MSD has "
           "0.687 times its TQC's, a difference of +92,508.2 per seed (Welch's t 2.10, p = 0.068; "
           "a 95 % interval of -8,330 to +193,346)",
-          "every one of our SAAC-MSD seeds has more than 0.687 times TQC's mean (103,255), none "
-          "is below TQC's lowest seed and six are above its highest (Mann-Whitney p = 0.08)",
+          "the difference that the paper's ratio gives at our TQC's mean, -46,949, lies outside "
+          "that interval, every one of our SAAC-MSD seeds has more than that ratio times TQC's "
+          "mean (0.6874 x 150,204.56 = 103,255), none is below TQC's lowest seed and six are "
+          "above its highest (Mann-Whitney p = 0.08), though a higher count than TQC's is not "
+          "established",
           "Seed 3 alone fails in 55.0 % of its steps; without it the other eight have 204,267.38 "
-          "± 61,172.10, 1.36 times TQC's (t 2.23, p = 0.055)",
+          "± 61,172.10, 1.36 times TQC's (t 2.23, p = 0.055, not established either)",
           "Against TQC-CVaR's seeds 0 to 4 it has 2.13 times the failures, where the paper has "
-          "0.895 times (t 2.90, p = 0.018; a 95 % interval of +27,533 to +229,639)",
+          "0.895 times (t 2.90, p = 0.018; a 95 % interval of +27,533 to +229,639, outside which "
+          "lies the paper's ratio's -11,980 at our TQC-CVaR's mean)",
           "140 of the seeds' 10k chunks after 10k add over 5,000 failures each (TQC's 9 seeds "
           "have one such chunk), in seven of the nine seeds (59 in seed 3, none in seeds 1 and "
-          "4), and hold 50.4 % of all the failures; none adds 10,000 (the largest, 9,992, is seed "
-          "5's chunk that ends at 600k)",
+          "4), and hold 50.4 % of all the failures, many in long stretches of such chunks (seed "
+          "3's from 350k to 590k and from 680k to 900k, seed 7's from 170k to 330k, seed 0's from "
+          "570k to 700k); none adds 10,000 (the largest, 9,992, is seed 5's chunk that ends at "
+          "600k)",
           "By 100k each seed has 12,468.9 on average (12.5 % of those steps), by 300k 52,733.1, "
           "by 500k 94,307.9, by 700k 155,815.1, and the last 100k add 26,094.7 (26.1 % of those "
           "steps)",
-          "the seeds' mean beta falls from 0.0113 at 10k to 2.0e-4 at 40k and then rises, past "
-          "its initial 0.01 at 210k, to 0.174 at 300k and 42.4 at 1M",
-          "has a negative seed mean in 19 of the 100 rows, from 50k to 300k (-8,261 at 50k), "
-          "though the closed-form KL of the two pre-tanh Gaussians' means (the train logs' "
-          "`kl_mean_term`) is above 190 from 20k on; why the estimate goes negative is not "
-          "established",
-          "the seed mean of alpha rises from 0.011 at 150k to 1.98 at 300k and 276 at 1M, and of "
-          "the critic loss from 0.65 at 150k to 2.9e5 at 300k and 3.5e8 at 1M",
-          "(seed 7's evaluation return stays under 700 from 290k on, seed 3's from 990k)",
+          "the seeds' mean beta falls from 0.0113 at 10k to 2.0e-4 at 40k and then rises, though "
+          "not monotonely (it falls in 11 of its row-to-row steps after 40k), past its initial "
+          "0.01 at 210k, to 0.174 at 300k and 42.4 at 1M, with no bound on it (`beta_max` unset)",
+          "so they show that some seed's beta reached 42.4, not that every seed's did",
+          "has a negative seed mean in 19 of the 100 rows, from 50k to 300k (-8,261 at 50k), and "
+          "one of 10,678 or more in every row from 310k on, while beta goes on rising; but the "
+          "seed mean of beta times the estimate (`beta_kl`) is negative in 94 of the 100 rows, 75 "
+          "of them rows whose mean estimate is above 12",
+          "(`kl_mean_term`; the spread term only adds to it) is above 190 from 20k on; why the "
+          "estimate goes negative is not established",
+          "the seed mean of alpha from its low of 0.0070 at 110k to 1.98 at 300k and 276 at 1M, "
+          "and of the critic loss from 0.40 at 110k to 2.9e5 at 300k and 3.5e8 at 1M",
+          "(seed 7's evaluation return stays under 700 from 290k on, seed 3's is under 700 in 35 "
+          "of the 51 evaluations from 500k on)",
           "At RWRL's c = 1 the same steps give 18,280.67 ± 20,128.09 (682 to 68,723 by seed; "
           "0.0753 of the count at 0.7), 2.27 times the paper's and 7.1 times TQC's 9 seeds' "
-          "2,574.33 (Welch's t 2.20, p = 0.059)",
+          "2,574.33 (Welch's t 2.20, p = 0.059, not established): our mean lies above the "
+          "paper's at both bounds, where TQC's and TQC-CVaR's bracket it, though at c = 1 not by "
+          "a margin nine seeds establish (a 95 % t-interval of 1,870 to 34,691; four of the nine "
+          "seeds below the paper's mean)",
           "at 1M a seed's evaluation episodes fail in 301.5 of their 1,000 steps on average (0 "
           "to 990 by seed; 301.3 of them with some hinge beyond 42°), the 67th highest of the "
           "100 evaluations (870k's 660.2 is the highest), and from 500k on the seed mean averages "
-          "427.3 failing steps, against TQC's seeds 0 to 4's 283.8; each seed's mean over those "
+          "427.3 failing steps, against TQC's 9 seeds' 278.8; each seed's mean over those "
           "evaluations, 191.6 to 883.1, against TQC's 9 seeds' 183.1 to 349.7",
           "(Welch's t 1.96, p = 0.08)",
           "first passes 950 at 80k and 990 at 120k, falls to 756.7 at 650k, its lowest after "
@@ -4577,10 +4622,13 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "Table 3 has TQC's 9 seeds, TQC-CVaR's seeds 0 to 4 of 9 and SAAC-MSD's 9 seeds, at "
           "12.8, 12.7 and 30.1 times the paper's failures at c = 0.7",
           "and 0.22, 0.15 and 2.27 times them at c = 1",
-          "and SAAC-MSD's, 1.62 times TQC's (t 2.10) and 2.13 times TQC-CVaR's (t 2.90), reverse "
-          "the paper's order, SAAC-MSD least, while its beta, at the paper's rule, runs away",
-          "on table3's it does not fade at all, but rises from 2.0e-4 at 40k to 42.4 at 1M in the "
-          "seeds' mean",
+          "and SAAC-MSD's, 1.62 times TQC's (t 2.10, p = 0.068) and 2.13 times TQC-CVaR's (t "
+          "2.90), do not have the paper's order, SAAC-MSD least: the differences that the "
+          "paper's ratios give at our means lie outside both 95 % intervals",
+          "on table3's its seeds' mean does not fade at all, but rises from 2.0e-4 at 40k to 42.4 "
+          "at 1M",
+          "and the seeds' mean of its beta, unlike on the walker and on table2's task, does not "
+          "fade but rises without bound, with alpha and the critic loss (below)",
           "on table2's task beta stays above 1e-4 to 160k (Table 2)",
           "![Fig. 4, ours so far: evaluation return, TQC's 9 seeds (sessions 58 and 60), "
           "TQC-CVaR's seeds 0 to 4 (session 59) and SAAC-MSD's 9 seeds (session 61)]"
@@ -4713,12 +4761,24 @@ def test_session61_times_and_calls_from_the_committed_logs():
           "table2 --methods sac --no-report`, two calls, the second with `WAIT_S=575`, and a "
           "short third if the run's end comes later, as session 61's did)",
           "should its time outside the chunks run 245 s over as session 61's did on its H200, at "
-          "about 1,045 s",
+          "about 1,045 s, about 1,170 s of device time after a start like session 61's and 1,270 "
+          "s after a slow one",
+          "(the second call's `WAIT_S` capped at the time left less about 35 s, with its "
+          "`timeout_s` at the time left less about 25 s, so that its pack comes back)",
+          "(calls 2 and 3 with `WAIT_S=585`, SAC's second with `WAIT_S=575`)",
+          "is a thin margin (too thin: session 61's run, below, needed about 1,559 s after such a "
+          "start)",
+          "while session 61's H200 took 245 s more outside a part's chunks than session 55's H200 "
+          "had (on such a machine session 48's 274 s to 30k would be about 430 s, so give this "
+          "run a `RUN_TIMEOUT` of 450 s where the time allows)",
           "and session 61's second an H200 that ran table3's SAAC-MSD to 1M (its bullet)",
           "`SPECS=\"table2 sac 30000 9\" bash tools/gpu_chunk_times.sh`, table2's SAC with a row "
           "every 10k as its part logs",
           "(table3's TQC, TQC-CVaR and SAAC-MSD ran to 1M in sessions 58 to 61, and need none)")
-    assert round(800 + _outside(block) - _outside(block55)) == 1_045
+    extra = _outside(block) - _outside(block55)  # SAC's projection with this run's excess
+    assert (round(800 + extra), round(800 + extra + held - count),  # held counts the start
+            round(800 + extra + held - count - start + _start(S53)), round(274 + 78 + 80)) == (
+        1_045, 1_172, 1_273, 432)
     assert "1,290 to 1,708 s (21.5 to 28.5 min), table3's SAAC-MSD" not in text
 
 
