@@ -260,9 +260,16 @@ def eval_row(cfg: Config, env, env_steps: int, out: dict,
     return row
 
 
+# Learner metrics also logged per seed (``<name>_per_seed``), besides their seed mean: those
+# that say whether a seed's repulsion and temperature stay bounded. A seed mean alone cannot
+# tell one seed whose beta runs away from all of them (docs/results.md, Table 3's SAAC-MSD).
+PER_SEED_METRICS = ("alpha", "beta", "kl", "beta_kl", "critic_loss", "entropy")
+
+
 def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, stats,
               learned: int) -> dict:
-    m = {k: float(np.mean(v)) for k, v in distributed.fetch(metrics).items()}
+    fetched = distributed.fetch(metrics)  # each metric [S]: its chunk mean per seed
+    m = {k: float(np.mean(v)) for k, v in fetched.items()}
     stats = distributed.fetch(stats)
     row = {"env_steps": env_steps, "time_s": seconds, "steps_per_s": steps_per_s,
            "updates_in_chunk": int(learned),
@@ -278,6 +285,8 @@ def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, 
     for i, c in enumerate(rollout.count_coeffs(env)):
         row[f"failures_per_seed_at/c={c:g}"] = _seed_values(stats.failures_at[:, i])
     row.update(m)
+    row.update({f"{k}_per_seed": _seed_values(fetched[k]) for k in PER_SEED_METRICS
+                if k in fetched})
     return row
 
 

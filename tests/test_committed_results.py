@@ -4591,7 +4591,13 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "seed mean of beta times the estimate (`beta_kl`) is negative in 94 of the 100 rows, 75 "
           "of them rows whose mean estimate is above 12",
           "(`kl_mean_term`; the spread term only adds to it) is above 190 from 20k on; why the "
-          "estimate goes negative is not established",
+          "estimate goes negative is not established. One way, checked by hand (`tests/"
+          "test_losses.py`, `test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_"
+          "past_the_clip`)",
+          "the estimate is large and negative though the KL is positive (-375.79 against 6.31 in "
+          "one dimension), which these logs can neither confirm nor rule out",
+          "also log `alpha`, `beta`, `kl`, `beta_kl`, `critic_loss` and `entropy` per seed "
+          "(`<name>_per_seed`, README)",
           "the seed mean of alpha from its low of 0.0070 at 110k to 1.98 at 300k and 276 at 1M, "
           "and of the critic loss from 0.40 at 110k to 2.9e5 at 300k and 3.5e8 at 1M",
           "(seed 7's evaluation return stays under 700 from 290k on, seed 3's is under 700 in 35 "
@@ -4633,6 +4639,10 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "![Fig. 4, ours so far: evaluation return, TQC's 9 seeds (sessions 58 and 60), "
           "TQC-CVaR's seeds 0 to 4 (session 59) and SAAC-MSD's 9 seeds (session 61)]"
           "(runs/h100-2026-12-25/table3/return.png)")
+    assert ("def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the_"
+            "clip(") in (ROOT / "tests/test_losses.py").read_text()  # the check the text names
+    from saacjax.rundir import PER_SEED_METRICS
+    assert PER_SEED_METRICS == ("alpha", "beta", "kl", "beta_kl", "critic_loss", "entropy")
     t55 = _run(f"{S55}/saac-msd")[1]  # table2's: faded
     assert (t55[1_000_000]["beta"], max(s for s in t55 if t55[s]["beta"] > 1e-4)) == (0.0, 160_000)
 

@@ -299,6 +299,32 @@ def test_gaussian_kl_terms_by_hand():
                                           jnp.full(1, math.log(0.5)))[0]) == pytest.approx(2.0)
 
 
+def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the_clip():
+    """The learner estimates KL(pi_theta || pi_omega) for beta's rule as the mean of
+    log pi_theta(u) - log pi_omega(u) at the agent's sample u clipped to +-repulsion_clip
+    (``networks.at_action``, ``networks.log_prob_at``: saacjax/learner.py). Where the agent's
+    pre-tanh mean is past the clip, every sample is clipped, the agent's own density there is
+    far out in its tail, and the estimate is large and negative while the KL is positive: one
+    way for the estimate's seed mean to go negative, as in Table 3's SAAC-MSD (docs/results.md),
+    though its logs cannot show that this is what happened there. By hand, one dimension, the
+    agent N(10, 0.1), the adversary N(7, 1): at u = 7.25 the log-ratio is -ln 0.1 -
+    (2.75 / 0.1)^2 / 2 + 0.25^2 / 2 = -375.79 (the tanh Jacobian cancels), where the KL is
+    ln 10 + (0.01 + 9) / 2 - 1/2 = 6.31, which the unclipped samples estimate."""
+    mean, log_std = jnp.array([10.0]), jnp.log(jnp.array([0.1]))
+    adv_mean, adv_log_std = jnp.array([7.0]), jnp.zeros(1)
+    u_raw = mean + jnp.exp(log_std) * jax.random.normal(jax.random.PRNGKey(0), (20_000, 1))
+    assert float(u_raw.min()) > networks.U_MAX == 7.25  # every sample past the clip
+    ratio = lambda u: (networks.log_prob_at(mean, log_std, u)
+                       - networks.log_prob_at(adv_mean, adv_log_std, u))
+    clipped = ratio(networks.at_action(u_raw, networks.U_MAX))
+    hand = -math.log(0.1) - (2.75 / 0.1) ** 2 / 2 + 0.25 ** 2 / 2
+    np.testing.assert_allclose(np.asarray(clipped), hand, rtol=1e-4)
+    assert round(hand, 2) == -375.79
+    kl = sum(float(x) for x in losses.gaussian_kl_terms(mean, log_std, adv_mean, adv_log_std))
+    assert kl == pytest.approx(math.log(10) + (0.01 + 9) / 2 - 0.5, rel=1e-5)
+    assert float(ratio(u_raw).mean()) == pytest.approx(kl, abs=0.05)  # unbiased without the clip
+
+
 def test_saturation_by_hand():
     # |u| > 3: -3.5 and 10 of 4 dimensions (3.0 itself is not saturated)
     u = jnp.array([[0.5, -3.5], [3.0, 10.0]])

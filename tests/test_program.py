@@ -227,6 +227,26 @@ def test_run_in_a_program_equals_the_run_alone(alone, joint, two_chunks, variant
     assert (rj_.run_dir / "summary.json").exists()
 
 
+def test_train_rows_keep_the_repulsions_metrics_per_seed(alone):
+    """rundir.PER_SEED_METRICS: each row holds every one the variant has as one value per seed,
+    whose mean is the row's own (seed-mean) column, and the seeds' values are their own (the
+    two seeds' critic losses differ once they learn), so a seed whose beta runs away shows."""
+    from saacjax.rundir import PER_SEED_METRICS
+    for v in VARIANTS:
+        rows = read_jsonl(alone[v].run_dir / "train.jsonl")
+        have = [k for k in PER_SEED_METRICS if k in rows[0]]
+        assert have == (["alpha", "beta", "kl", "beta_kl", "critic_loss", "entropy"]
+                        if v == "saac-msd" else ["alpha", "critic_loss", "entropy"]), v
+        for r in rows:
+            assert sorted(k for k in r if k.endswith("_per_seed")) == sorted(
+                ["failures_per_seed"] + [f"{k}_per_seed" for k in have]), (v, r["env_steps"])
+            for k in have:
+                assert len(r[f"{k}_per_seed"]) == 2
+                assert np.mean(r[f"{k}_per_seed"]) == pytest.approx(r[k], rel=1e-5, abs=1e-7), k
+        learning = [r for r in rows if r["updates_in_chunk"] > 0]
+        assert learning and all(len(set(r["critic_loss_per_seed"])) == 2 for r in learning), v
+
+
 def test_killed_program_resumes_exactly(joint, tmp_path, short):
     cfgs = [cfg(v, tmp_path / v) for v in VARIANTS]
 
