@@ -340,11 +340,14 @@ class Learner:
         # Is the adversary riskier than the agent? Q_psi at both policies' actions, same psi.
         risk_agent = self.risk(state, batch.obs, jnp.tanh(u))
         # Does the repulsion act? The closed-form KL of the two pre-tanh Gaussians, split into
-        # its mean-difference and spread terms, and the agent's saturated dimensions.
+        # its mean-difference and spread terms, the agent's saturated dimensions (|u| > 3)
+        # and those past the clip at which the repulsion and the KL estimate compare the
+        # densities (there the estimate can go far below the KL: tests/test_losses.py).
         kl_mean, kl_spread = losses.gaussian_kl_terms(sg(mean), sg(log_std), sg(adv_mean),
                                                       sg(adv_log_std))
         metrics.update(adv_actor_loss=adv_loss, beta=jnp.exp(state.log_beta), beta_loss=beta_loss,
                        kl=kl, risk_adv=risk_adv.mean(), risk_agent=risk_agent.mean(),
                        adv_entropy=-adv_logp.mean(), kl_mean_term=kl_mean.mean(),
-                       kl_spread_term=kl_spread.mean(), saturation=losses.saturation(u_raw))
+                       kl_spread_term=kl_spread.mean(), saturation=losses.saturation(u_raw),
+                       past_clip=losses.saturation(u_raw, cfg.repulsion_clip))
         return state, metrics, adv_own_logp

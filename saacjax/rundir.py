@@ -263,7 +263,8 @@ def eval_row(cfg: Config, env, env_steps: int, out: dict,
 # Learner metrics also logged per seed (``<name>_per_seed``), besides their seed mean: those
 # that say whether a seed's repulsion and temperature stay bounded. A seed mean alone cannot
 # tell one seed whose beta runs away from all of them (docs/results.md, Table 3's SAAC-MSD).
-PER_SEED_METRICS = ("alpha", "beta", "kl", "beta_kl", "critic_loss", "entropy")
+PER_SEED_METRICS = ("alpha", "beta", "kl", "beta_kl", "kl_mean_term", "past_clip",
+                    "saturation", "critic_loss", "entropy")
 
 
 def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, stats,
@@ -286,7 +287,7 @@ def train_row(env, env_steps: int, seconds: float, steps_per_s: float, metrics, 
         row[f"failures_per_seed_at/c={c:g}"] = _seed_values(stats.failures_at[:, i])
     row.update(m)
     row.update({f"{k}_per_seed": _seed_values(fetched[k]) for k in PER_SEED_METRICS
-                if k in fetched})
+                if k in fetched})  # those the variant has (SAC: alpha, critic_loss, entropy)
     return row
 
 

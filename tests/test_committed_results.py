@@ -4594,10 +4594,15 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "estimate goes negative is not established. One way, checked by hand (`tests/"
           "test_losses.py`, `test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_"
           "past_the_clip`)",
+          "with the adversary's density there the higher",
           "the estimate is large and negative though the KL is positive (-375.79 against 6.31 in "
-          "one dimension), which these logs can neither confirm nor rule out",
-          "also log `alpha`, `beta`, `kl`, `beta_kl`, `critic_loss` and `entropy` per seed "
-          "(`<name>_per_seed`, README)",
+          "one dimension, the agent N(10, 0.1) and the adversary N(7, 1); with the adversary at "
+          "N(-30, 1) it is positive)",
+          "their `saturation`, the seeds' mean fraction of the agent's dimensions past 3 (not "
+          "7.25), rises from 0.003 at 10k to 0.077 to 0.122 from 30k on",
+          "and table2's run, whose beta faded, had about as much (0.077 to 0.107)",
+          "Runs trained with `rundir.PER_SEED_METRICS` also log `alpha`, `beta`, `kl`, "
+          "`beta_kl`, `kl_mean_term`, `saturation`, `critic_loss`, `entropy` and `past_clip`",
           "the seed mean of alpha from its low of 0.0070 at 110k to 1.98 at 300k and 276 at 1M, "
           "and of the critic loss from 0.40 at 110k to 2.9e5 at 300k and 3.5e8 at 1M",
           "(seed 7's evaluation return stays under 700 from 290k on, seed 3's is under 700 in 35 "
@@ -4642,7 +4647,14 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
     assert ("def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the_"
             "clip(") in (ROOT / "tests/test_losses.py").read_text()  # the check the text names
     from saacjax.rundir import PER_SEED_METRICS
-    assert PER_SEED_METRICS == ("alpha", "beta", "kl", "beta_kl", "critic_loss", "entropy")
+    assert set(PER_SEED_METRICS) == {"alpha", "beta", "kl", "beta_kl", "kl_mean_term",
+                                     "saturation", "critic_loss", "entropy", "past_clip"}
+    sat = lambda t, lo: [t[s]["saturation"] for s in t if s >= lo]
+    t55 = _run(f"{S55}/saac-msd")[1]
+    assert ([round(train[10_000]["saturation"], 3), round(min(sat(train, 30_000)), 3),
+             round(max(sat(train, 30_000)), 3)],
+            [round(min(sat(t55, 30_000)), 3), round(max(sat(t55, 30_000)), 3)]) == (
+        [0.003, 0.077, 0.122], [0.077, 0.107])
     t55 = _run(f"{S55}/saac-msd")[1]  # table2's: faded
     assert (t55[1_000_000]["beta"], max(s for s in t55 if t55[s]["beta"] > 1e-4)) == (0.0, 160_000)
 

@@ -309,7 +309,8 @@ def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the
     though its logs cannot show that this is what happened there. By hand, one dimension, the
     agent N(10, 0.1), the adversary N(7, 1): at u = 7.25 the log-ratio is -ln 0.1 -
     (2.75 / 0.1)^2 / 2 + 0.25^2 / 2 = -375.79 (the tanh Jacobian cancels), where the KL is
-    ln 10 + (0.01 + 9) / 2 - 1/2 = 6.31, which the unclipped samples estimate."""
+    ln 10 + (0.01 + 9) / 2 - 1/2 = 6.31, which the unclipped samples estimate; with the
+    adversary at N(-30, 1), whose density at the clip is the lower, it is +317.96."""
     mean, log_std = jnp.array([10.0]), jnp.log(jnp.array([0.1]))
     adv_mean, adv_log_std = jnp.array([7.0]), jnp.zeros(1)
     u_raw = mean + jnp.exp(log_std) * jax.random.normal(jax.random.PRNGKey(0), (20_000, 1))
@@ -323,6 +324,12 @@ def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the
     kl = sum(float(x) for x in losses.gaussian_kl_terms(mean, log_std, adv_mean, adv_log_std))
     assert kl == pytest.approx(math.log(10) + (0.01 + 9) / 2 - 0.5, rel=1e-5)
     assert float(ratio(u_raw).mean()) == pytest.approx(kl, abs=0.05)  # unbiased without the clip
+    # negative only where the adversary's density at the clip is the higher: at N(-30, 1) the
+    # clipped estimate is -ln 0.1 - 27.5^2 / 2 + 37.25^2 / 2 = +317.96
+    far = networks.log_prob_at(mean, log_std, networks.at_action(u_raw)) - networks.log_prob_at(
+        jnp.array([-30.0]), jnp.zeros(1), networks.at_action(u_raw))
+    np.testing.assert_allclose(np.asarray(far), -math.log(0.1) - 27.5 ** 2 / 2 + 37.25 ** 2 / 2,
+                               rtol=1e-4)
 
 
 def test_saturation_by_hand():

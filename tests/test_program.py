@@ -227,16 +227,37 @@ def test_run_in_a_program_equals_the_run_alone(alone, joint, two_chunks, variant
     assert (rj_.run_dir / "summary.json").exists()
 
 
-def test_train_rows_keep_the_repulsions_metrics_per_seed(alone):
-    """rundir.PER_SEED_METRICS: each row holds every one the variant has as one value per seed,
-    whose mean is the row's own (seed-mean) column, and the seeds' values are their own (the
-    two seeds' critic losses differ once they learn), so a seed whose beta runs away shows."""
+def test_train_row_logs_the_per_seed_metrics_in_seed_order():
+    """rundir.train_row by hand: each of PER_SEED_METRICS that the chunk's metrics hold ([S],
+    one value per seed) is logged as ``<name>_per_seed``, in seed order and exactly, beside
+    its seed mean; one the variant lacks is left out, and other metrics keep their mean only."""
+    import types
+    from saacjax import rollout, rundir
+    env = types.SimpleNamespace(constraint_names=("c",))
+    stats = jax.tree.map(lambda x: np.stack([x] * 3), rollout.EpisodeStats.zeros(4, 1))  # [S]
+    metrics = {"alpha": np.array([1.0, 2.0, 4.0], np.float32),
+               "beta": np.array([0.5, 0.25, 8.0], np.float32),
+               "q_pi": np.array([3.0, 6.0, 9.0], np.float32)}
+    row = rundir.train_row(env, 100, 1.0, 100.0, metrics, stats, 10)
+    assert (row["alpha_per_seed"], row["beta_per_seed"], row["q_pi"]) == (
+        [1.0, 2.0, 4.0], [0.5, 0.25, 8.0], 6.0)
+    assert (row["alpha"], row["beta"]) == (pytest.approx(7 / 3), pytest.approx(8.75 / 3))
+    assert "kl_per_seed" not in row and "q_pi_per_seed" not in row
+    assert set(rundir.PER_SEED_METRICS) >= {"beta", "kl", "past_clip"}
+
+
+def test_train_rows_keep_the_repulsions_metrics_per_seed(alone, joint):
+    """rundir.PER_SEED_METRICS in real runs, alone and in one Program: each row holds every one
+    the variant has as one value per seed, whose mean is the row's own (seed-mean) column, and
+    once the seeds learn each metric that is not pinned has two values of its own (not a
+    broadcast mean)."""
     from saacjax.rundir import PER_SEED_METRICS
-    for v in VARIANTS:
-        rows = read_jsonl(alone[v].run_dir / "train.jsonl")
+    adversarial = ["alpha", "beta", "kl", "beta_kl", "kl_mean_term", "past_clip", "saturation",
+                   "critic_loss", "entropy"]
+    for v, run in [(v, alone[v]) for v in VARIANTS] + list(zip(VARIANTS, joint)):
+        rows = read_jsonl(run.run_dir / "train.jsonl")
         have = [k for k in PER_SEED_METRICS if k in rows[0]]
-        assert have == (["alpha", "beta", "kl", "beta_kl", "critic_loss", "entropy"]
-                        if v == "saac-msd" else ["alpha", "critic_loss", "entropy"]), v
+        assert have == (adversarial if v == "saac-msd" else ["alpha", "critic_loss", "entropy"]), v
         for r in rows:
             assert sorted(k for k in r if k.endswith("_per_seed")) == sorted(
                 ["failures_per_seed"] + [f"{k}_per_seed" for k in have]), (v, r["env_steps"])
@@ -244,7 +265,9 @@ def test_train_rows_keep_the_repulsions_metrics_per_seed(alone):
                 assert len(r[f"{k}_per_seed"]) == 2
                 assert np.mean(r[f"{k}_per_seed"]) == pytest.approx(r[k], rel=1e-5, abs=1e-7), k
         learning = [r for r in rows if r["updates_in_chunk"] > 0]
-        assert learning and all(len(set(r["critic_loss_per_seed"])) == 2 for r in learning), v
+        free = [k for k in have if k not in ("past_clip", "saturation")]  # may sit at 0 in both
+        assert learning and all(len(set(r[f"{k}_per_seed"])) == 2 for r in learning
+                                for k in free), v
 
 
 def test_killed_program_resumes_exactly(joint, tmp_path, short):
