@@ -437,6 +437,12 @@ def _outside_split(block: tuple, ref: tuple) -> tuple[float, float, list[float]]
                          end - end_r]
 
 
+def _span(block: tuple) -> float:
+    """A 1M block's time in its chunks (``_tqc_block``'s tuple): from its 10k row to its 1M
+    row."""
+    return _time_s(block[4], 1_000_000) - _time_s(block[4], 10_000)
+
+
 def _outside(block: tuple) -> float:
     """A 1M block's time outside its chunks (``_tqc_block``'s tuple): the setup before the
     trainer's clock, the run's end after its last row and its first row's time_s."""
@@ -468,6 +474,29 @@ def _added(rows: dict[int, dict], step: int, width: int = 10_000) -> list:
     """Each seed's training failures in the ``width`` env steps (a 10k-step chunk unless
     told) that end at ``step``."""
     return [a - b for a, b in zip(_fails(rows, step), _fails(rows, step - width))]
+
+
+def _bursts(rows: dict[int, dict]) -> dict[tuple[int, int], float]:
+    """A run's burst chunks, as the docs count them: each seed's 10k chunks after the first
+    that add over 5,000 failures, keyed by (the step the chunk ends at, the seed)."""
+    return {(s, i): x for s in rows if s > 10_000 for i, x in enumerate(_added(rows, s))
+            if x > 5_000}
+
+
+def _per_seed(burst: dict[tuple[int, int], float], seeds: int) -> list[int]:
+    """How many of ``_bursts``' chunks each seed has."""
+    return [sum(1 for _, i in burst if i == k) for k in range(seeds)]
+
+
+def _late_eval(ev: dict[int, dict]) -> list[float]:
+    """Each seed's mean failing steps over the deterministic evaluations from 500k on."""
+    late = [ev[s]["failures"] for s in ev if s >= 500_000]
+    return [statistics.mean(x[i] for x in late) for i in range(len(late[0]))]
+
+
+def _lines_but(text: str, *keys: str) -> list[str]:
+    """A report's lines that hold none of ``keys``: what a later join leaves as it was."""
+    return [x for x in text.splitlines() if not any(k in x for k in keys)]
 
 
 def test_sac_to_1m_rebuilds_from_the_committed_logs():
@@ -1790,9 +1819,9 @@ def _s55_part() -> tuple[int, float, int]:
     runner's count, `summary.json`'s wall time and its device time from the machine's start
     (call.log's third and fourth costs)."""
     d = ROOT / "docs/runs" / S55
-    cost = _call_costs(d / "call.log")[0]
     return (_runner_seconds(d / "call2.log", "table2", "saac-msd"),
-            json.loads((d / "saac-msd/summary.json").read_text())["wall_time_s"], cost[2] + cost[3])
+            json.loads((d / "saac-msd/summary.json").read_text())["wall_time_s"],
+            sum(_machine_costs(S55)[0][:2]))
 
 
 def _one_program_on(exp: pathlib.Path, logs: str, card: str) -> None:
@@ -1865,7 +1894,7 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path
     # the bursts: per-seed 10k chunks (no failure before the 10k row)
     assert _fails(train, 10_000) == [0] * 5
     chunks = {s: _added(train, s) for s in train if s > 10_000}
-    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
+    burst = _bursts(train)
     assert (len(burst), sorted({i for _, i in burst})) == (26, [0, 2, 4])
     assert round(100 * statistics.mean(burst.values()) / 10_000, 1) == 90.8
     assert round(100 * sum(burst.values()) / sum(f), 1) == 66.7
@@ -2135,17 +2164,26 @@ def _stamps(run: pathlib.Path, logs: str) -> tuple[str, str]:
     return driver[1], read_jsonl(run / logs / "environment.jsonl")[0]["started"][11:19]
 
 
+def _machine_costs(exp: str) -> tuple[list[int], list[float]]:
+    """``_call_costs`` of docs/runs/<exp>/call.log from the call that started the part's
+    machine on: without the failed tries before it (its "# Try N" entries)."""
+    log = ROOT / "docs/runs" / exp / "call.log"
+    cost, walls = _call_costs(log)
+    return cost[len(re.findall(r"^# Try \d+ ", log.read_text(), re.M)):], walls
+
+
 def _start(exp: str) -> float:
-    """The start and the transfers of the machine that docs/runs/<exp>/call.log records: its
-    first call's device cost less that call's command (wall_s)."""
-    cost, walls = _call_costs(ROOT / "docs/runs" / exp / "call.log")
+    """The start and the transfers of the machine that docs/runs/<exp>/call.log records: the
+    device cost of the call that started it less that call's command (wall_s)."""
+    cost, walls = _machine_costs(exp)
     return cost[0] - walls[0]
 
 
 def _device_beyond_start(exp: str, calls: int = 3) -> float:
-    """The device time of a part's first ``calls`` calls (docs/runs/<exp>/call.log) beyond its
-    machine's start (``_start``): what a session needs besides the start to run it."""
-    return sum(_call_costs(ROOT / "docs/runs" / exp / "call.log")[0][:calls]) - _start(exp)
+    """The device time of a part's first ``calls`` calls on its machine (docs/runs/<exp>/
+    call.log) beyond the machine's start (``_start``): what a session needs besides the start
+    to run it."""
+    return sum(_machine_costs(exp)[0][:calls]) - _start(exp)
 
 
 def _session_row(k: int, what: str, card: str, span: str, cost: list[int]) -> str:
@@ -2162,7 +2200,7 @@ def _table3_part(exp: str, part: str, method: str = "tqc") -> tuple[int, float, 
     tuple): the runner's count, summary.json's wall time and the device time of its three
     calls from the machine's start (call.log)."""
     count, wall, *_ = _tqc_block(exp, part, method)
-    return count, wall, sum(_call_costs(ROOT / "docs/runs" / exp / "call.log")[0][:3])
+    return count, wall, sum(_machine_costs(exp)[0][:3])
 
 
 def _bullet_calls(cost: list[int], walls: list[float], count: int, ended: int) -> list[str]:
@@ -2334,7 +2372,7 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
     assert _fails(train, 10_000) == [0] * 4 and _fails(train51, 10_000) == [0] * 5
     burst = {(s, i + 5 * b): x for b, ch in enumerate(chunks) for s, v in ch.items()
              for i, x in enumerate(v) if x > 5_000}
-    per_seed = [sum(1 for _, i in burst if i == k) for k in range(9)]
+    per_seed = _per_seed(burst, 9)
     assert (len(burst), per_seed) == (59, [5, 0, 8, 0, 13, 14, 0, 6, 13])
     assert round(100 * sum(burst.values()) / sum(f), 1) == 72.3
     top = lambda b, i: max(v[i] for v in chunks[b].values())
@@ -2591,13 +2629,11 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
             statistics.mean(tqc), round(statistics.mean(tqc_at(100_000)), 2)) == (
         46_575, True, 8274.56)
     # the burst chunks: over 5,000 failures in a 10k chunk
-    chunks = {s: _added(train, s) for s in train if s > 10_000}
     assert _fails(train, 10_000) == [0] * 9
-    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
-    per_seed = [sum(1 for _, i in burst if i == k) for k in range(9)]
+    burst = _bursts(train)
+    per_seed = _per_seed(burst, 9)
     assert (len(burst), min(per_seed), max(per_seed)) == (83, 5, 14)
-    tqc_bursts = [sum(1 for s in t if s > 10_000 and _added(t, s)[i] > 5_000)
-                  for t in tqc_train for i in range(len(_fails(t, 10_000)))]
+    tqc_bursts = [n for t in tqc_train for n in _per_seed(_bursts(t), len(_fails(t, 10_000)))]
     assert tqc_bursts.count(0) == 3
     assert round(100 * sum(burst.values()) / sum(f), 1) == 69.7
     full = sorted((i, s) for (s, i), x in burst.items() if x == 10_000)
@@ -2693,7 +2729,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
     cost, walls = _call_costs(d / "call.log")
     assert (cost, 1_800 - sum(cost), walls) == ([91, 90, 616, 564, 319, 2], 118,
                                                 [546.5, 556.5, 307.7])
-    start = cost[2] - walls[0]
+    start = _start(S55)
     log = " ".join(line.lstrip("# ") for line in (d / "call.log").read_text().splitlines())
     answered = re.findall(r"by (\d\d:\d\d:\d\d) \(the `date`", log)
     sent = re.search(r"Call 3 \(sent ([\d:]+),", log)[1]
@@ -2753,7 +2789,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
             round(99 * statistics.median(_chunks_at(train54).values()) * card)) == (
         9.5, 111, 79, 96)
     # device time
-    held = cost[2] + cost[3]
+    held = _s55_part()[2]
     slow = held - start + _start(S53)
     assert (round(start), held, round(held / 60, 1), held - count, round(slow),
             round(slow / 60, 1)) == (70, 1_180, 19.7, 97, 1_283, 21.4)
@@ -2897,8 +2933,8 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
     # the burst chunks: over 5,000 failures in a 10k chunk
     chunks = {s: _added(train, s) for s in train if s > 10_000}
     assert _fails(train, 10_000) == [0] * 4
-    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
-    per_seed = [sum(1 for _, i in burst if i == k) for k in range(4)]
+    burst = _bursts(train)
+    per_seed = _per_seed(burst, 4)
     assert (len(burst), per_seed, round(100 * sum(burst.values()) / sum(f), 1)) == (
         40, [4, 13, 9, 14], 82.1)
     full = sorted((i + 5, s) for (s, i), x in burst.items() if x == 10_000)
@@ -3284,8 +3320,8 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
         1.0, 13.2, 0.0, [0.23, 5.74, 1.21, 2.7, 0.16])
     chunks = {s: _added(train, s) for s in train if s > 10_000}
     assert _fails(train, 10_000) == [0] * 5
-    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
-    per_seed = [sum(1 for _, i in burst if i == k) for k in range(5)]
+    burst = _bursts(train)
+    per_seed = _per_seed(burst, 5)
     assert (len(burst), per_seed, round(100 * sum(burst.values()) / sum(f), 1)) == (
         29, [0, 11, 13, 5, 0], 72.2)
     assert sorted((i, s) for (s, i), x in burst.items() if x == 10_000) == [
@@ -3650,9 +3686,8 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     # committed (joined) report is it but for the lines of its rows, seeds and joins (session
     # 61's test rebuilds that one whole)
     rep = report.write_report(_copies(tmp_path, [S58], joins=False) / S58).read_text()
-    own = lambda r: [x for x in r.splitlines() if not any(
-        k in x for k in ("TQC", "SAAC-MSD", "joined from", "Efficiency not computed", "seeds used",
-                         "**Warning: not the paper's protocol**"))]
+    own = lambda r: _lines_but(r, "TQC", "SAAC-MSD", "joined from", "Efficiency not computed",
+                               "seeds used", "**Warning: not the paper's protocol**")
     assert "joined from other experiment directories" not in rep
     assert own(rep) == own((d / "report.md").read_text())
     _says(rep, "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
@@ -3887,9 +3922,8 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     # the committed report, with session 60's block and session 61's SAAC-MSD joined too,
     # differs from it in TQC's and SAAC-MSD's lines, the seeds, the joins and the methods
     # that efficiency names only (session 61's test rebuilds it whole)
-    own = lambda r: [x for x in r.splitlines() if not any(k in x for k in (
-        "| TQC |", "| SAAC-MSD |", "seeds used", "joined from", "**Warning: not the paper's",
-        "Efficiency not computed"))]
+    own = lambda r: _lines_but(r, "| TQC |", "| SAAC-MSD |", "seeds used", "joined from",
+                               "**Warning: not the paper's", "Efficiency not computed")
     assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
           "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
@@ -4121,9 +4155,7 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     # the evaluation: its failing steps at 1M and from 500k (the 9 seeds against TQC-CVaR's)
     assert _table3_eval(ev, ev58) == ((229.8, 80, 532, 227.7), (100, 47, 820_000, 633.0),
                                       (272.5, 283.8))
-    late = lambda e, n: [statistics.mean(e[s]["failures"][i] for s in e if s >= 500_000)
-                         for i in range(n)]  # each seed's mean from 500k on
-    l9, l59 = late(ev58, 5) + late(ev, 4), late(ev59, 5)
+    l9, l59 = _late_eval(ev58) + _late_eval(ev), _late_eval(ev59)  # each seed's from 500k
     assert ((round(min(l9), 1), round(max(l9), 1)), (round(min(l59), 1), round(max(l59), 1)),
             round(_welch(l9, l59), 2), round(p(l59, l9), 2)) == (
         (183.1, 349.7), (191.9, 309.5), -1.91, 0.09)
@@ -4155,8 +4187,8 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     # the committed report, with session 61's SAAC-MSD joined too, differs from it in
     # SAAC-MSD's lines, the seeds, the joins and the methods that efficiency names only
     # (session 61's test rebuilds it whole)
-    own = lambda r: [x for x in r.splitlines() if not any(k in x for k in (
-        "| SAAC-MSD |", "seeds used", "joined from", "Efficiency not computed"))]
+    own = lambda r: _lines_but(r, "| SAAC-MSD |", "seeds used", "joined from",
+                               "Efficiency not computed")
     assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, "| TQC | n/a | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
           "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
@@ -4257,11 +4289,10 @@ def test_session60_times_and_calls_from_the_committed_logs():
         ([10.2, 10.19], 10.18, 10.27, 0.995), (208.4, 1220.5, 1350.6, 1_449, 98.4, 130.1, 24.15),
         [-235.4, 75.4, 22.3, 0.8])
     # against the plan (session 58's block, its chunks x med56 / med57 = 0.865)
-    rows = lambda b: _time_s(b[4], 1_000_000) - _time_s(b[4], 10_000)
-    planned = rows(block58) * med56 / med57
-    assert (round(rows(block), 1), round(planned, 1), round(rows(block) - planned, 1),
+    planned = _span(block58) * med56 / med57
+    assert (round(_span(block), 1), round(planned, 1), round(_span(block) - planned, 1),
             round(_outside(block), 1), round(_outside(block) - _outside(block58), 1),
-            round(count58 - (rows(block58) - planned)), count - 1_418) == (
+            round(count58 - (_span(block58) - planned)), count - 1_418) == (
         1012.2, 1079.3, -67.1, 436.8, 98.4, 1_418, 31)
     # the first row and the end against session 54's table2 block on an H200 and sessions 58-59's
     block59 = _tqc_block(S59, "seeds-0-4", "tqc-cvar")
@@ -4273,7 +4304,7 @@ def test_session60_times_and_calls_from_the_committed_logs():
     held = sum(cost[:3])
     beyond = _device_beyond_start(S60)
     assert (round(start), held, round(held / 60, 1), held - count, round(beyond, 1),
-            round(beyond - _device_beyond_start(S58) + (rows(block58) - planned)),
+            round(beyond - _device_beyond_start(S58) + (_span(block58) - planned)),
             round(1_800 - beyond), round(1_709 - beyond)) == (
         75, 1_564, 26.1, 115, 1488.9, 27, 311, 220)
     assert 1_709 - beyond > max(_start(e) for e in (S53, S58, S59, S60))  # room above every start
@@ -4411,9 +4442,9 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
     assert ((ms, lo_s, hi_s, low), paper, round(ang, 2), round(vel, 2), shares) == (
         ((242712.78, 123087.92), 124_208, 550_276, 1), (30.1, 15.39, 292.1, 24.3, 142_360, 343_066),
         242033.33, 1225.22, [99.7, 0.5, 545.8])
-    f = _fails(train, 1_000_000)
-    tqc = _fails(_run(f"{S58}/tqc/seeds-0-4")[1], 1_000_000) + _fails(
-        _run(f"{S60}/tqc/seeds-5-8")[1], 1_000_000)
+    (_, train58, ev58), (_, train60, ev60) = _run(f"{S58}/tqc/seeds-0-4"), _run(
+        f"{S60}/tqc/seeds-5-8")  # TQC's 9 seeds
+    f, tqc = _fails(train, 1_000_000), _fails(train58, 1_000_000) + _fails(train60, 1_000_000)
     cvar = _fails(_run(f"{S59}/tqc-cvar/seeds-0-4")[1], 1_000_000)
     mean, p = statistics.mean(f), lambda v, w: round(_welch_p(v, w), 3)
     # against TQC's 9 seeds: above them, where the paper has SAAC-MSD at 0.687 of TQC's
@@ -4439,11 +4470,9 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
             round(statistics.mean(cvar) * (rows["saac-msd"][1] / rows["tqc-cvar"][1] - 1))) == (
         2.13, 0.895, 2.9, 0.018, (27_533, 229_639), -11_980)
     # the bursts: over 5,000 failures in a seed's 10k chunk, and the course
-    chunks = {s: _added(train, s) for s in train if s > 10_000}
-    burst = {(s, i): x for s, v in chunks.items() for i, x in enumerate(v) if x > 5_000}
-    tqc_bursts = sum(1 for t in (_run(f"{S58}/tqc/seeds-0-4")[1], _run(f"{S60}/tqc/seeds-5-8")[1])
-                     for s in t if s > 10_000 for x in _added(t, s) if x > 5_000)
-    assert (len(burst), [sum(1 for _, i in burst if i == k) for k in range(9)],
+    burst = _bursts(train)
+    tqc_bursts = len(_bursts(train58)) + len(_bursts(train60))
+    assert (len(burst), _per_seed(burst, 9),
             round(100 * sum(burst.values()) / sum(f), 1), max(burst.values()),
             max(burst, key=burst.get), tqc_bursts) == (
         140, [13, 0, 9, 59, 0, 21, 14, 18, 6], 50.4, 9_992, (600_000, 5), 1)
@@ -4487,8 +4516,7 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
     assert (below(7), sum(x < 700 for x in late3), len(late3)) == (290_000, 35, 51)
     # at c = 1
     c1 = _fails_at_c1(train, 1_000_000)
-    c1_tqc = _fails_at_c1(_run(f"{S58}/tqc/seeds-0-4")[1], 1_000_000) + _fails_at_c1(
-        _run(f"{S60}/tqc/seeds-5-8")[1], 1_000_000)
+    c1_tqc = _fails_at_c1(train58, 1_000_000) + _fails_at_c1(train60, 1_000_000)
     assert (_mean_sd(c1), min(c1), max(c1), round(sum(c1) / sum(f), 4),
             round(statistics.mean(c1) / rows["saac-msd"][1], 2),
             round(statistics.mean(c1) / statistics.mean(c1_tqc), 1), round(_welch(c1_tqc, c1), 2),
@@ -4499,12 +4527,9 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
             round(float(stats.ttest_1samp(c1, rows["saac-msd"][1]).pvalue), 2)) == (
         (1_870, 34_691), 4, 0.19)
     # the evaluation: failing steps, and each seed's mean from 500k on against TQC's 9 seeds'
-    ev58, ev60 = _run(f"{S58}/tqc/seeds-0-4")[2], _run(f"{S60}/tqc/seeds-5-8")[2]
     assert _table3_eval(ev, ev58) == ((301.5, 0, 990, 301.3), (100, 67, 870_000, 660.2),
                                       (427.3, 283.8))
-    late = lambda e, n: [statistics.mean(e[s]["failures"][i] for s in e if s >= 500_000)
-                         for i in range(n)]
-    lm, l9 = late(ev, 9), late(ev58, 5) + late(ev60, 4)
+    lm, l9 = _late_eval(ev), _late_eval(ev58) + _late_eval(ev60)
     assert ((round(min(lm), 1), round(max(lm), 1)), (round(min(l9), 1), round(max(l9), 1)),
             round(_welch(l9, lm), 2), round(_welch_p(lm, l9), 2),
             round(statistics.mean(l9), 1)) == (
@@ -4677,7 +4702,7 @@ def test_session61_times_and_calls_from_the_committed_logs():
     assert ("timeout_s 385" in log and "WAIT_S=370" in log and 1_800 - sum(cost[:3]) - 29 == 385
             and (d / "card.txt").read_text() == "NVIDIA H200\n" and "sent 06:13:31" in log
             and "at once, 06:16:47" in log and "by\n# 06:16:35" in log)
-    start = cost[1] - walls[0]  # the second try started the machine
+    start = _start(S61)  # the second try started the machine
     block, block55 = _tqc_block(S61, "", "saac-msd"), _tqc_block(S55, "", "saac-msd", calls=2)
     count, *_, train = block
     ch, ch55 = _chunks_at(train), _chunks_at(block55[4])
@@ -4688,8 +4713,7 @@ def test_session61_times_and_calls_from_the_committed_logs():
     assert _block_times(block, block55) == (
         ([7.95, 7.94], 7.87, 7.99, 1.013), (202.9, 992.5, 1191.7, 1_331, 139.3, 199.2, 22.18),
         [2.6, 80.3, 77.8, 87.3])
-    rows = lambda b: _time_s(b[4], 1_000_000) - _time_s(b[4], 10_000)
-    assert (round(rows(block), 1), round(rows(block55), 1), round(_outside(block), 1),
+    assert (round(_span(block), 1), round(_span(block55), 1), round(_outside(block), 1),
             round(_outside(block55), 1), round(_outside(block) - _outside(block55), 1),
             count - block55[0]) == (789.7, 787.0, 541.3, 296.0, 245.4, 248)
     ends = [_tqc_block(e, p, m)[3] for e, p, m in (
@@ -4708,16 +4732,15 @@ def test_session61_times_and_calls_from_the_committed_logs():
     assert (ended, 0 < ended - 1_133 < 246, 541 + 8 + 575, _clock("06:40:02") - _clock("06:37:31"),
             _clock("06:40:50") - _clock("06:40:02")) == (1_365, True, 1_124, 151, 48)
     # device time, beyond the start, after a slow one, against the plan's 1,290 s
-    held = sum(cost[1:4])
-    cost55, walls55 = _call_costs(ROOT / "docs/runs" / S55 / "call.log")  # two failed tries
-    beyond, beyond55 = held - start, cost55[3] + walls55[0]  # its machine's two calls
+    held = _table3_part(S61, "", "saac-msd")[2]
+    beyond, beyond55 = _device_beyond_start(S61), _device_beyond_start(S55, calls=2)
     assert (round(start), held, round(held / 60, 1), held - count, round(beyond), round(beyond55),
             round(beyond - beyond55), round(beyond + _start(S53)),
             round((beyond + _start(S53)) / 60, 1), 1_800 - cost[0]) == (
         71, 1_458, 24.3, 127, 1_387, 1_110, 276, 1_559, 26.0, 1_619)
     assert 1_290 < 1_800 - cost[0] < 1_709 and 1_290 < held  # the plan's range, too few for it
     assert _parts_total([_table3_part(S58, "seeds-0-4"), _table3_part(S59, "seeds-0-4", "tqc-cvar"),
-                         _table3_part(S60, "seeds-5-8"), (count, block[1], held)]) == (
+                         _table3_part(S60, "seeds-5-8"), _table3_part(S61, "", "saac-msd")]) == (
         5_937, 99.0, 5549.4, 6_321, 105.3)
     bench = _doc("benchmarks.md")
     _says(bench, "| 7.95 s (7.82, 10.68; 99): 0.79 ms per env step | 7.94 s |",

@@ -315,9 +315,10 @@ def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the
     adv_mean, adv_log_std = jnp.array([7.0]), jnp.zeros(1)
     u_raw = mean + jnp.exp(log_std) * jax.random.normal(jax.random.PRNGKey(0), (20_000, 1))
     assert float(u_raw.min()) > networks.U_MAX == 7.25  # every sample past the clip
-    ratio = lambda u: (networks.log_prob_at(mean, log_std, u)
-                       - networks.log_prob_at(adv_mean, adv_log_std, u))
-    clipped = ratio(networks.at_action(u_raw, networks.U_MAX))
+    ratio = lambda u, adv=adv_mean: (networks.log_prob_at(mean, log_std, u)
+                                     - networks.log_prob_at(adv, adv_log_std, u))
+    at_clip = networks.at_action(u_raw, networks.U_MAX)
+    clipped = ratio(at_clip)
     hand = -math.log(0.1) - (2.75 / 0.1) ** 2 / 2 + 0.25 ** 2 / 2
     np.testing.assert_allclose(np.asarray(clipped), hand, rtol=1e-4)
     assert round(hand, 2) == -375.79
@@ -326,10 +327,8 @@ def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the
     assert float(ratio(u_raw).mean()) == pytest.approx(kl, abs=0.05)  # unbiased without the clip
     # negative only where the adversary's density at the clip is the higher: at N(-30, 1) the
     # clipped estimate is -ln 0.1 - 27.5^2 / 2 + 37.25^2 / 2 = +317.96
-    far = networks.log_prob_at(mean, log_std, networks.at_action(u_raw)) - networks.log_prob_at(
-        jnp.array([-30.0]), jnp.zeros(1), networks.at_action(u_raw))
-    np.testing.assert_allclose(np.asarray(far), -math.log(0.1) - 27.5 ** 2 / 2 + 37.25 ** 2 / 2,
-                               rtol=1e-4)
+    np.testing.assert_allclose(np.asarray(ratio(at_clip, jnp.array([-30.0]))),
+                               -math.log(0.1) - 27.5 ** 2 / 2 + 37.25 ** 2 / 2, rtol=1e-4)
 
 
 def test_saturation_by_hand():
