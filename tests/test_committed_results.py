@@ -1331,7 +1331,8 @@ def test_session48_times_from_the_committed_logs():
                 "575 + 545 + 299 + 282 + 2 = 1,703 s", "1,120 s of device time",
                 "| 48 (2026-12-21) | none | 0 | table1's SAAC-Cons alone to 1M")
     for proto, proj in projected.items():  # Tables 2 and 3's headers in docs/results.md
-        assert (f"Timed only: {proto}'s SAC, 9 seeds to 30k" in text and
+        timed = {"table2": "Timed before the parts ran", "table3": "Timed only"}[proto]  # 62 ran it
+        assert (f"{timed}: {proto}'s SAC, 9 seeds to 30k" in text and
                 f"projects SAC alone to 1M at about {round(proj)} s of the runner's time" in text)
 
 
@@ -2426,18 +2427,17 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
     assert at300[3] == 18_049 and min(range51) <= at300[3] <= max(range51)
     # the reports: the joined 9-seed table and the block's own
     rep9 = (d51 / "report.md").read_text()
-    _says(rep9, "| TQC | n/a | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
+    _says(rep9, "| TQC | ×0.44 (T=160,000) | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ "
+                "**> 2σ** |",  # its efficiency since session 62's SAC joined
           "| TQC | 81,737.56 ± 50,232.94 |",
-          "- joined from other experiment directories: TQC seeds 5..8 "
-          "(`../../h200-2026-12-24/table2/tqc/seeds-5-8/`)")
+          "TQC seeds 5..8 (`../../h200-2026-12-24/table2/tqc/seeds-5-8/`)")
     assert "**Incomplete:**" not in rep9
     _says((d / "report.md").read_text(),
           "| TQC | n/a | 99,157.50 ± 54,313.78 | 998.87 ± 0.19 | +130.2σ **> 2σ** |")
     text = _doc("results.md")
     _says(text,
-          "| TQC | ×0.97 | n/a (SAC not run) | 8297.63 ± 697.88 | 83,418.78 ± 51,035.12 | "
+          "| TQC | ×0.97 | ×0.44 (T = 160k) | 8297.63 ± 697.88 | 83,418.78 ± 51,035.12 | "
           "984.60 ± 40.03 |",
-          "TQC's 9 seeds to 1M, in two blocks on two H200s",
           "TQC's 9 seeds, its blocks from sessions 51 and 54",
           "At c = 0.7 it has 83,418.78 ± 51,035.12 training failures per seed, 10.1 times the "
           "paper's 8,297.63 ± 697.88 (the report flags the row at +107.6σ, in the paper's σ): "
@@ -2674,14 +2674,15 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
     assert json.loads((d51 / "joined.json").read_text())["joined"][:2] == [
         "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd"]
     row = "| SAAC-MSD | n/a | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ **> 2σ** |"
-    rep = (d51 / "report.md").read_text()
-    _says(rep, row, "| TQC | n/a | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
+    rep = (d51 / "report.md").read_text()  # with session 62's SAC joined: efficiencies
+    _says(rep, row.replace("n/a", "×0.88 (T=80,000)"),
+          "| TQC | ×0.44 (T=160,000) | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
           "| SAAC-MSD | 113,525.22 ± 29,349.13 |", "SAAC-MSD (`../../h200-2026-12-24/"
           "table2-saac-msd/saac-msd/`)")
     _says((d / "report.md").read_text(), row)
     text = _doc("results.md")
     _says(text,
-          "| SAAC-MSD | ×1.19 | n/a (SAC not run) | 4632.80 ± 657.35 | 116,087.11 ± 29,801.13 | "
+          "| SAAC-MSD | ×1.19 | ×0.88 (T = 80k) | 4632.80 ± 657.35 | 116,087.11 ± 29,801.13 | "
           "997.73 ± 0.89 |",
           "--join docs/runs/h200-2026-12-24/table2 --join "
           "docs/runs/h200-2026-12-24/table2-saac-msd",
@@ -2712,7 +2713,7 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
           "begins), and from 600k on stays at 894.3 or more (its lowest at 690k); the final "
           "return is 997.73 ± 0.89, every seed at 995.8 to 998.9 with no failing step in its "
           "evaluation at 1M",
-          "on the walker our SAAC-MSD failed about as often as our SAC (Table 1)",
+          "our SAAC-MSD failed about as often as our SAC (Table 1)",
           "the last five evaluations' seed means average 997.7")
 
 
@@ -2765,9 +2766,10 @@ def test_session55_times_and_calls_from_the_committed_logs():
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
     others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002;
-              # 59's: 1.004; 60's: 0.995; 61's: 1.013)
+              # 59's: 1.004; 60's: 0.995; 61's: 1.013; 62's: 1.026)
               if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
-                           f"{S59}/tqc-cvar/seeds-0-4", f"{S60}/tqc/seeds-5-8", f"{S61}/saac-msd")]
+                           f"{S59}/tqc-cvar/seeds-0-4", f"{S60}/tqc/seeds-5-8", f"{S61}/saac-msd",
+                           f"{S62}/sac")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -3014,9 +3016,10 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
 def test_table2_most_bursts_end_where_their_episodes_do():
     """docs/results.md's "Most bursts end where their episodes do": a seed's 100 envs begin
     their 1,000-step episodes together every 100k env steps and only then (the `episodes`
-    column); of the 38 runs of consecutive burst chunks (over 5,000 failures) in table2's five
-    parts, 31 end in the chunk that ends at a 100k mark, the chunk after each of the other 7
-    adds 1,643 to 4,912, and none begins in the chunk after a mark; TQC-CVaR's seed 6 adds
+    column); of the 67 runs of consecutive burst chunks (over 5,000 failures) in table2's six
+    parts, 54 end in the chunk that ends at a 100k mark, the chunk after each of the other 13
+    adds 1,643 to 4,912, and none begins in the chunk after a mark (SAC's 29 runs, session 62:
+    23 at a mark, none through one); TQC-CVaR's seed 6 adds
     9,100 in each chunk from 660k to 690k, and after 700k none of seeds 5-8 adds more than 146
     in a chunk; seed 3 adds 9,000 in each chunk from 670k to 700k, then none.
     Against that reading: three bursts run on through a reset, and two counts fall to none
@@ -3025,7 +3028,8 @@ def test_table2_most_bursts_end_where_their_episodes_do():
     from envs import EPISODE_LENGTH
     parts = {"tqc 0-4": f"{S51}/tqc/seeds-0-4", "tqc 5-8": f"{S54}/tqc/seeds-5-8",
              "tqc-cvar 0-4": f"{S57}/tqc-cvar/seeds-0-4",
-             "tqc-cvar 5-8": f"{S56}/tqc-cvar/seeds-5-8", "saac-msd": f"{S55}/saac-msd"}
+             "tqc-cvar 5-8": f"{S56}/tqc-cvar/seeds-5-8", "saac-msd": f"{S55}/saac-msd",
+             "sac": f"{S62}/sac"}
     runs, after, begins, through, high = {}, [], 0, [], {}
     for name, path in parts.items():
         cfg, train, ev = _run(path)
@@ -3046,12 +3050,13 @@ def test_table2_most_bursts_end_where_their_episodes_do():
             high[name] = high.get(name, 0) + sum(1 for s in hot if ev[s]["return"][i] >= 990)
         high[name] = (high[name], sum(1 for s in steps for x in _added(train, s) if x > 5_000))
     assert (runs, sum(runs.values()), len(after), min(after), max(after), begins) == (
-        {"tqc 0-4": 4, "tqc 5-8": 4, "tqc-cvar 0-4": 6, "tqc-cvar 5-8": 7, "saac-msd": 17}, 38,
-        7, 1_643, 4_912, 0)
+        {"tqc 0-4": 4, "tqc 5-8": 4, "tqc-cvar 0-4": 6, "tqc-cvar 5-8": 7, "saac-msd": 17,
+         "sac": 29}, 67, 13, 1_643, 4_912, 0)
+    assert sorted(x for x in after[-6:]) == [2_805, 3_132, 3_247, 3_374, 3_603, 3_913]  # SAC's
     assert through == [("tqc 0-4", 4, 500_000, 6_216), ("tqc 5-8", 5, 500_000, 7_514),
                        ("tqc 5-8", 8, 600_000, 5_636)]
     assert high == {"tqc 0-4": (10, 26), "tqc 5-8": (8, 33), "tqc-cvar 0-4": (17, 29),
-                    "tqc-cvar 5-8": (30, 40), "saac-msd": (23, 83)}
+                    "tqc-cvar 5-8": (30, 40), "saac-msd": (23, 83), "sac": (49, 102)}
     train = _run(parts["tqc-cvar 5-8"])[1]
     assert [_added(train, s)[1] for s in range(650_000, 700_001, 10_000)] == [
         9_199] + [9_100] * 4 + [8_932]
@@ -3066,11 +3071,11 @@ def test_table2_most_bursts_end_where_their_episodes_do():
           "**Most bursts end where their episodes do.** A seed's 100 envs begin their 1,000-step "
           "episodes together every 100k env steps, and only then",
           "each run's `episodes` column grows by 100 every 100k steps and at no other row",
-          "of the 38 runs of consecutive burst chunks in table2's five parts (4 in TQC's seeds 0 "
+          "of the 67 runs of consecutive burst chunks in table2's six parts (4 in TQC's seeds 0 "
           "to 4, 4 in its seeds 5 to 8, 6 in TQC-CVaR's seeds 0 to 4, 7 in its seeds 5 to 8, 17 in "
-          "SAAC-MSD's 9 seeds), 31 end in a chunk that ends at a 100k mark, and the chunk after "
-          "each of the other 7 "
-          "still adds 1,643 to 4,912; none begins in the first chunk after a mark",
+          "SAAC-MSD's 9 seeds, 29 in SAC's 9), 54 end in a chunk that ends at a 100k mark, and the "
+          "chunk after each of the other 13 still adds 1,643 to 4,912; none begins in the first "
+          "chunk after a mark",
           "In TQC-CVaR's seed 6, for instance, each of the four chunks from 660k to 690k adds "
           "9,100, as 91 of its 100 envs failing at every step would (the logs hold each seed's "
           "sums only), and after 700k no chunk of the four seeds adds more than 146; in the other "
@@ -3082,8 +3087,8 @@ def test_table2_most_bursts_end_where_their_episodes_do():
           "seed 1 (those that end at 490k and 500k)",
           "30 of the 40 of TQC-CVaR's seeds 5 to 8 and 17 of the 29 of its seeds 0 to 4 end at an "
           "evaluation of 990 or more for their seed, 10 of the 26 and 8 of the 33 of TQC's two "
-          "blocks, 23 of SAAC-MSD's 83",
-          "most of each row's failures come in bursts, most of which (31 of 38) end at a reset "
+          "blocks, 23 of SAAC-MSD's 83, 49 of SAC's 102",
+          "most of each row's failures come in bursts, most of which (54 of 67) end at a reset "
           "of their seed's envs")
 
 
@@ -3357,37 +3362,28 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
     summary = json.loads((d / "tqc-cvar/seeds-0-4/summary.json").read_text())["final_eval"]
     assert summary["failures"] == [0.0] * 5
     # the reports: the joined table, its TQC-CVaR row now of 9 seeds, and the block's own
-    assert json.loads((d51 / "joined.json").read_text()) == {"joined": [
+    assert json.loads((d51 / "joined.json").read_text())["joined"][:4] == [  # then 62's SAC
         "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd",
-        "../../h100-2026-12-24/table2", "../../h100-2026-12-25/table2"]}
+        "../../h100-2026-12-24/table2", "../../h100-2026-12-25/table2"]
     rep = (d51 / "report.md").read_text()
-    _says(rep, "| TQC-CVaR | n/a | 90,099.78 ± 49,156.22 | 998.81 ± 0.55 | +77.7σ **> 2σ** |",
+    _says(rep, "| TQC-CVaR | ×0.50 (T=140,000) | 90,099.78 ± 49,156.22 | 998.81 ± 0.55 | +77.7σ "
+               "**> 2σ** |",
           "| TQC-CVaR | 88,746.56 ± 48,276.71 |", "- seeds used: 9 per method (PRNG seeds 0..8)",
           "TQC-CVaR seeds 0..4 (`../../h100-2026-12-25/table2/tqc-cvar/seeds-0-4/`), TQC-CVaR "
           "seeds 5..8 (`../../h100-2026-12-24/table2/tqc-cvar/seeds-5-8/`)",
-          "| TQC | n/a | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
-          "| SAAC-MSD | n/a | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ **> 2σ** |")
+          "| TQC | ×0.44 (T=160,000) | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
+          "| SAAC-MSD | ×0.88 (T=80,000) | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ "
+          "**> 2σ** |")
     _says((d / "report.md").read_text(),
           "| TQC-CVaR | n/a | 70,841.00 ± 45,923.35 | 998.70 ± 0.68 | +59.8σ **> 2σ** |",
           "- seeds used: 5 per method (PRNG seeds 0..4)")
     text = _doc("results.md")
     _says(text,
-          "| TQC-CVaR | ×1.03 | n/a (SAC not run) | 6298.33 ± 1078.50 | 90,099.78 ± 49,156.22 | "
+          "| TQC-CVaR | ×1.03 | ×0.50 (T = 140k) | 6298.33 ± 1078.50 | 90,099.78 ± 49,156.22 | "
           "998.81 ± 0.55 |",
-          "Ours, **partial**: five parts, TQC's 9 seeds to 1M, in two blocks on two H200s, "
-          "SAAC-MSD's 9 seeds to 1M on another H200, and TQC-CVaR's 9 seeds to 1M, in two blocks "
-          "on H100s in two sessions",
           "--join docs/runs/h200-2026-12-24/table2 --join "
           "docs/runs/h200-2026-12-24/table2-saac-msd --join docs/runs/h100-2026-12-24/table2 "
-          "--join docs/runs/h100-2026-12-25/table2`",
-          "a later part's `--join` there must name all four of those directories again",
-          "SAC has no run, so no efficiency and no claim against SAC can be judged yet; the paper "
-          "orders the other three's failures SAAC-MSD < TQC-CVaR < TQC, and ours have no pair in "
-          "that order: SAAC-MSD's are 1.39 times TQC's and 1.29 times TQC-CVaR's, and "
-          "TQC-CVaR's 1.08 times TQC's, each within noise",
-          "Table 2 has five of its parts, TQC's 9 seeds, its blocks from sessions 51 and 54, "
-          "SAAC-MSD's 9 seeds, from session 55, and TQC-CVaR's 9 seeds, its blocks from sessions "
-          "57 and 56, joined, and lacks only SAC",
+          "--join docs/runs/h100-2026-12-25/table2",
           "At c = 0.7 it has 90,099.78 ± 49,156.22 training failures per seed, 14.3 times the "
           "paper's 6,298.33 ± 1,078.50 (the report flags the row at +77.7σ, in the paper's σ): "
           "9.0 % of the training steps",
@@ -3434,12 +3430,7 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
           "first passes 950 at 90k and 990 at 140k, falls to 699.8 at 590k (seed 1 at 145), and "
           "from 800k on stays at 980.0 or more; the final return is 998.70 ± 0.68, every seed at "
           "997.7 to 999.3 with no failing step in its evaluation at 1M",
-          "Seeds 0 to 4 ran in session 57 (above).",
-          "at 10.1, 14.3 and 25.1 times the paper's failures, where the paper orders them "
-          "SAAC-MSD < TQC-CVaR < TQC: ours put SAAC-MSD's above TQC's (1.39 times) and "
-          "TQC-CVaR's (1.29 times) and TQC-CVaR's level with TQC's (1.08 times), each within "
-          "noise",
-          "TQC's, TQC-CVaR's and SAAC-MSD's 9 seeds (sessions 51, 54, 57, 56 and 55)")
+          "Seeds 0 to 4 ran in session 57 (above).")
 
 
 def test_session57_times_and_calls_from_the_committed_logs():
@@ -3527,8 +3518,7 @@ def test_session57_times_and_calls_from_the_committed_logs():
           "start), where the plan had 108 s; after a start as slow as session 53's (about 172 "
           "s) it would need about 1,877 s",
           "| TQC-CVaR, seeds 0-4 (session 57) | NVIDIA H100 80GB HBM3 | 1,659 s | 1,544.6 s | "
-          "1,734 s |", "| the five | | 7,142 s (119.0 min) | 6,677.5 s | 7,608 s (126.8 min) |",
-          "One part remains: SAC alone")
+          "1,734 s |")
     text = _doc("results.md")
     _says(text, "| 57 (2026-12-25) | none | 0 | table2's TQC-CVaR, the block of seeds 0 to 4, to "
                 "1M (an H100 to a call naming `nvidia-h200`, 00:59-01:28, started with 30.0 min "
@@ -4081,7 +4071,6 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "76.1 s, 133.0 s and 129.3 s, its time outside the chunks 336.6 s against 338.4 s",
           "and 1,639 s (27.3 min) of device time in three calls after a start of about 34 s, so "
           "it left room for a start of about 195 s, above the 102 to 170 s planned",
-          "and once it has run, table3's SAC likewise (its chunk table2's: session 48)",
           "and session 59's one that ran table3's TQC-CVaR seeds 0 to 4 to 1M (its bullet)",
           "session 54's table2 SAAC-MSD to 30k, cut at 240 s, logged its 30k row but not its end")
 
@@ -4651,8 +4640,6 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "Table 3 has four of its six parts, TQC's 9 seeds, its blocks from sessions 58 and 60, "
           "TQC-CVaR's seeds 0 to 4 of 9, from session 59, and SAAC-MSD's 9 seeds, from session "
           "61, joined, and timing runs.",
-          "the parts of seventeen sessions have run, eleven on an NVIDIA H200 and six on an "
-          "NVIDIA H100",
           "and table3's SAAC-MSD alone, 9 seeds, to the full 1M on an H200 (2026-12-25, session "
           "61; `docs/runs/h200-2026-12-25/table3-saac-msd/`)",
           "Table 3 has TQC's 9 seeds, TQC-CVaR's seeds 0 to 4 of 9 and SAAC-MSD's 9 seeds, at "
@@ -4776,7 +4763,7 @@ def test_session61_times_and_calls_from_the_committed_logs():
     _says(text, "| 61 (2026-12-25) | 1, 06:16 UTC: 1 H200 (181 s); 181 s | 0 | table3's SAAC-MSD "
                 "alone to 1M (an H200 to a call naming `nvidia-h200`, 06:16-06:40, started with "
                 f"27.0 min left; three calls, {held:,} s); {1_800 - sum(cost)} s left |",
-          f"session 60's H200 its three, 1,564 s, and session 61's H200 its three, {held:,} s)",
+          f"session 60's H200 its three, 1,564 s, session 61's H200 its three, {held:,} s",
           "session 61's first try got none, and its second, with 27.0 min left, started an H200, "
           "which kept its three calls",
           "went to `nvidia-h200` at 06:13:31 with 1,800 s left and failed in 181 s, both legs",
@@ -4798,33 +4785,397 @@ def test_session61_times_and_calls_from_the_committed_logs():
           "1,387 s beyond it, so about 1,559 s (26.0 min) after a start as slow as session 53's, "
           "where the plan had 1,283 s. Its run ended about 1,365 s after the driver started it, "
           "inside the third call's wait, where the plan's two calls reach about 1,124 s.",
-          "and table3's TQC and TQC-CVaR blocks of seeds 0 to 4, its TQC block of seeds 5 to 8 "
-          "and its SAAC-MSD have run (sessions 51, 54, 55, 56, 57, 58, 59, 60 and 61; Tables 2 "
-          "and 3, below), so three remain, table2's SAC and two of table3's, its SAC and "
-          "TQC-CVaR's block of seeds 5 to 8",
-          "with 900 to 1,708 s (15 to 28.5 min), table2's SAC (`bash tools/gpu_detached.sh "
-          "table2 --methods sac --no-report`, two calls, the second with `WAIT_S=575`, and a "
-          "short third if the run's end comes later, as session 61's did)",
-          "should its time outside the chunks run 245 s over as session 61's did on its H200, at "
-          "about 1,045 s, about 1,170 s of device time after a start like session 61's and 1,270 "
-          "s after a slow one",
           "(the second call's `WAIT_S` capped at the time left less about 35 s, with its "
           "`timeout_s` at the time left less about 25 s, so that its pack comes back)",
           "(calls 2 and 3 with `WAIT_S=585`, SAC's second with `WAIT_S=575`)",
           "is a thin margin (too thin: session 61's run, below, needed about 1,559 s after such a "
           "start)",
-          "while session 61's H200 took 245 s more outside a part's chunks than session 55's H200 "
-          "had (on such a machine session 48's 274 s to 30k would be about 430 s, so give this "
-          "run a `RUN_TIMEOUT` of 450 s where the time allows)",
           "and session 61's second an H200 that ran table3's SAAC-MSD to 1M (its bullet)",
-          "`SPECS=\"table2 sac 30000 9\" bash tools/gpu_chunk_times.sh`, table2's SAC with a row "
-          "every 10k as its part logs",
           "(table3's TQC, TQC-CVaR and SAAC-MSD ran to 1M in sessions 58 to 61, and need none)")
     extra = _outside(block) - _outside(block55)  # SAC's projection with this run's excess
     assert (round(800 + extra), round(800 + extra + held - count),  # held counts the start
             round(800 + extra + held - count - start + _start(S53)), round(274 + 78 + 80)) == (
         1_045, 1_172, 1_273, 432)
     assert "1,290 to 1,708 s (21.5 to 28.5 min), table3's SAAC-MSD" not in text
+
+
+S62 = "h200-2026-12-25/table2-sac"  # session 62's table2 SAC alone, to 1M, on an H200
+
+
+def _joined_returns(*paths: str) -> dict[int, list[float]]:
+    """The evaluation returns (``_returns``) of one method's runs joined seed-wise, in order."""
+    evs = [_returns(_run(p)[2]) for p in paths]
+    return {s: [x for e in evs for x in e[s]] for s in evs[0]}
+
+
+def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs(tmp_path):
+    """docs/results.md's Table 2, now complete: the SAC row and its paragraph "SAC's 9 seeds,
+    to 1M" (the config: session 55's SAAC-MSD's but for the variant; one program on the H200;
+    124,283.78 ± 59,605.58 failures at c = 0.7, 14.7x the paper's, +166.3σ, 12.4 % of the
+    steps; c = 1's 0.972; 102 burst chunks, 75.1 % of the failures, 22 full, the six seeds'
+    runs that end at 200k; the counts by 100k to 1M; the evaluation return and alpha); R*
+    (880k) and each row's T and efficiency, each T without any one seed and the bounds that
+    the 10k schedule leaves on SAAC-MSD's; the verdicts' order and Welch tests against SAC,
+    with the paper's SAAC-MSD-to-SAC ratio inside our interval; the part's own report and the
+    six-part joined one, both rebuilt from copies; the header, the status and "Results that do
+    not match"."""
+    d, d51 = ROOT / "docs/runs" / S62, ROOT / "docs/runs" / S51
+    cfg, train, ev = _run(f"{S62}/sac")
+    cfg55 = _run(f"{S55}/saac-msd")[0]
+    assert {k for k in cfg.keys() | cfg55.keys() if cfg.get(k) != cfg55.get(k)} == {
+        "run_dir", "variant"}
+    assert (cfg["task"], cfg["variant"], cfg["num_envs"], cfg["seed"], cfg["seeds"],
+            cfg["eval_obs_steps"], max(train), min(ev), max(ev), len(train)) == (
+        "quadruped_upright_walk", "sac", 100, 0, 9, [], 1_000_000, 10_000, 1_000_000, 100)
+    _one_program_on(d, "sac", "NVIDIA H200")
+    # the 9 seeds at c = 0.7 and c = 1, against the paper
+    f = _fails(train, 1_000_000)
+    assert (_mean_sd(f), min(f), max(f), f.index(min(f)), f.index(max(f))) == (
+        (124283.78, 59605.58), 21_078, 232_528, 7, 6)
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table2", "sac", f)
+    assert (round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1), round(lo),
+            round(hi)) == (14.7, 2.5, 166.3, 12.4, 75_688, 172_880)
+    assert float(train[1_000_000]["violations/upright_constraint"]) == statistics.mean(f)
+    c1 = _fails_at_c1(train, 1_000_000)
+    assert (_mean_sd(c1), round(sum(c1) / sum(f), 3)) == ((120811.22, 58412.19), 0.972)
+    # the bursts: over 5,000 failures in a seed's 10k chunk
+    burst = _bursts(train)
+    assert (len(burst), _per_seed(burst, 9), round(100 * sum(burst.values()) / sum(f), 1),
+            max(_added(train, s)[7] for s in train if s > 10_000)) == (
+        102, [6, 21, 13, 6, 8, 10, 24, 0, 14], 75.1, 2_100)
+    full = sorted((i, s) for (s, i), x in burst.items() if x == 10_000)
+    assert (len(full), sorted({i for i, _ in full}), [s for i, s in full if i == 6]) == (
+        22, [2, 3, 4, 5, 6, 8], list(range(260_000, 300_001, 10_000))
+        + list(range(450_000, 500_001, 10_000)))
+    begun = {i: min(s for s in range(10_000, 200_001, 10_000)
+                    if all((t, i) in burst for t in range(s, 200_001, 10_000))) - 10_000
+             for i in range(9) if (200_000, i) in burst}  # the runs that end at 200k
+    assert begun == {0: 180_000, 1: 160_000, 3: 160_000, 4: 150_000, 5: 160_000, 8: 170_000}
+    by = lambda s: statistics.mean(_fails(train, s))
+    assert (round(by(100_000), 2), by(200_000), round(100 * by(200_000) / by(1_000_000), 1),
+            round(by(300_000), 2), round(by(610_000), 2),
+            round(by(1_000_000) - by(700_000), 2)) == (
+        9482.89, 34_898, 28.1, 50611.11, 100536.67, 12765.11)
+    # the evaluation return, alpha
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    final = ev[1_000_000]["return"]
+    assert ([_first_at(returns, x) for x in (950, 990)],
+            min((round(m[s], 1), s) for s in m if s > 100_000),
+            round(min(m[s] for s in m if s >= 700_000), 1), _mean_sd(final),
+            (round(min(final), 1), round(max(final), 1)),
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        [70_000, 100_000], (534.0, 170_000), 891.5, (996.51, 1.93), (993.4, 999.2), 979.1)
+    assert json.loads((d / "sac/summary.json").read_text())["final_eval"]["failures"] == [0.0] * 9
+    assert [f"{train[s]['alpha']:.2g}" for s in (10_000, 100_000, 1_000_000)] == [
+        "0.51", "0.003", "0.00079"]
+    # R*, each row's T and efficiency, without any one seed, and the 10k schedule's bounds
+    runs = {"tqc": [f"{S51}/tqc/seeds-0-4", f"{S54}/tqc/seeds-5-8"],
+            "tqc-cvar": [f"{S57}/tqc-cvar/seeds-0-4", f"{S56}/tqc-cvar/seeds-5-8"],
+            "saac-msd": [f"{S55}/saac-msd"]}
+    rows = {"sac": returns, **{k: _joined_returns(*v) for k, v in runs.items()}}
+    target = 0.95 * max(m.values())
+    assert (max(m, key=m.get), round(max(m.values()), 2), round(target, 2)) == (
+        880_000, 997.89, 947.99)
+    t = {k: _first_at(v, target) for k, v in rows.items()}
+    assert ({k: round(t["sac"] / x, 2) for k, x in t.items()},
+            {k: _first_at(v, 990) for k, v in rows.items()}) == (
+        {"sac": 1.0, "tqc": 0.44, "tqc-cvar": 0.5, "saac-msd": 0.88},
+        {"sac": 100_000, "tqc": 220_000, "tqc-cvar": 190_000, "saac-msd": 130_000})
+    without = {k: [_first_at(v, target, leave_out=i) for i in range(9)] for k, v in rows.items()}
+    assert ({k: sorted(set(v)) for k, v in without.items()},
+            [i for i, x in enumerate(without["sac"]) if x != t["sac"]],
+            [i for i, x in enumerate(without["saac-msd"]) if x != t["saac-msd"]],
+            round(t["sac"] / max(without["tqc"]), 2), round(t["sac"] / min(without["tqc"]), 2),
+            round(t["sac"] / min(without["tqc-cvar"]), 2)) == (
+        {"sac": [60_000, 70_000], "tqc": [100_000, 120_000, 140_000, 150_000, 160_000],
+         "tqc-cvar": [110_000, 140_000], "saac-msd": [70_000, 80_000]}, [1], [0, 1],
+        0.44, 0.7, 0.64)
+    step = cfg["eval_interval"]  # a crossing between two evaluations, to 1k
+    assert (round((t["sac"] - step + 1_000) / t["saac-msd"], 2),
+            round(t["sac"] / (t["saac-msd"] - step + 1_000), 2)) == (0.76, 0.99)
+    at = lambda k, s: round(statistics.mean(rows[k][s]), 1)
+    assert [at("sac", 60_000), at("sac", 70_000), at("saac-msd", 70_000), at("saac-msd", 80_000),
+            at("tqc", 100_000), at("tqc", 120_000), at("tqc-cvar", 110_000)] == [
+        942.9, 956.1, 941.9, 956.0, 934.4, 944.7, 940.5]
+    # the failures: the order, and each row against SAC's
+    paper = PROTOCOLS["table2"].paper_rows()
+    fails = {"sac": f, **{k: [x for p in v for x in _fails(_run(p)[1], 1_000_000)]
+                          for k, v in runs.items()}}
+    order = lambda means: sorted(means, key=means.get)
+    assert (order({k: statistics.mean(v) for k, v in fails.items()}),
+            order({k: v[1] for k, v in paper.items()})) == (
+        ["tqc", "tqc-cvar", "saac-msd", "sac"], ["saac-msd", "tqc-cvar", "tqc", "sac"])
+    against = {k: (round(statistics.mean(v) / statistics.mean(f), 3), round(_welch(f, v), 2),
+                   round(_welch_p(v, f), 2), round(paper[k][1] / paper["sac"][1], 3))
+               for k, v in fails.items() if k != "sac"}
+    assert against == {"tqc": (0.671, -1.47, 0.16, 0.983), "tqc-cvar": (0.725, -1.25, 0.23, 0.746),
+                       "saac-msd": (0.934, -0.35, 0.73, 0.549)}
+    lo_d, hi_d = _interval(fails["saac-msd"], f)  # the paper's ratio's difference lies inside
+    gap = statistics.mean(f) * (paper["saac-msd"][1] / paper["sac"][1] - 1)
+    assert ((lo_d, hi_d), round(gap), lo_d < gap < hi_d) == ((-59_646, 43_252), -56_095, True)
+    # the part's own report and the six parts joined, each rebuilt from copies
+    rebuilt = report.write_report(_copies(tmp_path / "alone", [S62]) / S62).read_text()
+    assert rebuilt == (d / "report.md").read_text()
+    row = "| SAC | ×1.00 (T=70,000) | 124,283.78 ± 59,605.58 | 996.51 ± 1.93 | +166.3σ **> 2σ** |"
+    _says(rebuilt, row, "| SAC | 120,811.22 ± 58,412.19 |", "= 997.89; f·R* = 947.99",
+          "| 1,000,000 | yes | 901 | cuda:0 (NVIDIA H200) |")
+    joined = report.write_report(_copies(tmp_path / "runs", [S51, S54, S55, S56, S57, S62])
+                                 / S51).read_text()
+    assert joined == (d51 / "report.md").read_text()
+    assert json.loads((d51 / "joined.json").read_text()) == {"joined": [
+        "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd",
+        "../../h100-2026-12-24/table2", "../../h100-2026-12-25/table2",
+        "../../h200-2026-12-25/table2-sac"]}
+    _says(joined, row,
+          "| TQC | ×0.44 (T=160,000) | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
+          "| TQC-CVaR | ×0.50 (T=140,000) | 90,099.78 ± 49,156.22 | 998.81 ± 0.55 | +77.7σ "
+          "**> 2σ** |",
+          "| SAAC-MSD | ×0.88 (T=80,000) | 116,087.11 ± 29,801.13 | 997.73 ± 0.89 | +169.6σ "
+          "**> 2σ** |", "- joined from other experiment directories: SAC "
+          "(`../../h200-2026-12-25/table2-sac/sac/`)", "= 997.89; f·R* = 947.99")
+    assert "Efficiency not computed" not in joined
+    text = _doc("results.md")
+    _says(text,
+          "| SAC | ×1 | ×1.00 (T = 70k) | 8443.93 ± 696.47 | 124,283.78 ± 59,605.58 | "
+          "996.51 ± 1.93 |",
+          "Ours, **complete**: all six parts, each to 1M, four on H200s and two on H100s",
+          "--join docs/runs/h100-2026-12-25/table2 --join docs/runs/h200-2026-12-25/table2-sac`",
+          "R* is SAC's seed-mean return at 880k, 997.89, so f·R* = 947.99",
+          "SAAC-MSD reaches f·R* after SAC, not before (×0.88 against ×1.19), TQC and TQC-CVaR "
+          "much later (×0.44 and ×0.50 against ×0.97 and ×1.03), and the failures, 10.1 to 25.1 "
+          "times the paper's, are ordered TQC < TQC-CVaR < SAAC-MSD < SAC where the paper has "
+          "SAAC-MSD < TQC-CVaR < TQC < SAC, no pair of ours apart beyond noise",
+          "SAC's seed mean first reaches f·R* = 947.99 at 70k (956.1, after 942.9 at 60k), "
+          "SAAC-MSD's at 80k (956.0, after 941.9 at 70k): ×0.88",
+          "efficiency lies between ×0.76 and ×0.99 (61/80 to 70/71), under ×1 either way",
+          "SAC's T stays 70k but without seed 1 (60k), and SAAC-MSD's stays 80k but without "
+          "seed 0 or 1 (70k)",
+          "TQC's seed mean is 934.4 at 100k and 944.7 at 120k, under f·R* until 160k; without "
+          "any one seed its T is 100k to 160k (×0.44 to ×0.70). TQC-CVaR's is 940.5 at 110k; "
+          "without any one seed 110k or 140k (×0.50 or ×0.64). Both reach 990 later than SAC "
+          "does (220k and 190k, against 100k), and SAAC-MSD at 130k",
+          "Ours are TQC < TQC-CVaR < SAAC-MSD < SAC (83,418.78, 90,099.78, 116,087.11, "
+          "124,283.78)",
+          "against SAC, TQC's are 0.671 times (Welch's t -1.47, p = 0.16), TQC-CVaR's 0.725 "
+          "times (t -1.25, p = 0.23) and SAAC-MSD's 0.934 times (t -0.35, p = 0.73). The paper's "
+          "SAAC-MSD has 0.549 times its SAC's failures; at our SAC's mean that ratio gives "
+          "-56,095, just inside the 95 % interval on our difference (-59,646 to +43,252)",
+          "+166.3σ for SAC, +107.6σ for TQC, +77.7σ for TQC-CVaR and +169.6σ for SAAC-MSD",
+          "At c = 0.7 it has 124,283.78 ± 59,605.58 training failures per seed, 14.7 times the "
+          "paper's 8,443.93 ± 696.47 (the report flags the row at +166.3σ, in the paper's σ): "
+          "12.4 % of the training steps, all of them upright-constraint violations, its seeds "
+          "21,078 to 232,528, so the lowest, seed 7, is 2.50 times the paper's mean, and a 95 % "
+          "t-interval of 75,688 to 172,880 per seed",
+          "give 120,811.22 ± 58,412.19, 0.972 of the count at 0.7",
+          "102 of the seeds' 10k chunks, in eight of the nine seeds, add over 5,000 failures "
+          "each and hold 75.1 % of all the failures; 22 add 10,000, in six seeds (seed 6 from "
+          "260k to 300k and from 450k to 500k); seed 7's largest chunk adds 2,100",
+          "Six seeds (0, 1, 3, 4, 5 and 8) have a run that ends at 200k, begun from 150k to "
+          "180k, so that by 200k each seed has 34,898 on average, 28.1 % of all its failures",
+          "By 100k each seed has 9,482.89 on average (TQC's 9 seeds: 8,274.56; SAAC-MSD's: "
+          "12,024), by 300k 50,611.11 (SAAC-MSD's 38,499.11), by 610k 100,536.67 (SAAC-MSD's "
+          "103,656.89), and from 700k to 1M 12,765.11 more",
+          "first passes 950 at 70k and 990 at 100k, falls to 534.0 at 170k as those runs begin, "
+          "and from 700k on stays at 891.5 or more; the final return is 996.51 ± 1.93, every "
+          "seed at 993.4 to 999.2 with no failing step in its evaluation at 1M, and the last "
+          "five evaluations' seed means average 979.1",
+          "Its alpha falls from 0.513 at 10k to 0.0030 at 100k and 0.00079 at 1M",
+          "and here too, 0.934 times table2's SAC (Welch's t -0.35; above), so this excess is "
+          "the task's in our layout, not SAAC-MSD's",
+          "Table 2's SAC fails 14.7 times as often as the paper's (above), so the excess is not a "
+          "finding about TQC",
+          "the parts of eighteen sessions have run, twelve on an NVIDIA H200 and six on an "
+          "NVIDIA H100",
+          "and table2's SAC alone, 9 seeds, to the full 1M on an H200, then timed to 30k "
+          "(2026-12-25, session 62; `docs/runs/h200-2026-12-25/table2-sac/` and `chunks/` beside "
+          "it)",
+          "Table 2 is complete, its six parts, TQC's 9 seeds, its blocks from sessions 51 and 54, "
+          "SAAC-MSD's 9 seeds, from session 55, TQC-CVaR's 9 seeds, its blocks from sessions 57 "
+          "and 56, and SAC's 9 seeds, from session 62, joined;",
+          "Table 2 is complete: its SAC, TQC, TQC-CVaR and SAAC-MSD rows, 9 seeds each, fail "
+          "14.7, 10.1, 14.3 and 25.1 times the paper's counts, where the paper orders them "
+          "SAAC-MSD < TQC-CVaR < TQC < SAC: ours are TQC < TQC-CVaR < SAAC-MSD < SAC, no pair "
+          "apart beyond noise (SAAC-MSD's 0.934 times SAC's, Welch's t -0.35)",
+          "and its efficiencies are ×0.44 (TQC), ×0.50 (TQC-CVaR) and ×0.88 (SAAC-MSD) against "
+          "the paper's ×0.97, ×1.03 and ×1.19, no method reaching f·R* before SAC",
+          "![Fig. 3, ours: evaluation return, SAC's (session 62), TQC's (sessions 51 and 54), "
+          "TQC-CVaR's (57 and 56) and SAAC-MSD's (55) 9 seeds](runs/h200-2026-12-22/table2/"
+          "return.png)")
+    assert "n/a (SAC not run) | 8297.63" not in text and "lacks only SAC" not in text
+
+
+def test_session62_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 62 section and Table 2's part-by-part table (now whole),
+    and docs/results.md's session 62 row, bullet, machines kept and plan: the calls' costs
+    (table2-sac/call.log: a failed try of 181 s, then 633 + 477 + 418 + 2, 89 s left; a start
+    of about 85 s); the run against the plan (session 48's 30k rows on an H100: 105 + 99 x
+    5.49 + 151 = 800 s; 188 s over it, split three ways), its chunks over the run, its time
+    outside the chunks against session 55's and 61's H200 parts; the device time (1,110 s),
+    1,025 s beyond the start, and after a slow start; the calls' waits against the run's end
+    (about 1,010 s); the timing run to 30k on the same H200 against the 1M run's first chunks
+    and session 48's; table3's SAC planned from this run; the six parts' totals."""
+    d, c48, c62 = (ROOT / "docs/runs" / x for x in (
+        S62, "h100-2026-12-21/chunks", "h200-2026-12-25/chunks"))
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([181, 633, 477, 418, 2], 89,
+                                                [547.7, 471.5, 410.0])
+    log = (d / "call.log").read_text()
+    assert ("timeout_s 480" in log and "RUN_TIMEOUT=450" in log
+            and 1_800 - sum(cost[:3]) - 29 == 480
+            and (d / "card.txt").read_text() == "NVIDIA H200\n" and "sent 07:51:46" in log
+            and "at once, 07:54:52" in log and "by\n# 07:54:48" in log)
+    start = _start(S62)  # the second try started the machine
+    block, block55 = _tqc_block(S62, "", "sac", calls=2), _tqc_block(S55, "", "saac-msd", calls=2)
+    count, wall, setup, end, train = block
+    ch = _chunks_at(train)
+    assert _chunk_stats(ch) == (6.09, 5.91, 7.59, 99, 120_000, 1.5, 0.28, 0.61)
+    assert _block_times(block, block55) == (
+        ([6.14, 6.06], 6.02, 6.2, 1.026), (140.3, 746.0, 901.4, 988, 86.6, 155.3, 16.47),
+        [-181.3, 17.7, 25.2, 43.4])
+    # the plan: session 48's table2 SAC to 30k on an H100, as docs/benchmarks.md rounds it
+    r48 = _csv_rows(c48 / "table2-sac-sac.csv")
+    count48 = _runner_seconds(c48 / "chunks-table2-sac.log", "table2", "sac")
+    first48, chunk48 = _time_s(r48, 10_000), statistics.mean(_chunks_at(r48).values())
+    after48 = count48 - _time_s(r48, 30_000)
+    plan = (round(first48, 1), round(chunk48, 2), round(after48))
+    assert (plan, round(plan[0] + 99 * plan[1] + plan[2])) == ((105.1, 5.49, 151), 800)
+    assert (count - 800, round(_span(block) - 99 * plan[1], 1),
+            round(_time_s(train, 10_000) - plan[0], 1), round(setup + end - plan[2], 1),
+            round(_span(block), 1), round(setup + end, 1),
+            round(statistics.median(ch.values()) / chunk48, 2)) == (
+        188, 62.2, 35.2, 91.0, 605.7, 242.0, 1.11)
+    b61 = _tqc_block(S61, "", "saac-msd")
+    assert (round(_outside(block), 1), round(_outside(block) - _outside(block55), 1),
+            round(round(_outside(b61), 1) - round(_outside(block), 1), 1)) == (382.3, 86.3, 159.0)
+    stamp, started = _stamps(d, "sac")
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("07:56:22", "07:58:05", 103)
+    assert _driver_times(d, stamp, 2) == ([543, 471], [6], [0, 549])
+    assert ("summary.json is dated 08:13:12, eval.jsonl 08:12:42 and train.csv's 1M row "
+            "08:10:37") in " ".join(line.lstrip("# ") for line in log.splitlines())
+    ended = _clock("08:13:12") - _clock(stamp)
+    assert (ended, 0 < ended - 549 < 471, _clock("08:12:42") - _clock("08:10:37"),
+            _clock("08:13:12") - _clock("08:12:42")) == (1_010, True, 125, 30)
+    # device time, beyond the start, after a slow one, against the plan's higher projection
+    held = sum(_machine_costs(S62)[0][:2])
+    beyond = _device_beyond_start(S62, calls=2)
+    count61, held61 = b61[0], _table3_part(S61, "", "saac-msd")[2]
+    high = 800 + _outside(b61) - _outside(block55) + held61 - count61 - _start(S61)
+    assert (round(start), held, round(held / 60, 1), held - count, round(beyond),
+            round(beyond + _start(S53)), round((beyond + _start(S53)) / 60), round(high),
+            sum(_machine_costs(S62)[0][:3])) == (
+        85, 1_110, 18.5, 122, 1_025, 1_197, 20, 1_101, 1_528)
+    # table3's SAC, planned as this run, and with session 61's time outside the chunks
+    longer = beyond + _outside(b61) - _outside(block)
+    assert (round(longer), round(longer + _start(S53))) == (1_184, 1_356)
+    assert round(longer + _start(S53)) < 1_290 + 85  # the plan's lowest, after a start like 62's
+    # the timing run to 30k on the same H200, against the 1M run's first chunks and session 48's
+    r62 = _csv_rows(c62 / "table2-sac-sac.csv")
+    wall62 = json.loads((c62 / "table2-sac-sac.summary.json").read_text())["wall_time_s"]
+    count62 = _runner_seconds(c62 / "chunks-table2-sac.log", "table2", "sac")
+    proc = lambda p: int(re.search(r"rc 0, (\d+) s for the process", p.read_text())[1])
+    ch62 = _chunks_at(r62)
+    assert ((c62 / "card.txt").read_text(), round(_time_s(r62, 10_000), 1),
+            [round(x, 2) for x in ch62.values()], [round(ch[s], 2) for s in ch62],
+            round(sum(ch62.values()) / sum(ch[s] for s in ch62), 2),
+            round(sum(ch62.values()) / sum(_chunks_at(r48).values()), 2), round(wall62, 1),
+            count62, proc(c62 / "chunks-table2-sac.log"), count48,
+            proc(c48 / "chunks-table2-sac.log"), round(count62 - wall62, 1),
+            round(wall62 - _time_s(r62, 30_000), 1)) == (
+        "NVIDIA H200\n", 148.7, [5.38, 5.39], [5.91, 5.95], 0.91, 0.98, 281.0, 382, 393, 267,
+        274, 101.0, 121.5)
+    # the six parts' totals
+    parts = [(*_tqc_block(S51, "seeds-0-4")[:2], sum(_machine_costs(S51)[0][:3])),
+             (*_tqc_block(S54, "seeds-5-8")[:2], sum(_machine_costs(S54)[0][:3])), _s55_part(),
+             (*_tqc_block(S56, "seeds-5-8", "tqc-cvar")[:2], sum(_machine_costs(S56)[0][:3])),
+             (*_tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)[:2],
+              sum(_machine_costs(S57)[0][:4])), (count, wall, held)]
+    assert _parts_total(parts) == (8_130, 135.5, 7578.9, 8_718, 145.3)
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 6.09 s (5.91, 7.59; 99): 0.61 ms per env step | 5.49 s (5.47, 5.51; 2) | "
+                 "7.94 s (7.79, 9.19; 99) |", "| 140.3 s | 105.1 s | 122.6 s |",
+          "| 86.6 s / 155.3 s | 151 s, the two together | 61.5 s / 111.9 s |",
+          "| 746.0 s / 901.4 s / 988 s | 800 s projected | 909.6 s / 1,021.5 s / 1,083 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | | 74 s |",
+          "| 1,110 s (18.5 min) in two calls, after a start and transfers of about 85 s | | "
+          "1,180 s in two calls, after about 70 s |",
+          "The run took 988 s of the runner's time, 16.47 min, 188 s over the plan's 800 s: the "
+          "chunks took 62.2 s more (605.7 s from the 10k row to the 1M row, against 99 x 5.49 "
+          "s), the first row came 35.2 s later (140.3 s against 105.1 s) and the time after the "
+          "last row took 91.0 s more (242.0 s against 151 s: the setup 86.6 s and the end 155.3 "
+          "s)",
+          "6.14 s to 500k and 6.06 s after, each 100k stretch's median 6.02 to 6.20 s, the median "
+          "chunk 1.026 times the first two (5.91 and 5.95 s); they took 1.11 times session 48's "
+          "two on an H100",
+          "was 382.3 s against 296.0 s, 86.3 s more, and against session 61's table3 SAAC-MSD on "
+          "another 541.3 s, 159.0 s less",
+          "(7.59 s, 1.50 s over the median, the next slowest 0.28 s over it)",
+          "The device counted 633 s for the first call's 547.7 s of command, so the start and the "
+          "transfers took about 85 s, then 477 s for the second's 471.5 s: 1,110 s from the "
+          "machine's start, 18.5 min, 122 s beyond the runner's count",
+          "to 549 s (543 + 6 s)", "the last evaluation was written 125 s after the 1M row and "
+          "`summary.json` 30 s after that",
+          "The part needed 1,025 s beyond its start, so about 1,197 s (20 min) after a start "
+          "as slow as session 53's",
+          "its first row came at 148.7 s of the trainer's clock, its chunks at 20k and 30k took "
+          "5.38 and 5.39 s, 0.91 times the 1M run's first two on this card and 0.98 times "
+          "session 48's two on an H100, and its `summary.json` gave 281.0 s, the runner 382 s "
+          "and the process 393 s, against session 48's 267 s and 274 s on an H100: 119 s more "
+          "for the process, all of it outside the chunks (the setup 101.0 s, the end after the "
+          "30k row 121.5 s)",
+          "| SAC alone (session 62) | NVIDIA H200 | 988 s | 901.4 s | 1,110 s |",
+          "| the six | | 8,130 s (135.5 min) | 7,578.9 s | 8,718 s (145.3 min) |",
+          "Table 2 is complete: 8,130 s of the runner's time over six sessions, four parts on "
+          "H200s and two on H100s.")
+    text = _doc("results.md")
+    _says(text, "| 62 (2026-12-25) | 1, 07:54 UTC: 1 H200 (181 s); 181 s | 0 | table2's SAC alone "
+                "to 1M (an H200 to a call naming `nvidia-h200`, 07:54-08:13, started with 27.0 "
+                f"min left; two calls, {held:,} s), then table2's SAC chunk times to 30k (one "
+                f"call, {cost[3]} s); {1_800 - sum(cost)} s left |",
+          "session 61's H200 its three, 1,458 s, and session 62's H200 its three, 1,528 s)",
+          "went to `nvidia-h200` at 07:51:46 with 1,800 s left and failed in 181 s, both legs",
+          f"With the {1_800 - cost[0]:,} s left, under the block's 1,709 s and inside the plan's "
+          "900 to 1,708 s", "went to `nvidia-h200` at once, at 07:54:52, and started an H200",
+          f"it cost {cost[1]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s",
+          f"cost {cost[2]} s and saw the run end at 1M after {count:,} s of the runner's time, "
+          f"about {ended:,} s after the driver started it",
+          f"{held:,} s from the machine's start",
+          f"which cost {cost[3]} s for its {walls[2]} s of command and ended, rc 0, 393 s into "
+          "the process",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "The part took 988 s of the runner's time, 188 s over session 48's projection of 800 s "
+          "and 57 s under the 1,045 s that session 61's time outside the chunks gave",
+          "It needed 1,025 s beyond its start, where the plan's higher projection had about "
+          "1,101 s, so about 1,197 s after a start as slow as session 53's.",
+          "Session 62's SAC of table2, on an H200, took 988 s of the runner's time, 188 s over "
+          "session 48's projection of 800 s (its chunk 6.09 s, 1.11 times session 48's 5.49 s "
+          "on an H100, and its time outside the chunks 382.3 s",
+          "and 1,110 s (18.5 min) of device time in two calls after a start of about 85 s, 1,025 "
+          "s beyond it, so about 1,197 s (20 min) after a start as slow as session 53's. Its "
+          "run ended about 1,010 s after the driver started it, inside the second call's wait.",
+          "so two remain, both table3's, its SAC and TQC-CVaR's block of seeds 5 to 8.",
+          "with 1,290 to 1,708 s (21.5 to 28.5 min), table3's SAC (`bash tools/gpu_detached.sh "
+          "table3 --methods sac --no-report`, two calls, the second with `WAIT_S=575`",
+          "about 988 s of the runner's time and 1,025 s of device time beyond its start, about "
+          "1,110 s after a start like session 62's and 1,197 s after a slow one, or, should its "
+          "time outside the chunks run 159 s over as session 61's did on its H200, about 1,184 s "
+          "beyond its start and 1,356 s after a slow one",
+          "with 480 s or more left on the warm machine, the timing run below with its "
+          "`RUN_TIMEOUT` of 450 s",
+          "and session 62's second an H200 that ran table2's SAC to 1M (its bullet), which "
+          "completes Table 2;",
+          "`SPECS=\"table3 sac 30000 9\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh`, "
+          "table3's SAC with a row every 10k as its part logs",
+          "whose one timing run, session 48's to 30k, ran on an H100 in 263 s, where session "
+          "62's table2 SAC to 30k took 393 s on an H200, 119 s over session 48's 274 s on an "
+          "H100", "The last four ran in sessions 62, 56, 55 and 54.",
+          "logged its first row at 148.7 s of the trainer's clock and stepped at 5.38 and 5.39 s "
+          "a 10k chunk, 0.91 times the 1M run's first two chunks on that card (5.91 and 5.95 s), "
+          "and ended 393 s into the process",
+          "59, 60, 61 and 62 have run a part",
+          "which kept its three calls, and so did session 62's).")
+    assert "with 900 to 1,708 s (15 to 28.5 min), table2's SAC" not in text
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
@@ -4841,7 +5192,7 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000,
     f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000,
     f"{S59}/tqc-cvar/seeds-0-4": 120_000, f"{S60}/tqc/seeds-5-8": 120_000,
-    f"{S61}/saac-msd": 120_000}
+    f"{S61}/saac-msd": 120_000, f"{S62}/sac": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
@@ -4887,30 +5238,31 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 18
+    assert len(over) == len(GPU_RUNS) == 19
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
-                  120_000: {("table1", "saac-cvar"), ("table2", "tqc"), ("table2", "tqc-cvar"),
+                  120_000: {("table1", "saac-cvar"), ("table2", "sac"), ("table2", "tqc"),
+                            ("table2", "tqc-cvar"),
                             ("table2", "saac-msd"), ("table3", "tqc"), ("table3", "tqc-cvar"),
                             ("table3", "saac-msd")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
             round(max(second), 2)) == (0.88, 2.73, 10, 34, 0.39)
-    assert [round(x, 2) for x in sorted(over)[-4:-1]] == [1.47, 2.13, 2.19]
+    assert [round(x, 2) for x in sorted(over)[-4:-1]] == [1.5, 2.13, 2.19]  # 1.50: 62's SAC
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the eighteen GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the nineteen GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
-          "table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC, TQC-CVaR "
+          "table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's TQC, TQC-CVaR "
           "and SAAC-MSD.",
           "It is 0.88 to 2.73 s (10 to 34 %) over its run's median chunk (2.73 s in session 61's "
           "SAAC-MSD, 2.19 s in session 57's TQC-CVaR block and 2.13 s in session 60's TQC block, "
-          "0.88 to 1.47 s in the others), where each run's next slowest is at most 0.39 s over it",
+          "0.88 to 1.50 s in the others), where each run's next slowest is at most 0.39 s over it",
           "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
-          "for table1's SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD and table3's TQC, "
+          "for table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's TQC, "
           "TQC-CVaR and SAAC-MSD, which save none and have no step-0 evaluation, it is the 10k "
           "one, at 110k, "
           "read in the chunk that ends at 120k",
@@ -5126,12 +5478,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     nvidia-h200) started an H100 that kept its six calls, session 57's one that kept its
     four, session 58's one that kept its three and session 59's one that kept its three;
     session 60's first started an H200 that kept its three; session 61's first failed and its
-    second started an H200 that kept its three.
+    second started an H200 that kept its three, and so did session 62's.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 62)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 63)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     none = (48, 50, 51, 54, 56, 57, 58, 59, 60)  # sessions with no failed start
     assert [(n, pools) for k, n, pools in stretches if k in none] == [(0, [])] * len(none)
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
@@ -5141,10 +5493,11 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         (6, [(3, "H100", "90 s each"), (3, "H200", "180 s each")])]
     assert [(n, pools) for k, n, pools in stretches if k == 55] == [
         (2, [(2, "H200", "91 s, 90 s")])]
-    assert [(n, pools) for k, n, pools in stretches if k == 61] == [(1, [(1, "H200", "181 s")])]
+    assert [(n, pools) for k, n, pools in stretches if k in (61, 62)] == [
+        (1, [(1, "H200", "181 s")])] * 2
     starts = {"H100": [15, 47],  # a try each
               "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60,
-                       61]}
+                       61, 62]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -5166,12 +5519,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.2f} from session 28 on and {ps[0]:.2f} from 13 on" in para
     assert max(ps) < 0.05 and "both starting points under 0.05 since session 58" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (19, 169)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (20, 171)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 21)
-    assert ("So four of the twenty-one machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 22)
+    assert ("So four of the twenty-two machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -5182,7 +5535,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, and "
             "session 56's first, at 30 min, did, and so did session 57's, and session 58's, and "
             "session 59's, and session 60's, an H200, and session 61's first, at 30 min, did not, "
-            "and its second, at 27.0 min, did, an H200") in para
+            "and its second, at 27.0 min, did, an H200, and so did session 62's") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
