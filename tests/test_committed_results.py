@@ -4850,7 +4850,8 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
     begun = {i: min(s for s in range(10_000, 200_001, 10_000)
                     if all((t, i) in burst for t in range(s, 200_001, 10_000))) - 10_000
              for i in range(9) if (200_000, i) in burst}  # the runs that end at 200k
-    assert begun == {0: 180_000, 1: 160_000, 3: 160_000, 4: 150_000, 5: 160_000, 8: 170_000}
+    assert (begun, [i for i in begun if (210_000, i) in burst]) == (
+        {0: 180_000, 1: 160_000, 3: 160_000, 4: 150_000, 5: 160_000, 8: 170_000}, [])
     by = lambda s: statistics.mean(_fails(train, s))
     assert (round(by(100_000), 2), by(200_000), round(100 * by(200_000) / by(1_000_000), 1),
             round(by(300_000), 2), round(by(610_000), 2),
@@ -4971,8 +4972,9 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
           "102 of the seeds' 10k chunks, in eight of the nine seeds, add over 5,000 failures "
           "each and hold 75.1 % of all the failures; 22 add 10,000, in six seeds (seed 6 from "
           "260k to 300k and from 450k to 500k); seed 7's largest chunk adds 2,100",
-          "Six seeds (0, 1, 3, 4, 5 and 8) have a run that ends at 200k, begun from 150k to "
-          "180k, so that by 200k each seed has 34,898 on average, 28.1 % of all its failures",
+          "Six seeds (0, 1, 3, 4, 5 and 8) have a run that ends at 200k, its first chunk ending "
+          "at 160k to 190k, so that by 200k each seed has 34,898 on average, 28.1 % of all its "
+          "failures",
           "By 100k each seed has 9,482.89 on average (TQC's 9 seeds: 8,274.56; SAAC-MSD's: "
           "12,024), by 300k 50,611.11 (SAAC-MSD's 38,499.11), by 610k 100,536.67 (SAAC-MSD's "
           "103,656.89), and from 700k to 1M 12,765.11 more",
@@ -4981,8 +4983,10 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
           "seed at 993.4 to 999.2 with no failing step in its evaluation at 1M, and the last "
           "five evaluations' seed means average 979.1",
           "Its alpha falls from 0.513 at 10k to 0.0030 at 100k and 0.00079 at 1M",
-          "and here too, 0.934 times table2's SAC (Welch's t -0.35; above), so this excess is "
-          "the task's in our layout, not SAAC-MSD's",
+          "and here table2's SAC shows the same excess, 14.7 times the paper's, SAAC-MSD's 0.934 "
+          "times it (Welch's t -0.35; above), so most of this excess is not SAAC-MSD's",
+          "(without seed 0 or 1 it draws level, ×1.00)",
+          "so it trains much as SAC thereafter, which may be why it fails about as SAC does",
           "Table 2's SAC fails 14.7 times as often as the paper's (above), so the excess is not a "
           "finding about TQC",
           "the parts of eighteen sessions have run, twelve on an NVIDIA H200 and six on an "
@@ -5047,6 +5051,7 @@ def test_session62_times_and_calls_from_the_committed_logs():
         188, 62.2, 35.2, 91.0, 605.7, 242.0, 1.11)
     b61 = _tqc_block(S61, "", "saac-msd")
     assert (round(_outside(block), 1), round(_outside(block) - _outside(block55), 1),
+            # the docs' 159.0 s is the difference of their rounded 541.3 and 382.3 s
             round(round(_outside(b61), 1) - round(_outside(block), 1), 1)) == (382.3, 86.3, 159.0)
     stamp, started = _stamps(d, "sac")
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("07:56:22", "07:58:05", 103)
@@ -5067,8 +5072,13 @@ def test_session62_times_and_calls_from_the_committed_logs():
         85, 1_110, 18.5, 122, 1_025, 1_197, 20, 1_101, 1_528)
     # table3's SAC, planned as this run, and with session 61's time outside the chunks
     longer = beyond + _outside(b61) - _outside(block)
-    assert (round(longer), round(longer + _start(S53))) == (1_184, 1_356)
-    assert round(longer + _start(S53)) < 1_290 + 85  # the plan's lowest, after a start like 62's
+    assert (round(longer), round(longer + _start(S53)), round(longer + start)) == (
+        1_184, 1_356, 1_269)
+    assert (held < 1_290, round(longer + start) <= 1_290 < round(longer + _start(S53)),
+            round(beyond + _start(S53)) <= 1_290, round(longer + _start(S53)) <= 1_708) == (
+        True, True, True, True)  # the plan's 1,290 to 1,708 s: at the low end, as it says
+    r3 = _csv_rows(c48 / "table3-sac-sac.csv")  # table3's SAC chunk is table2's (session 48)
+    assert (round(statistics.mean(_chunks_at(r3).values()), 2), round(chunk48, 2)) == (5.43, 5.49)
     # the timing run to 30k on the same H200, against the 1M run's first chunks and session 48's
     r62 = _csv_rows(c62 / "table2-sac-sac.csv")
     wall62 = json.loads((c62 / "table2-sac-sac.summary.json").read_text())["wall_time_s"]
@@ -5101,9 +5111,9 @@ def test_session62_times_and_calls_from_the_committed_logs():
           "1,180 s in two calls, after about 70 s |",
           "The run took 988 s of the runner's time, 16.47 min, 188 s over the plan's 800 s: the "
           "chunks took 62.2 s more (605.7 s from the 10k row to the 1M row, against 99 x 5.49 "
-          "s), the first row came 35.2 s later (140.3 s against 105.1 s) and the time after the "
-          "last row took 91.0 s more (242.0 s against 151 s: the setup 86.6 s and the end 155.3 "
-          "s)",
+          "s), the first row came 35.2 s later (140.3 s against 105.1 s) and the rest of the "
+          "runner's count, the setup before the clock and the end after the last row, took 91.0 s "
+          "more (242.0 s against 151 s: 86.6 s and 155.3 s)",
           "6.14 s to 500k and 6.06 s after, each 100k stretch's median 6.02 to 6.20 s, the median "
           "chunk 1.026 times the first two (5.91 and 5.95 s); they took 1.11 times session 48's "
           "two on an H100",
@@ -5136,6 +5146,10 @@ def test_session62_times_and_calls_from_the_committed_logs():
           "went to `nvidia-h200` at 07:51:46 with 1,800 s left and failed in 181 s, both legs",
           f"With the {1_800 - cost[0]:,} s left, under the block's 1,709 s and inside the plan's "
           "900 to 1,708 s", "went to `nvidia-h200` at once, at 07:54:52, and started an H200",
+          "planned as session 62's table2 SAC, since session 48's table3 SAC chunk was table2's "
+          "(5.43 s against 5.49 s, on one H100)",
+          "so at the low end, 1,290 s, it fits a start like session 62's with either time outside "
+          "the chunks (1,110 s or 1,269 s) but a slow start only with this run's",
           f"it cost {cost[1]} s for its {walls[0]} s of command, so the start and the transfers "
           f"took about {round(start)} s",
           f"cost {cost[2]} s and saw the run end at 1M after {count:,} s of the runner's time, "
@@ -5176,6 +5190,7 @@ def test_session62_times_and_calls_from_the_committed_logs():
           "59, 60, 61 and 62 have run a part",
           "which kept its three calls, and so did session 62's).")
     assert "with 900 to 1,708 s (15 to 28.5 min), table2's SAC" not in text
+    assert 900 < 1_800 - cost[0] < 1_709  # the plan's range that the second try met
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
