@@ -253,6 +253,11 @@ def _by_step(rows: list[dict]) -> dict[int, dict]:
     return {r["env_steps"]: r for r in rows}
 
 
+def _differs(cfg: dict, other: dict) -> set[str]:
+    """The keys whose values differ between two runs' configs (absent counts as None)."""
+    return {k for k in cfg.keys() | other.keys() if cfg.get(k) != other.get(k)}
+
+
 def _mean_sd(v: list[float]) -> tuple[float, float]:
     """Mean and standard deviation across seeds (ddof = 0, as the report), to 2 places."""
     return round(statistics.mean(v), 2), round(statistics.pstdev(v), 2)
@@ -1819,10 +1824,7 @@ def _s55_part() -> tuple[int, float, int]:
     """Session 55's table2 SAAC-MSD part (two calls to 1M after its failed tries): the
     runner's count, `summary.json`'s wall time and its device time from the machine's start
     (call.log's third and fourth costs)."""
-    d = ROOT / "docs/runs" / S55
-    return (_runner_seconds(d / "call2.log", "table2", "saac-msd"),
-            json.loads((d / "saac-msd/summary.json").read_text())["wall_time_s"],
-            sum(_machine_costs(S55)[0][:2]))
+    return _part_row(S55, "", "saac-msd", calls=2)
 
 
 def _one_program_on(exp: pathlib.Path, logs: str, card: str) -> None:
@@ -1873,8 +1875,7 @@ def test_session51_tqc_block_row_and_its_course_from_the_committed_logs(tmp_path
     cfg, train, ev = _run(f"{S51}/tqc/seeds-0-4")
     want = json.loads(json.dumps(dataclasses.asdict(protocols.configs(
         "table2", methods=["tqc"], seeds=5, first_seed=0, results="/tmp/res")["tqc"])))
-    assert {k for k in cfg.keys() | want.keys() if cfg.get(k) != want.get(k)} == {
-        "checkpoint_interval", "env_overrides"}
+    assert _differs(cfg, want) == {"checkpoint_interval", "env_overrides"}
     assert (cfg["checkpoint_interval"], cfg["env_overrides"], want["env_overrides"]) == (
         1_000_000, {}, [])  # gpu_detached.sh's end-only checkpoint; no overrides either way
     assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["num_envs"], cfg["task"]) == (
@@ -2196,12 +2197,13 @@ def _session_row(k: int, what: str, card: str, span: str, cost: list[int]) -> st
             f"s); {1_800 - sum(cost)} s left |")
 
 
-def _table3_part(exp: str, part: str, method: str = "tqc") -> tuple[int, float, int]:
-    """A table3 part's row in docs/benchmarks.md's part-by-part table (``_parts_total``'s
-    tuple): the runner's count, summary.json's wall time and the device time of its three
-    calls from the machine's start (call.log)."""
-    count, wall, *_ = _tqc_block(exp, part, method)
-    return count, wall, sum(_machine_costs(exp)[0][:3])
+def _part_row(exp: str, part: str, method: str = "tqc", calls: int = 3) -> tuple[int, float, int]:
+    """A part's row in docs/benchmarks.md's part-by-part tables (``_parts_total``'s tuple), of
+    a part run in ``calls`` calls on one machine (``_tqc_block``): the runner's count,
+    summary.json's wall time and the device time of those calls from the machine's start
+    (call.log)."""
+    count, wall, *_ = _tqc_block(exp, part, method, calls)
+    return count, wall, sum(_machine_costs(exp)[0][:calls])
 
 
 def _bullet_calls(cost: list[int], walls: list[float], count: int, ended: int) -> list[str]:
@@ -2342,8 +2344,7 @@ def test_session54_tqc_row_and_its_blocks_from_the_committed_logs():
     cfg51, train51, ev51 = _run(f"{S51}/tqc/seeds-0-4")
     cfg53, train53, ev53 = _run(f"{S53}/tqc/seeds-5-8")
     assert cfg == cfg53
-    assert {k for k in cfg.keys() | cfg51.keys() if cfg.get(k) != cfg51.get(k)} == {
-        "run_dir", "seed", "seeds"}
+    assert _differs(cfg, cfg51) == {"run_dir", "seed", "seeds"}
     assert (cfg["seed"], cfg["seeds"], max(train), max(ev), len(train)) == (
         5, 4, 1_000_000, 1_000_000, 100)
     _one_program_on(d, "tqc/seeds-5-8", "NVIDIA H200")
@@ -2599,8 +2600,7 @@ def test_session55_saac_msd_row_and_its_course_from_the_committed_logs():
     d = ROOT / "docs/runs" / S55
     cfg, train, ev = _run(f"{S55}/saac-msd")
     cfg1 = _run("h200-2026-12-20/table1-saac-msd/saac-msd")[0]
-    assert {k for k in cfg.keys() | cfg1.keys() if cfg.get(k) != cfg1.get(k)} == {
-        "run_dir", "task", "eval_obs_steps"}
+    assert _differs(cfg, cfg1) == {"run_dir", "task", "eval_obs_steps"}
     assert (cfg["task"], cfg["eval_obs_steps"], cfg["beta_rule"], cfg["num_envs"], cfg["seeds"],
             max(train), max(ev), len(train)) == (
         "quadruped_upright_walk", [], "paper", 100, 9, 1_000_000, 1_000_000, 100)
@@ -2900,8 +2900,7 @@ def test_session56_tqc_cvar_row_and_its_course_from_the_committed_logs():
     d = ROOT / "docs/runs" / S56
     cfg, train, ev = _run(f"{S56}/tqc-cvar/seeds-5-8")
     cfg54, train54, _ = _run(f"{S54}/tqc/seeds-5-8")
-    assert {k for k in cfg.keys() | cfg54.keys() if cfg.get(k) != cfg54.get(k)} == {
-        "run_dir", "variant"}
+    assert _differs(cfg, cfg54) == {"run_dir", "variant"}
     assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"], max(train),
             max(ev), len(train)) == ("tqc-cvar", 5, 4, [], 1_000_000, 1_000_000, 100)
     _one_program_on(d, "tqc-cvar/seeds-5-8", "NVIDIA H100 80GB HBM3")
@@ -3255,10 +3254,8 @@ def test_session57_tqc_cvar_rows_and_their_course_from_the_committed_logs():
     cfg, train, ev = _run(f"{S57}/tqc-cvar/seeds-0-4")
     cfg51, train51, _ = _run(f"{S51}/tqc/seeds-0-4")
     cfg56, train56, ev56 = _run(f"{S56}/tqc-cvar/seeds-5-8")
-    assert {k for k in cfg.keys() | cfg51.keys() if cfg.get(k) != cfg51.get(k)} == {
-        "run_dir", "variant"}
-    assert {k for k in cfg.keys() | cfg56.keys() if cfg.get(k) != cfg56.get(k)} == {
-        "run_dir", "seed", "seeds"}
+    assert _differs(cfg, cfg51) == {"run_dir", "variant"}
+    assert _differs(cfg, cfg56) == {"run_dir", "seed", "seeds"}
     assert (cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"], max(train),
             max(ev), len(train)) == ("tqc-cvar", 0, 5, [], 1_000_000, 1_000_000, 100)
     _one_program_on(d, "tqc-cvar/seeds-0-4", "NVIDIA H100 80GB HBM3")
@@ -3558,7 +3555,7 @@ def _table3_block(logs: str, ref: str, differ: set, method: str, first: int = 0,
     default), one seed block [first, seeds]. Returns its config, train rows and evaluations."""
     cfg, train, ev = _run(logs)
     cfg_ref = _run(ref)[0]
-    assert {k for k in cfg.keys() | cfg_ref.keys() if cfg.get(k) != cfg_ref.get(k)} == differ
+    assert _differs(cfg, cfg_ref) == differ
     assert (cfg["task"], cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"],
             max(train), max(ev), min(ev), len(train)) == (
         "quadruped_joint_walk", method, first, seeds, [], 1_000_000, 1_000_000, 10_000, 100)
@@ -4052,7 +4049,7 @@ def test_session59_times_and_calls_from_the_committed_logs():
           "session 53's H200)",
           "| TQC-CVaR, seeds 0-4 (session 59) | NVIDIA H100 80GB HBM3 | 1,571 s | 1,497.1 s | "
           "1,639 s |")
-    assert _parts_total([_table3_part(S58, "seeds-0-4"), _table3_part(S59, "seeds-0-4", "tqc-cvar")
+    assert _parts_total([_part_row(S58, "seeds-0-4"), _part_row(S59, "seeds-0-4", "tqc-cvar")
                          ]) == (3_157, 52.6, 3007.0, 3_299, 55.0)
     text = _doc("results.md")
     _says(text, _session_row(59, "table3's TQC-CVaR, the block of seeds 0 to 4", "H100",
@@ -4349,8 +4346,8 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "beyond this one's start) and about 220 s with 1,709 s, inside the plan's 308 to 338 s "
           "and 217 to 247 s",
           "| TQC, seeds 5-8 (session 60) | NVIDIA H200 | 1,449 s | 1,350.6 s | 1,564 s |")
-    assert _parts_total([_table3_part(S58, "seeds-0-4"), _table3_part(S59, "seeds-0-4", "tqc-cvar"),
-                         _table3_part(S60, "seeds-5-8")]) == (4_606, 76.8, 4357.7, 4_863, 81.0)
+    assert _parts_total([_part_row(S58, "seeds-0-4"), _part_row(S59, "seeds-0-4", "tqc-cvar"),
+                         _part_row(S60, "seeds-5-8")]) == (4_606, 76.8, 4357.7, 4_863, 81.0)
     text = _doc("results.md")
     _says(text, _session_row(60, "table3's TQC, the block of seeds 5 to 8", "H200", "04:57-05:23",
                              cost),
@@ -4420,8 +4417,7 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
     d, d58 = ROOT / "docs/runs" / S61, ROOT / "docs/runs" / S58
     cfg, train, ev = _run(f"{S61}/saac-msd")
     cfg55 = _run(f"{S55}/saac-msd")[0]
-    assert {k for k in cfg.keys() | cfg55.keys() if cfg.get(k) != cfg55.get(k)} == {
-        "run_dir", "task"}
+    assert _differs(cfg, cfg55) == {"run_dir", "task"}
     assert (cfg["task"], cfg["variant"], cfg["beta_rule"], cfg["target_kl"], cfg["init_beta"],
             cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"], max(train), min(ev), max(ev),
             len(train)) == ("quadruped_joint_walk", "saac-msd", "paper", None, 0.01, 0, 9, [],
@@ -4719,15 +4715,15 @@ def test_session61_times_and_calls_from_the_committed_logs():
     assert (ended, 0 < ended - 1_133 < 246, 541 + 8 + 575, _clock("06:40:02") - _clock("06:37:31"),
             _clock("06:40:50") - _clock("06:40:02")) == (1_365, True, 1_124, 151, 48)
     # device time, beyond the start, after a slow one, against the plan's 1,290 s
-    held = _table3_part(S61, "", "saac-msd")[2]
+    held = _part_row(S61, "", "saac-msd")[2]
     beyond, beyond55 = _device_beyond_start(S61), _device_beyond_start(S55, calls=2)
     assert (round(start), held, round(held / 60, 1), held - count, round(beyond), round(beyond55),
             round(beyond - beyond55), round(beyond + _start(S53)),
             round((beyond + _start(S53)) / 60, 1), 1_800 - cost[0]) == (
         71, 1_458, 24.3, 127, 1_387, 1_110, 276, 1_559, 26.0, 1_619)
     assert 1_290 < 1_800 - cost[0] < 1_709 and 1_290 < held  # the plan's range, too few for it
-    assert _parts_total([_table3_part(S58, "seeds-0-4"), _table3_part(S59, "seeds-0-4", "tqc-cvar"),
-                         _table3_part(S60, "seeds-5-8"), _table3_part(S61, "", "saac-msd")]) == (
+    assert _parts_total([_part_row(S58, "seeds-0-4"), _part_row(S59, "seeds-0-4", "tqc-cvar"),
+                         _part_row(S60, "seeds-5-8"), _part_row(S61, "", "saac-msd")]) == (
         5_937, 99.0, 5549.4, 6_321, 105.3)
     bench = _doc("benchmarks.md")
     _says(bench, "| 7.95 s (7.82, 10.68; 99): 0.79 ms per env step | 7.94 s |",
@@ -4802,10 +4798,13 @@ def test_session61_times_and_calls_from_the_committed_logs():
 S62 = "h200-2026-12-25/table2-sac"  # session 62's table2 SAC alone, to 1M, on an H200
 
 
-def _joined_returns(*paths: str) -> dict[int, list[float]]:
-    """The evaluation returns (``_returns``) of one method's runs joined seed-wise, in order."""
-    evs = [_returns(_run(p)[2]) for p in paths]
-    return {s: [x for e in evs for x in e[s]] for s in evs[0]}
+def _joined(*paths: str) -> tuple[dict[int, list[float]], list[float]]:
+    """One method's runs (paths under docs/runs) joined seed-wise, in order, each loaded once:
+    the evaluation returns (``_returns``) and the failures at 1M (``_fails``)."""
+    runs = [_run(p) for p in paths]
+    evs = [_returns(ev) for _, _, ev in runs]
+    return ({s: [x for e in evs for x in e[s]] for s in evs[0]},
+            [x for _, train, _ in runs for x in _fails(train, 1_000_000)])
 
 
 def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs(tmp_path):
@@ -4822,8 +4821,7 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
     d, d51 = ROOT / "docs/runs" / S62, ROOT / "docs/runs" / S51
     cfg, train, ev = _run(f"{S62}/sac")
     cfg55 = _run(f"{S55}/saac-msd")[0]
-    assert {k for k in cfg.keys() | cfg55.keys() if cfg.get(k) != cfg55.get(k)} == {
-        "run_dir", "variant"}
+    assert _differs(cfg, cfg55) == {"run_dir", "variant"}
     assert (cfg["task"], cfg["variant"], cfg["num_envs"], cfg["seed"], cfg["seeds"],
             cfg["eval_obs_steps"], max(train), min(ev), max(ev), len(train)) == (
         "quadruped_upright_walk", "sac", 100, 0, 9, [], 1_000_000, 10_000, 1_000_000, 100)
@@ -4874,7 +4872,8 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
     runs = {"tqc": [f"{S51}/tqc/seeds-0-4", f"{S54}/tqc/seeds-5-8"],
             "tqc-cvar": [f"{S57}/tqc-cvar/seeds-0-4", f"{S56}/tqc-cvar/seeds-5-8"],
             "saac-msd": [f"{S55}/saac-msd"]}
-    rows = {"sac": returns, **{k: _joined_returns(*v) for k, v in runs.items()}}
+    others = {k: _joined(*v) for k, v in runs.items()}
+    rows = {"sac": returns, **{k: v[0] for k, v in others.items()}}
     target = 0.95 * max(m.values())
     assert (max(m, key=m.get), round(max(m.values()), 2), round(target, 2)) == (
         880_000, 997.89, 947.99)
@@ -4901,8 +4900,7 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
         942.9, 956.1, 941.9, 956.0, 934.4, 944.7, 940.5]
     # the failures: the order, and each row against SAC's
     paper = PROTOCOLS["table2"].paper_rows()
-    fails = {"sac": f, **{k: [x for p in v for x in _fails(_run(p)[1], 1_000_000)]
-                          for k, v in runs.items()}}
+    fails = {"sac": f, **{k: v[1] for k, v in others.items()}}
     order = lambda means: sorted(means, key=means.get)
     assert (order({k: statistics.mean(v) for k, v in fails.items()}),
             order({k: v[1] for k, v in paper.items()})) == (
@@ -5064,7 +5062,7 @@ def test_session62_times_and_calls_from_the_committed_logs():
     # device time, beyond the start, after a slow one, against the plan's higher projection
     held = sum(_machine_costs(S62)[0][:2])
     beyond = _device_beyond_start(S62, calls=2)
-    count61, held61 = b61[0], _table3_part(S61, "", "saac-msd")[2]
+    count61, held61 = b61[0], _part_row(S61, "", "saac-msd")[2]
     high = 800 + _outside(b61) - _outside(block55) + held61 - count61 - _start(S61)
     assert (round(start), held, round(held / 60, 1), held - count, round(beyond),
             round(beyond + _start(S53)), round((beyond + _start(S53)) / 60), round(high),
@@ -5095,11 +5093,9 @@ def test_session62_times_and_calls_from_the_committed_logs():
         "NVIDIA H200\n", 148.7, [5.38, 5.39], [5.91, 5.95], 0.91, 0.98, 281.0, 382, 393, 267,
         274, 101.0, 121.5)
     # the six parts' totals
-    parts = [(*_tqc_block(S51, "seeds-0-4")[:2], sum(_machine_costs(S51)[0][:3])),
-             (*_tqc_block(S54, "seeds-5-8")[:2], sum(_machine_costs(S54)[0][:3])), _s55_part(),
-             (*_tqc_block(S56, "seeds-5-8", "tqc-cvar")[:2], sum(_machine_costs(S56)[0][:3])),
-             (*_tqc_block(S57, "seeds-0-4", "tqc-cvar", calls=4)[:2],
-              sum(_machine_costs(S57)[0][:4])), (count, wall, held)]
+    parts = [_part_row(S51, "seeds-0-4"), _part_row(S54, "seeds-5-8"), _s55_part(),
+             _part_row(S56, "seeds-5-8", "tqc-cvar"), _part_row(S57, "seeds-0-4", "tqc-cvar", 4),
+             _part_row(S62, "", "sac", 2)]
     assert _parts_total(parts) == (8_130, 135.5, 7578.9, 8_718, 145.3)
     bench = _doc("benchmarks.md")
     _says(bench, "| 6.09 s (5.91, 7.59; 99): 0.61 ms per env step | 5.49 s (5.47, 5.51; 2) | "
