@@ -3546,22 +3546,25 @@ def test_session57_times_and_calls_from_the_committed_logs():
 S58 = "h100-2026-12-25/table3"  # session 58's table3 TQC block of seeds 0-4, to 1M, on an H100
 
 
-def _table3_block(logs: str, ref: str, differ: set, method: str, first: int = 0,
-                  seeds: int = 5, card: str = "NVIDIA H100 80GB HBM3") -> tuple:
-    """A table3 block that ran to 1M (``logs`` under docs/runs, e.g. f"{S58}/tqc/seeds-0-4"):
-    its config differs from the run ``ref``'s in ``differ`` only, it is ``method`` on
-    quadruped_joint_walk with ``seeds`` seeds from ``first`` (seeds 0-4 by default), no states
-    saved, 100 train rows and evaluations from 10k to 1M, one program on ``card`` (an H100 by
-    default), one seed block [first, seeds]. Returns its config, train rows and evaluations."""
+def _part_run(logs: str, ref: str, differ: set, method: str, first: int = 0, seeds: int = 5,
+              card: str = "NVIDIA H100 80GB HBM3", task: str = "quadruped_joint_walk") -> tuple:
+    """A tables 2-3 part that ran to 1M (``logs`` under docs/runs: a seed block such as
+    f"{S58}/tqc/seeds-0-4", or a method alone such as f"{S61}/saac-msd"): its config differs
+    from the run ``ref``'s in ``differ`` only, it is ``method`` on ``task`` with ``seeds`` seeds
+    from ``first`` (seeds 0-4 by default), no states saved, 100 train rows and evaluations from
+    10k to 1M, one program on ``card`` (an H100 by default), and its protocol.json records that
+    one seed block [first, seeds] (a method alone: all the protocol's seeds). Returns its
+    config, train rows and evaluations."""
     cfg, train, ev = _run(logs)
     cfg_ref = _run(ref)[0]
     assert _differs(cfg, cfg_ref) == differ
     assert (cfg["task"], cfg["variant"], cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"],
             max(train), max(ev), min(ev), len(train)) == (
-        "quadruped_joint_walk", method, first, seeds, [], 1_000_000, 1_000_000, 10_000, 100)
-    exp = ROOT / "docs/runs" / logs.split(f"/{method}/")[0]
-    _one_program_on(exp, logs.split("/", 2)[2], card)
-    assert json.loads((exp / "protocol.json").read_text())["seed_blocks"] == [[first, seeds]]
+        task, method, first, seeds, [], 1_000_000, 1_000_000, 10_000, 100)
+    exp = logs.rsplit(f"/{method}", 1)[0]
+    _one_program_on(ROOT / "docs/runs" / exp, logs[len(exp) + 1:], card)
+    protocol = json.loads((ROOT / "docs/runs" / exp / "protocol.json").read_text())
+    assert protocol.get("seed_blocks", [[0, protocol["seeds"]]]) == [[first, seeds]]
     return cfg, train, ev
 
 
@@ -3629,7 +3632,7 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
 
     from envs import constraints
     d = ROOT / "docs/runs" / S58
-    cfg, train, ev = _table3_block(f"{S58}/tqc/seeds-0-4", f"{S51}/tqc/seeds-0-4",
+    cfg, train, ev = _part_run(f"{S58}/tqc/seeds-0-4", f"{S51}/tqc/seeds-0-4",
                                    {"run_dir", "task"}, "tqc")
     # failures at c = 0.7, against the paper, by constraint
     assert _table3_failures(train, "tqc") == (
@@ -3841,7 +3844,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     rebuilt; the committed one, with session 60's block joined too, matches it but for TQC's
     lines, the seeds and the joins)."""
     d, d58 = ROOT / "docs/runs" / S59, ROOT / "docs/runs" / S58
-    cfg, train, ev = _table3_block(f"{S59}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
+    cfg, train, ev = _part_run(f"{S59}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
                                    {"run_dir", "variant"}, "tqc-cvar")
     cfg58, train58, ev58 = _run(f"{S58}/tqc/seeds-0-4")
     # failures at c = 0.7, against the paper, by constraint
@@ -4091,7 +4094,7 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     from scipy import stats
 
     d, d58 = ROOT / "docs/runs" / S60, ROOT / "docs/runs" / S58
-    cfg, train, ev = _table3_block(f"{S60}/tqc/seeds-5-8", f"{S58}/tqc/seeds-0-4",
+    cfg, train, ev = _part_run(f"{S60}/tqc/seeds-5-8", f"{S58}/tqc/seeds-0-4",
                                    {"run_dir", "seed", "seeds"}, "tqc", 5, 4, "NVIDIA H200")
     _, train58, ev58 = _run(f"{S58}/tqc/seeds-0-4")
     _, train59, ev59 = _run(f"{S59}/tqc-cvar/seeds-0-4")
@@ -4415,14 +4418,9 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
     from scipy import stats
 
     d, d58 = ROOT / "docs/runs" / S61, ROOT / "docs/runs" / S58
-    cfg, train, ev = _run(f"{S61}/saac-msd")
-    cfg55 = _run(f"{S55}/saac-msd")[0]
-    assert _differs(cfg, cfg55) == {"run_dir", "task"}
-    assert (cfg["task"], cfg["variant"], cfg["beta_rule"], cfg["target_kl"], cfg["init_beta"],
-            cfg["seed"], cfg["seeds"], cfg["eval_obs_steps"], max(train), min(ev), max(ev),
-            len(train)) == ("quadruped_joint_walk", "saac-msd", "paper", None, 0.01, 0, 9, [],
-                            1_000_000, 10_000, 1_000_000, 100)
-    _one_program_on(d, "saac-msd", "NVIDIA H200")
+    cfg, train, ev = _part_run(f"{S61}/saac-msd", f"{S55}/saac-msd", {"run_dir", "task"},
+                               "saac-msd", seeds=9, card="NVIDIA H200")
+    assert (cfg["beta_rule"], cfg["target_kl"], cfg["init_beta"]) == ("paper", None, 0.01)
     (ms, lo_s, hi_s, low), paper, (ang, vel, *shares) = _table3_failures(train, "saac-msd")
     assert ((ms, lo_s, hi_s, low), paper, round(ang, 2), round(vel, 2), shares) == (
         ((242712.78, 123087.92), 124_208, 550_276, 1), (30.1, 15.39, 292.1, 24.3, 142_360, 343_066),
@@ -4819,13 +4817,9 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
     six-part joined one, both rebuilt from copies; the header, the status and "Results that do
     not match"."""
     d, d51 = ROOT / "docs/runs" / S62, ROOT / "docs/runs" / S51
-    cfg, train, ev = _run(f"{S62}/sac")
-    cfg55 = _run(f"{S55}/saac-msd")[0]
-    assert _differs(cfg, cfg55) == {"run_dir", "variant"}
-    assert (cfg["task"], cfg["variant"], cfg["num_envs"], cfg["seed"], cfg["seeds"],
-            cfg["eval_obs_steps"], max(train), min(ev), max(ev), len(train)) == (
-        "quadruped_upright_walk", "sac", 100, 0, 9, [], 1_000_000, 10_000, 1_000_000, 100)
-    _one_program_on(d, "sac", "NVIDIA H200")
+    cfg, train, ev = _part_run(f"{S62}/sac", f"{S55}/saac-msd", {"run_dir", "variant"}, "sac",
+                               seeds=9, card="NVIDIA H200", task="quadruped_upright_walk")
+    assert cfg["num_envs"] == 100
     # the 9 seeds at c = 0.7 and c = 1, against the paper
     f = _fails(train, 1_000_000)
     assert (_mean_sd(f), min(f), max(f), f.index(min(f)), f.index(max(f))) == (
