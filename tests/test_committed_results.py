@@ -500,8 +500,10 @@ def _late_eval(ev: dict[int, dict]) -> list[float]:
 
 
 def _lines_but(text: str, *keys: str) -> list[str]:
-    """A report's lines that hold none of ``keys``: what a later join leaves as it was."""
-    return [x for x in text.splitlines() if not any(k in x for k in keys)]
+    """A report's lines that hold none of ``keys``, a blank line that follows a blank one
+    dropped too (a dropped line's paragraph leaves one): what a later join leaves as it was."""
+    kept = [x for x in text.splitlines() if not any(k in x for k in keys)]
+    return [x for i, x in enumerate(kept) if x or i == 0 or kept[i - 1]]
 
 
 def test_sac_to_1m_rebuilds_from_the_committed_logs():
@@ -1335,9 +1337,8 @@ def test_session48_times_from_the_committed_logs():
     _says(text, "project it at about 800 s of the runner's time", "about 14.4 min of device time",
                 "575 + 545 + 299 + 282 + 2 = 1,703 s", "1,120 s of device time",
                 "| 48 (2026-12-21) | none | 0 | table1's SAAC-Cons alone to 1M")
-    for proto, proj in projected.items():  # Tables 2 and 3's headers in docs/results.md
-        timed = {"table2": "Timed before the parts ran", "table3": "Timed only"}[proto]  # 62 ran it
-        assert (f"{timed}: {proto}'s SAC, 9 seeds to 30k" in text and
+    for proto, proj in projected.items():  # Tables 2 and 3's headers (62 and 63 ran them)
+        assert (f"Timed before the parts ran: {proto}'s SAC, 9 seeds to 30k" in text and
                 f"projects SAC alone to 1M at about {round(proj)} s of the runner's time" in text)
 
 
@@ -2766,10 +2767,10 @@ def test_session55_times_and_calls_from_the_committed_logs():
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
     others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002;
-              # 59's: 1.004; 60's: 0.995; 61's: 1.013; 62's: 1.026)
+              # 59's: 1.004; 60's: 0.995; 61's: 1.013; 62's: 1.026; 63's: 1.023)
               if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
                            f"{S59}/tqc-cvar/seeds-0-4", f"{S60}/tqc/seeds-5-8", f"{S61}/saac-msd",
-                           f"{S62}/sac")]
+                           f"{S62}/sac", f"{S63}/sac")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -3531,8 +3532,7 @@ def test_session57_times_and_calls_from_the_committed_logs():
           "the third call's pack had every train row to 1M but its evaluations only to 900k",
           "the third's `WAIT_S` capped at the device time left less about 25 s, with its "
           "`timeout_s` to match", "as an end as long as session 51's 141.7 s would",
-          "are each the same command (calls 2 and 3 with `WAIT_S=585`, SAC's second with "
-          "`WAIT_S=575`) after the prefix",
+          "are each the same command (calls 2 and 3 with `WAIT_S=585`) after the prefix",
           "and left room for a start of about 96 s, not the plan's 108 s",
           "Session 57's 5-seed block of TQC-CVaR, on an H100, took 1,659 s of the runner's time, "
           "8 s over that projection of 1,651 s (its chunk 12.62 s, 1.070 times session 51's "
@@ -3672,12 +3672,13 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     final = ev[1_000_000]["return"]
     assert (_mean_sd(final), [round(x, 1) for x in final]) == (
         (961.65, 59.56), [998.9, 999.0, 845.1, 998.5, 966.7])
-    # the block's own report, rebuilt without the joins that sessions 59 to 61 added: the
-    # committed (joined) report is it but for the lines of its rows, seeds and joins (session
-    # 61's test rebuilds that one whole)
+    # the block's own report, rebuilt without the joins that sessions 59 to 63 added: the
+    # committed (joined) report is it but for the lines of its rows, seeds, joins and R*
+    # (session 63's test rebuilds that one whole)
     rep = report.write_report(_copies(tmp_path, [S58], joins=False) / S58).read_text()
-    own = lambda r: _lines_but(r, "TQC", "SAAC-MSD", "joined from", "Efficiency not computed",
-                               "seeds used", "**Warning: not the paper's protocol**")
+    own = lambda r: _lines_but(r, "TQC", "SAAC-MSD", "| SAC |", "joined from",
+                               "Efficiency not computed", "efficiency threshold", "seeds used",
+                               "**Warning: not the paper's protocol**")
     assert "joined from other experiment directories" not in rep
     assert own(rep) == own((d / "report.md").read_text())
     _says(rep, "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
@@ -3909,11 +3910,13 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     joined = report.write_report(both / S58, join=[both / S59]).read_text()
     assert json.loads((both / S58 / "joined.json").read_text()) == {
         "joined": ["../table3-tqc-cvar"]}
-    # the committed report, with session 60's block and session 61's SAAC-MSD joined too,
-    # differs from it in TQC's and SAAC-MSD's lines, the seeds, the joins and the methods
-    # that efficiency names only (session 61's test rebuilds it whole)
-    own = lambda r: _lines_but(r, "| TQC |", "| SAAC-MSD |", "seeds used", "joined from",
-                               "**Warning: not the paper's", "Efficiency not computed")
+    # the committed report, with session 60's block, session 61's SAAC-MSD and session 63's
+    # SAC joined too, differs from it in TQC's, SAAC-MSD's and SAC's lines, TQC-CVaR's
+    # efficiency, the seeds, the joins and R* only (session 63's test rebuilds it whole)
+    own = lambda r: _lines_but(r, "| TQC |", "| SAAC-MSD |", "| SAC |", "| TQC-CVaR | n/a |",
+                               "| TQC-CVaR | ×", "seeds used", "joined from",
+                               "**Warning: not the paper's", "Efficiency not computed",
+                               "efficiency threshold")
     assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
           "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
@@ -3923,7 +3926,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
           "methods ['tqc', 'tqc-cvar'].")
     text = _doc("results.md")
     _says(text,
-          "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | n/a (SAC not run) | 9015.82 ± 1011.31 | "
+          "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | ×0.78 (T = 90k) | 9015.82 ± 1011.31 | "
           "114,126.80 ± 17,297.47 | 998.99 ± 0.27 |",
           "At c = 0.7 it has 114,126.80 ± 17,297.47 training failures per seed, 12.7 times the "
           "paper's 9,015.82 ± 1,011.31 (the report flags the row at +103.9σ, in the paper's σ): "
@@ -3956,8 +3959,6 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
           "and from 800k on stays at 986.8 or more (its lowest at 940k); the final return is "
           "998.99 ± 0.27 (998.5 to 999.2 by seed), against TQC's 961.65 ± 59.56, and the last "
           "five evaluations' seed means average 995.6",
-          "SAC is not run, so these counts have no SAC to set them against (TQC-CVaR's block, "
-          "below, is the one row beside them).",
           "(runs/h100-2026-12-25/table3/failures.png)")
 
 
@@ -4173,11 +4174,12 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     joined = report.write_report(runs / S58, join=[runs / S59, runs / S60]).read_text()
     assert json.loads((runs / S58 / "joined.json").read_text()) == {
         "joined": ["../table3-tqc-cvar", "../../h200-2026-12-25/table3"]}
-    # the committed report, with session 61's SAAC-MSD joined too, differs from it in
-    # SAAC-MSD's lines, the seeds, the joins and the methods that efficiency names only
-    # (session 61's test rebuilds it whole)
-    own = lambda r: _lines_but(r, "| SAAC-MSD |", "seeds used", "joined from",
-                               "Efficiency not computed")
+    # the committed report, with session 61's SAAC-MSD and session 63's SAC joined too,
+    # differs from it in SAAC-MSD's and SAC's lines, the efficiencies, the seeds, the joins
+    # and R* only (session 63's test rebuilds it whole)
+    own = lambda r: _lines_but(r, "| SAAC-MSD |", "| SAC |", "| TQC | n/a |", "| TQC | ×",
+                               "| TQC-CVaR | n/a |", "| TQC-CVaR | ×", "seeds used",
+                               "joined from", "Efficiency not computed", "efficiency threshold")
     assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, "| TQC | n/a | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
           "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
@@ -4189,9 +4191,9 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
           "| 2861 | cuda:0 (NVIDIA H100 80GB HBM3), cuda:0 (NVIDIA H200) |")
     text = _doc("results.md")
     _says(text,
-          "| TQC (9 seeds) | ×1.07 | n/a (SAC not run) | 11738.57 ± 995.62 | 150,204.56 ± "
+          "| TQC (9 seeds) | ×1.07 | ×0.78 (T = 90k) | 11738.57 ± 995.62 | 150,204.56 ± "
           "21,019.08 | 977.96 ± 47.99 |",
-          "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | n/a (SAC not run) | 9015.82 ± 1011.31 | "
+          "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | ×0.78 (T = 90k) | 9015.82 ± 1011.31 | "
           "114,126.80 ± 17,297.47 | 998.99 ± 0.27 |",
           "TQC-CVaR's failures lie below TQC's on average, as the paper's do, in five seeds "
           "against TQC's nine, though the two rows' seeds overlap",
@@ -4392,7 +4394,7 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "and session 60's an H200 that ran table3's TQC seeds 5 to 8 to 1M (its bullet), which "
           "completes table3's TQC row",
           "With both of table3's 5-seed blocks and TQC's 4-seed block run, TQC-CVaR's block of "
-          "seeds 5 to 8 is the one block left.")
+          "seeds 5 to 8 is the one part left.")
     assert round(med56, 2) == 10.92
     assert ("bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 4 --first-seed 5 "
             "--no-report  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 "
@@ -4527,19 +4529,25 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
             round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
         [80_000, 120_000], (756.7, 650_000), (878.1, 900_000), (884.72, 211.16),
         [479.0, 500.6, 995.3, 996.0, 998.0, 998.1, 998.4, 998.5, 998.6], 479.0, 500.6, 892.9)
-    # the part's own report, rebuilt, and the joined one (session 58's directory with 59's,
-    # 60's and this one joined), rebuilt from copies of the four in docs/runs' layout
+    # the part's own report, rebuilt, and the joined one as this session left it (session
+    # 58's directory with 59's, 60's and this one joined), rebuilt from copies of the four
     rebuilt = report.write_report(_copies(tmp_path / "alone", [S61]) / S61).read_text()
     assert rebuilt == (d / "report.md").read_text()
     row = "| SAAC-MSD | n/a | 242,712.78 ± 123,087.92 | 884.72 ± 211.16 | +292.1σ **> 2σ** |"
     _says(rebuilt, row, "| SAAC-MSD | 18,280.67 ± 20,128.09 |",
           "- seeds used: 9 per method (PRNG seeds 0..8)", "| 1192 | cuda:0 (NVIDIA H200) |")
-    runs = _copies(tmp_path / "runs", [S58, S59, S60, S61])
-    joined = report.write_report(runs / S58).read_text()
-    assert joined == (d58 / "report.md").read_text()
-    assert json.loads((d58 / "joined.json").read_text()) == {"joined": [
+    runs = _copies(tmp_path / "runs", [S58, S59, S60, S61], joins=False)
+    joined = report.write_report(runs / S58, join=[runs / x for x in (S59, S60, S61)]).read_text()
+    assert json.loads((runs / S58 / "joined.json").read_text()) == {"joined": [
         "../table3-tqc-cvar", "../../h200-2026-12-25/table3",
         "../../h200-2026-12-25/table3-saac-msd"]}
+    # the committed report, with session 63's SAC joined too, differs from it in SAC's lines,
+    # the efficiencies, the seeds, the joins and R* only (session 63's test rebuilds it whole)
+    own = lambda r: _lines_but(r, "| SAC |", "| TQC | n/a |", "| TQC | ×", "| TQC-CVaR | n/a |",
+                               "| TQC-CVaR | ×", "| SAAC-MSD | n/a |", "| SAAC-MSD | ×",
+                               "seeds used", "joined from", "Efficiency not computed",
+                               "efficiency threshold")
+    assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, row, "| TQC | n/a | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
           "| SAAC-MSD | 18,280.67 ± 20,128.09 |",
           "- seeds used: 5, 9 per method (PRNG seeds TQC 0..8; TQC-CVaR 0..4; SAAC-MSD 0..8)",
@@ -4548,20 +4556,10 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "methods ['saac-msd', 'tqc', 'tqc-cvar'].")
     text = _doc("results.md")
     _says(text,
-          "| SAAC-MSD | ×1.27 | n/a (SAC not run) | 8069.45 ± 803.42 | 242,712.78 ± 123,087.92 | "
+          "| SAAC-MSD | ×1.27 | ×0.88 (T = 80k) | 8069.45 ± 803.42 | 242,712.78 ± 123,087.92 | "
           "884.72 ± 211.16 |",
-          "Ours, **partial**: four parts of six, TQC's 9 seeds, its block of seeds 0 to 4 on an "
-          "H100 and its block of seeds 5 to 8 on an H200, TQC-CVaR's seeds 0 to 4 of 9 on an H100, "
-          "and SAAC-MSD's 9 seeds on an H200, each to 1M (sessions 58, 60, 59 and 61",
-          "`python -m experiments.report docs/runs/h100-2026-12-25/table3 --join "
-          "docs/runs/h100-2026-12-25/table3-tqc-cvar --join docs/runs/h200-2026-12-25/table3 "
-          "--join docs/runs/h200-2026-12-25/table3-saac-msd`: the first directory's `report.md` "
-          "is this table with those three rows",
-          "SAC and TQC-CVaR's seeds 5 to 8 are not run, so no efficiency can be judged yet. The "
-          "paper's claim that SAAC-MSD fails least is not reproduced: our SAAC-MSD, at the "
-          "paper's beta rule, has the most failures of the three rows, 1.62 times TQC's (Welch's "
-          "t 2.10, p = 0.068) and 2.13 times TQC-CVaR's seeds 0 to 4 (t 2.90, p = 0.018), where "
-          "the paper has 0.69 and 0.90 times",
+          "1.62 times TQC's (t 2.10, p = 0.068) and 2.13 times TQC-CVaR's seeds 0 to 4 (t 2.90, "
+          "p = 0.018), where the paper has 0.64, 0.69 and 0.90 times",
           "At c = 0.7 it has 242,712.78 ± 123,087.92 training failures per seed, 30.1 times the "
           "paper's 8,069.45 ± 803.42 (the report flags the row at +292.1σ, in the paper's σ): "
           "24.3 % of the training steps, its seeds 124,208 to 550,276, so the lowest, seed 1, is "
@@ -4618,7 +4616,8 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "At RWRL's c = 1 the same steps give 18,280.67 ± 20,128.09 (682 to 68,723 by seed; "
           "0.0753 of the count at 0.7), 2.27 times the paper's and 7.1 times TQC's 9 seeds' "
           "2,574.33 (Welch's t 2.20, p = 0.059, not established): our mean lies above the "
-          "paper's at both bounds, where TQC's and TQC-CVaR's bracket it, though at c = 1 not by "
+          "paper's at both bounds, as SAC's does (above), where TQC's and TQC-CVaR's bracket it, "
+          "though at c = 1 not by "
           "a margin nine seeds establish (a 95 % t-interval of 1,870 to 34,691; four of the nine "
           "seeds below the paper's mean)",
           "at 1M a seed's evaluation episodes fail in 301.5 of their 1,000 steps on average (0 "
@@ -4631,25 +4630,19 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "that, and from 900k on stays at 878.1 or more; the final return is 884.72 ± 211.16 "
           "(seven seeds at 995.3 to 998.6, seeds 3 and 7 at 479.0 and 500.6), and the last five "
           "evaluations' seed means average 892.9",
-          "Table 3 has four of its six parts, TQC's 9 seeds, its blocks from sessions 58 and 60, "
-          "TQC-CVaR's seeds 0 to 4 of 9, from session 59, and SAAC-MSD's 9 seeds, from session "
-          "61, joined, and timing runs.",
           "and table3's SAAC-MSD alone, 9 seeds, to the full 1M on an H200 (2026-12-25, session "
           "61; `docs/runs/h200-2026-12-25/table3-saac-msd/`)",
-          "Table 3 has TQC's 9 seeds, TQC-CVaR's seeds 0 to 4 of 9 and SAAC-MSD's 9 seeds, at "
-          "12.8, 12.7 and 30.1 times the paper's failures at c = 0.7",
-          "and 0.22, 0.15 and 2.27 times them at c = 1",
-          "and SAAC-MSD's, 1.62 times TQC's (t 2.10, p = 0.068) and 2.13 times TQC-CVaR's (t "
-          "2.90), do not have the paper's order, SAAC-MSD least: the differences that the "
-          "paper's ratios give at our means lie outside both 95 % intervals",
+          "0.22, 0.15 and 2.27 times them at c = 1",
+          "1.62 times TQC's (t 2.10, p = 0.068) and 2.13 times TQC-CVaR's (t 2.90), do not have "
+          "the paper's order, SAAC-MSD least",
           "on table3's its seeds' mean does not fade at all, but rises from 2.0e-4 at 40k to 42.4 "
           "at 1M",
           "and the seeds' mean of its beta, unlike on the walker and on table2's task, does not "
           "fade but rises without bound, with alpha and the critic loss (below)",
           "on table2's task beta stays above 1e-4 to 160k (Table 2)",
-          "![Fig. 4, ours so far: evaluation return, TQC's 9 seeds (sessions 58 and 60), "
-          "TQC-CVaR's seeds 0 to 4 (session 59) and SAAC-MSD's 9 seeds (session 61)]"
-          "(runs/h100-2026-12-25/table3/return.png)")
+          "![Fig. 4, ours so far: evaluation return, SAC's 9 seeds (session 63), TQC's 9 seeds "
+          "(sessions 58 and 60), TQC-CVaR's seeds 0 to 4 (session 59) and SAAC-MSD's 9 seeds "
+          "(session 61)](runs/h100-2026-12-25/table3/return.png)")
     assert ("def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the_"
             "clip(") in (ROOT / "tests/test_losses.py").read_text()  # the check the text names
     from saacjax.rundir import PER_SEED_METRICS
@@ -4749,10 +4742,7 @@ def test_session61_times_and_calls_from_the_committed_logs():
           "s)", "The part needed 1,387 s beyond its start, 276 s more than session 55's 1,110 s, "
           "so about 1,559 s (26.0 min) after a start as slow as session 53's (about 172 s), "
           "where the plan had 1,283 s",
-          "| SAAC-MSD alone (session 61) | NVIDIA H200 | 1,331 s | 1,191.7 s | 1,458 s |",
-          "| the four | | 5,937 s (99.0 min) | 5,549.4 s | 6,321 s (105.3 min) |",
-          "Two parts remain: SAC alone and TQC-CVaR's 4-seed block (seeds 5 to 8)",
-          "TQC's seeds 5 to 8 and SAAC-MSD ran on H200s, the others on H100s.")
+          "| SAAC-MSD alone (session 61) | NVIDIA H200 | 1,331 s | 1,191.7 s | 1,458 s |")
     text = _doc("results.md")
     _says(text, "| 61 (2026-12-25) | 1, 06:16 UTC: 1 H200 (181 s); 181 s | 0 | table3's SAAC-MSD "
                 "alone to 1M (an H200 to a call naming `nvidia-h200`, 06:16-06:40, started with "
@@ -4781,11 +4771,9 @@ def test_session61_times_and_calls_from_the_committed_logs():
           "inside the third call's wait, where the plan's two calls reach about 1,124 s.",
           "(the second call's `WAIT_S` capped at the time left less about 35 s, with its "
           "`timeout_s` at the time left less about 25 s, so that its pack comes back)",
-          "(calls 2 and 3 with `WAIT_S=585`, SAC's second with `WAIT_S=575`)",
           "is a thin margin (too thin: session 61's run, below, needed about 1,559 s after such a "
           "start)",
-          "and session 61's second an H200 that ran table3's SAAC-MSD to 1M (its bullet)",
-          "(table3's TQC, TQC-CVaR and SAAC-MSD ran to 1M in sessions 58 to 61, and need none)")
+          "and session 61's second an H200 that ran table3's SAAC-MSD to 1M (its bullet)")
     extra = _outside(block) - _outside(block55)  # SAC's projection with this run's excess
     assert (round(800 + extra), round(800 + extra + held - count),  # held counts the start
             round(800 + extra + held - count - start + _start(S53)), round(274 + 78 + 80)) == (
@@ -4981,8 +4969,6 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
           "so it trains much as SAC thereafter, which may be why it fails about as SAC does",
           "Table 2's SAC fails 14.7 times as often as the paper's (above), so the excess is not a "
           "finding about TQC",
-          "the parts of eighteen sessions have run, twelve on an NVIDIA H200 and six on an "
-          "NVIDIA H100",
           "and table2's SAC alone, 9 seeds, to the full 1M on an H200, then timed to 30k "
           "(2026-12-25, session 62; `docs/runs/h200-2026-12-25/table2-sac/` and `chunks/` beside "
           "it)",
@@ -5132,14 +5118,10 @@ def test_session62_times_and_calls_from_the_committed_logs():
                 "to 1M (an H200 to a call naming `nvidia-h200`, 07:54-08:13, started with 27.0 "
                 f"min left; two calls, {held:,} s), then table2's SAC chunk times to 30k (one "
                 f"call, {cost[3]} s); {1_800 - sum(cost)} s left |",
-          "session 61's H200 its three, 1,458 s, and session 62's H200 its three, 1,528 s)",
+          "session 61's H200 its three, 1,458 s, session 62's H200 its three, 1,528 s,",
           "went to `nvidia-h200` at 07:51:46 with 1,800 s left and failed in 181 s, both legs",
           f"With the {1_800 - cost[0]:,} s left, under the block's 1,709 s and inside the plan's "
           "900 to 1,708 s", "went to `nvidia-h200` at once, at 07:54:52, and started an H200",
-          "planned as session 62's table2 SAC, since session 48's table3 SAC chunk was table2's "
-          "(5.43 s against 5.49 s, on one H100)",
-          "so at the low end, 1,290 s, it fits a start like session 62's with either time outside "
-          "the chunks (1,110 s or 1,269 s) but a slow start only with this run's",
           f"it cost {cost[1]} s for its {walls[0]} s of command, so the start and the transfers "
           f"took about {round(start)} s",
           f"cost {cost[2]} s and saw the run end at 1M after {count:,} s of the runner's time, "
@@ -5158,29 +5140,464 @@ def test_session62_times_and_calls_from_the_committed_logs():
           "and 1,110 s (18.5 min) of device time in two calls after a start of about 85 s, 1,025 "
           "s beyond it, so about 1,197 s (20 min) after a start as slow as session 53's. Its "
           "run ended about 1,010 s after the driver started it, inside the second call's wait.",
-          "so two remain, both table3's, its SAC and TQC-CVaR's block of seeds 5 to 8.",
-          "with 1,290 to 1,708 s (21.5 to 28.5 min), table3's SAC (`bash tools/gpu_detached.sh "
-          "table3 --methods sac --no-report`, two calls, the second with `WAIT_S=575`",
-          "about 988 s of the runner's time and 1,025 s of device time beyond its start, about "
-          "1,110 s after a start like session 62's and 1,197 s after a slow one, or, should its "
-          "time outside the chunks run 159 s over as session 61's did on its H200, about 1,184 s "
-          "beyond its start and 1,356 s after a slow one",
           "with 480 s or more left on the warm machine, the timing run below with its "
           "`RUN_TIMEOUT` of 450 s",
           "and session 62's second an H200 that ran table2's SAC to 1M (its bullet), which "
-          "completes Table 2;",
-          "`SPECS=\"table3 sac 30000 9\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh`, "
-          "table3's SAC with a row every 10k as its part logs",
-          "whose one timing run, session 48's to 30k, ran on an H100 in 263 s, where session "
-          "62's table2 SAC to 30k took 393 s on an H200, 119 s over session 48's 274 s on an "
-          "H100", "The last four ran in sessions 62, 56, 55 and 54.",
+          "completes Table 2",
           "logged its first row at 148.7 s of the trainer's clock and stepped at 5.38 and 5.39 s "
           "a 10k chunk, 0.91 times the 1M run's first two chunks on that card (5.91 and 5.95 s), "
           "and ended 393 s into the process",
-          "59, 60, 61 and 62 have run a part",
-          "which kept its three calls, and so did session 62's).")
+          "which kept its three calls, and so did session 62's;")
     assert "with 900 to 1,708 s (15 to 28.5 min), table2's SAC" not in text
     assert 900 < 1_800 - cost[0] < 1_709  # the plan's range that the second try met
+
+
+S63 = "h200-2026-12-25/table3-sac"  # session 63's table3 SAC alone, to 1M, on an H200
+
+
+def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(tmp_path):
+    """docs/results.md's Table 3 SAC row, its paragraph "SAC's 9 seeds, to 1M" and the
+    verdicts: the config (session 61's SAAC-MSD's but for the variant, table2's SAC's but for
+    the task), one program on the H200; 180,345.67 ± 57,489.77 failures at c = 0.7 (14.3x the
+    paper's, +168.2σ, 18.0 % of the steps; 99.6 % joint-angle); c = 1's 1.95x the paper's; 68
+    burst chunks (35.3 %), 3 full, 16 runs of them, 12 ending at a 100k mark; the course; the
+    evaluation return, seeds 5's and 7's late falls and their alphas; the deterministic
+    evaluation's failing steps; R* (650k), each row's T and efficiency, without any one seed,
+    the 10k schedule's bounds; the failure order and each row against SAC's at both bounds,
+    the paper's ratios against our intervals; TQC's seeds 0-4 against SAC; the part's own
+    report and the five-part joined one, both rebuilt from copies; the header, the status,
+    "Results that do not match" and Fig. 4's caption."""
+    from scipy import stats
+
+    d, d58 = ROOT / "docs/runs" / S63, ROOT / "docs/runs" / S58
+    cfg, train, ev = _part_run(f"{S63}/sac", f"{S61}/saac-msd", {"run_dir", "variant"}, "sac",
+                               seeds=9, card="NVIDIA H200")
+    assert (_differs(cfg, _run(f"{S62}/sac")[0]), cfg["num_envs"]) == ({"run_dir", "task"}, 100)
+    (ms, lo_s, hi_s, low), paper, (ang, vel, *shares) = _table3_failures(train, "sac")
+    assert ((ms, lo_s, hi_s, low), paper, round(ang, 2), round(vel, 2), shares) == (
+        ((180345.67, 57489.77), 107_906, 301_489, 3), (14.3, 8.58, 168.2, 18.0, 133_475, 227_217),
+        179708.67, 1279.78, [99.6, 0.7, 642.8])
+    f, c1 = _fails(train, 1_000_000), _fails_at_c1(train, 1_000_000)
+    assert (_mean_sd(c1), min(c1), max(c1), round(sum(c1) / sum(f), 3),
+            round(statistics.mean(c1) / PROTOCOLS["table3"].paper_rows()["sac"][1], 2)) == (
+        (24567.89, 23385.43), 432, 76_676, 0.136, 1.95)
+    # the bursts: over 5,000 failures in a seed's 10k chunk, their runs, and the course
+    burst = _bursts(train)
+    assert (len(burst), _per_seed(burst, 9), round(100 * sum(burst.values()) / sum(f), 1),
+            sorted((i, s) for (s, i), x in burst.items() if x == 10_000)) == (
+        68, [8, 9, 13, 0, 25, 9, 2, 2, 0], 35.3, [(0, 480_000), (0, 490_000), (5, 980_000)])
+    runs = []  # (seed, the step before its first chunk, its last chunk's end)
+    for i in range(9):
+        at = sorted(s for s, k in burst if k == i)
+        for a in (s for s in at if s - 10_000 not in at):
+            b = a
+            while b + 10_000 in at:
+                b += 10_000
+            runs.append((i, a - 10_000, b))
+    after = sorted(_added(train, b + 10_000)[i] for i, _, b in runs if b % 100_000)
+    assert (len(runs), sum(b % 100_000 == 0 for _, _, b in runs), after[0], after[-1],
+            [(i, a, b) for i, a, b in runs if a // 100_000 < (b - 1) // 100_000
+             and any(s % 100_000 == 0 for s in range(a + 10_000, b, 10_000))]) == (
+        16, 12, 2_994, 4_483, [(2, 130_000, 220_000)])
+    assert _table3_course(train)[:5] == ([9911.3, 49760.2, 90542.7, 122656.3], 25630.1, 779.0,
+                                         3527.1, 9.9)
+    assert _table3_course(train)[5] == 25.6
+    # the evaluation return, the two seeds that fall late, and their alphas
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    final = ev[1_000_000]["return"]
+    assert ([_first_at(returns, x) for x in (950, 990)], (round(m[160_000], 1),
+             min(m, key=lambda s: m[s] if s > 70_000 else 1e9)),
+            min((round(m[s], 1), s) for s in m if 300_000 <= s <= 860_000),
+            max(m, key=m.get), _mean_sd(final), sorted(round(x, 1) for x in final),
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        [70_000, 290_000], (745.4, 160_000), (898.1, 340_000), 650_000, (881.22, 227.59),
+        [276.2, 750.5, 916.6, 995.7, 997.9, 998.2, 998.3, 998.7, 998.9], 902.0)
+    seed = lambda i, steps: [round(ev[s]["return"][i]) for s in steps]
+    alpha = lambda i, s: f"{train[s]['alpha_per_seed'][i]:.2g}"
+    assert (seed(5, (900_000, 920_000)), seed(7, (960_000, 970_000)),
+            [alpha(5, s) for s in (910_000, 930_000)], [alpha(7, s) for s in (980_000, 1_000_000)],
+            round(train[990_000]["entropy_per_seed"][7], 1), cfg["target_entropy"]) == (
+        [996, 62], [999, 141], ["0.00015", "0.013"], ["0.00019", "0.0027"], -39.3, None)
+    assert [f"{train[s]['alpha']:.2g}" for s in (10_000, 100_000, 500_000, 1_000_000)] == [
+        "0.51", "0.0038", "0.00061", "0.00067"]
+    (_, train58, ev58), (_, train60, ev60) = _run(f"{S58}/tqc/seeds-0-4"), _run(
+        f"{S60}/tqc/seeds-5-8")
+    ev61 = _run(f"{S61}/saac-msd")[2]
+    late = lambda *evs: round(statistics.mean(statistics.mean(
+        [x for e in evs for x in e[s]["failures"]]) for s in evs[0] if s >= 500_000), 1)
+    assert (_table3_eval(ev, ev58)[:2], late(ev), late(ev58, ev60), late(ev61)) == (
+        ((440.9, 24, 993, 439.9), (100, 9, 160_000, 562.5)), 281.4, 278.8, 427.3)
+    # R*, each row's T and efficiency, without any one seed, the 10k schedule's bounds
+    others = {"tqc": _joined(f"{S58}/tqc/seeds-0-4", f"{S60}/tqc/seeds-5-8"),
+              "tqc-cvar": _joined(f"{S59}/tqc-cvar/seeds-0-4"),
+              "saac-msd": _joined(f"{S61}/saac-msd")}
+    rows = {"sac": returns, **{k: v[0] for k, v in others.items()}}
+    target = 0.95 * max(m.values())
+    assert (round(max(m.values()), 2), round(target, 2)) == (998.47, 948.54)
+    t = {k: _first_at(v, target) for k, v in rows.items()}
+    assert ({k: round(t["sac"] / x, 2) for k, x in t.items()},
+            {k: _first_at(v, 990) for k, v in rows.items()}) == (
+        {"sac": 1.0, "tqc": 0.78, "tqc-cvar": 0.78, "saac-msd": 0.88},
+        {"sac": 290_000, "tqc": 230_000, "tqc-cvar": 210_000, "saac-msd": 120_000})
+    without = {k: [_first_at(v, target, leave_out=i) for i in range(len(v[10_000]))]
+               for k, v in rows.items()}
+    moved = {k: [(i, x) for i, x in enumerate(v) if x != t[k]] for k, v in without.items()}
+    assert moved == {"sac": [(0, 60_000), (7, 60_000)], "tqc": [(5, 80_000)],
+                     "tqc-cvar": [(0, 80_000), (1, 80_000)], "saac-msd": [(6, 70_000)]}
+    step = cfg["eval_interval"]
+    assert (round((t["sac"] - step + 1_000) / t["saac-msd"], 2),
+            round(t["sac"] / (t["saac-msd"] - step + 1_000), 2)) == (0.76, 0.99)
+    at = lambda k, s: round(statistics.mean(rows[k][s]), 1)
+    assert [at("sac", 60_000), at("sac", 70_000), at("saac-msd", 70_000), at("saac-msd", 80_000),
+            at("tqc", 80_000), at("tqc", 90_000), at("tqc-cvar", 80_000),
+            at("tqc-cvar", 90_000), round(target - at("tqc-cvar", 80_000), 1)] == [
+        942.6, 956.0, 923.2, 964.6, 917.7, 954.3, 946.9, 958.9, 1.6]
+    # the failures: the order at both bounds, each row against SAC's, the paper's ratios
+    paper = PROTOCOLS["table3"].paper_rows()
+    fails = {"sac": f, **{k: v[1] for k, v in others.items()}}
+    order = lambda means: sorted(means, key=means.get)
+    assert (order({k: statistics.mean(v) for k, v in fails.items()}),
+            order({k: v[1] for k, v in paper.items()})) == (
+        ["tqc-cvar", "tqc", "sac", "saac-msd"], ["saac-msd", "tqc-cvar", "tqc", "sac"])
+    against = {k: (round(statistics.mean(v) / statistics.mean(f), 3), round(_welch(f, v), 2),
+                   round(_welch_p(v, f), 3), round(paper[k][1] / paper["sac"][1], 3),
+                   _interval(v, f), round(statistics.mean(f) * (paper[k][1] / paper["sac"][1] - 1)))
+               for k, v in fails.items() if k != "sac"}
+    assert against == {
+        "tqc": (0.833, -1.39, 0.194, 0.933, (-78_296, 18_014), -12_109),
+        "tqc-cvar": (0.633, -3.0, 0.013, 0.716, (-115_137, -17_300), -51_131),
+        "saac-msd": (1.346, 1.3, 0.22, 0.641, (-42_972, 167_706), -64_694)}
+    assert round(float(stats.mannwhitneyu(fails["tqc-cvar"], f).pvalue), 3) == 0.012
+    c1s = {"sac": c1, "tqc": _fails_at_c1(train58, 1_000_000) + _fails_at_c1(train60, 1_000_000),
+           "tqc-cvar": _fails_at_c1(_run(f"{S59}/tqc-cvar/seeds-0-4")[1], 1_000_000),
+           "saac-msd": _fails_at_c1(_run(f"{S61}/saac-msd")[1], 1_000_000)}
+    assert (order({k: statistics.mean(v) for k, v in c1s.items()}),
+            {k: (round(statistics.mean(v) / statistics.mean(c1), 3), round(_welch(c1, v), 2),
+                 round(_welch_p(v, c1), 3)) for k, v in c1s.items() if k != "sac"}) == (
+        ["tqc-cvar", "tqc", "saac-msd", "sac"],
+        {"tqc": (0.105, -2.65, 0.029), "tqc-cvar": (0.056, -2.8, 0.023),
+         "saac-msd": (0.744, -0.58, 0.573)})
+    f58 = _fails(train58, 1_000_000)  # TQC's seeds 0 to 4 against SAC's 9
+    assert (round(statistics.mean(f) / statistics.mean(f58), 2), round(_welch(f58, f), 2),
+            round(_welch_p(f, f58), 2)) == (1.14, 1.08, 0.31)
+    # the part's own report and the five parts joined, each rebuilt from copies
+    rebuilt = report.write_report(_copies(tmp_path / "alone", [S63]) / S63).read_text()
+    assert rebuilt == (d / "report.md").read_text()
+    row = "| SAC | ×1.00 (T=70,000) | 180,345.67 ± 57,489.77 | 881.22 ± 227.59 | +168.2σ **> 2σ** |"
+    _says(rebuilt, row, "| SAC | 24,567.89 ± 23,385.43 |", "= 998.47; f·R* = 948.54",
+          "| 1,000,000 | yes | 859 | cuda:0 (NVIDIA H200) |")
+    joined = report.write_report(_copies(tmp_path / "runs", [S58, S59, S60, S61, S63])
+                                 / S58).read_text()
+    assert joined == (d58 / "report.md").read_text()
+    assert json.loads((d58 / "joined.json").read_text()) == {"joined": [
+        "../table3-tqc-cvar", "../../h200-2026-12-25/table3",
+        "../../h200-2026-12-25/table3-saac-msd", "../../h200-2026-12-25/table3-sac"]}
+    _says(joined, row,
+          "| TQC | ×0.78 (T=90,000) | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
+          "| TQC-CVaR | ×0.78 (T=90,000) | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ "
+          "**> 2σ** |",
+          "| SAAC-MSD | ×0.88 (T=80,000) | 242,712.78 ± 123,087.92 | 884.72 ± 211.16 | +292.1σ "
+          "**> 2σ** |", "| TQC-CVaR | 1,384.60 ± 1,001.74 |",
+          "- seeds used: 5, 9 per method (PRNG seeds SAC 0..8; TQC 0..8; TQC-CVaR 0..4; SAAC-MSD "
+          "0..8)", "- joined from other experiment directories: SAC "
+          "(`../../h200-2026-12-25/table3-sac/sac/`)", "= 998.47; f·R* = 948.54")
+    assert "Efficiency not computed" not in joined
+    text = _doc("results.md")
+    _says(text,
+          "| SAC | ×1 | ×1.00 (T = 70k) | 12583.43 ± 997.29 | 180,345.67 ± 57,489.77 | "
+          "881.22 ± 227.59 |",
+          "Ours, **partial**: five parts of six, TQC's 9 seeds, its block of seeds 0 to 4 on an "
+          "H100 and its block of seeds 5 to 8 on an H200, TQC-CVaR's seeds 0 to 4 of 9 on an H100, "
+          "and SAAC-MSD's and SAC's 9 seeds on H200s, each to 1M (sessions 58, 60, 59, 61 and 63",
+          "--join docs/runs/h200-2026-12-25/table3-saac-msd --join "
+          "docs/runs/h200-2026-12-25/table3-sac`: the first directory's `report.md` is this "
+          "table with those four rows",
+          "R* is SAC's seed-mean return at 650k, 998.47, so f·R* = 948.54",
+          "SAAC-MSD reaches f·R* after SAC, not before (×0.88 against ×1.27), TQC and TQC-CVaR's "
+          "five seeds later too (×0.78 each, against ×1.07 and ×1.05), and the failures, 12.7 to "
+          "30.1 times the paper's, are ordered TQC-CVaR < TQC < SAC < SAAC-MSD where the paper "
+          "has SAAC-MSD < TQC-CVaR < TQC < SAC",
+          "has the most failures of the four rows, 1.35 times SAC's (Welch's t 1.30, p = 0.22)",
+          "and TQC-CVaR's five seeds below SAC's (0.633 times, t -3.00, p = 0.013), TQC's not by "
+          "a margin that these runs establish (0.833 times, t -1.39, p = 0.19",
+          "(+168.2σ for SAC, +139.1σ for TQC, +103.9σ for TQC-CVaR's five seeds and +292.1σ for "
+          "SAAC-MSD",
+          "SAC's seed mean first reaches f·R* = 948.54 at 70k (956.0, after 942.6 at 60k), "
+          "SAAC-MSD's at 80k (964.6, after 923.2 at 70k): ×0.88, as on table2",
+          "efficiency lies between ×0.76 and ×0.99 (61/80 to 70/71), under ×1 either way",
+          "SAC's T stays 70k but without seed 0 or 7 (60k), and SAAC-MSD's stays 80k but without "
+          "seed 6 (70k)", "(without seed 6 it draws level, ×1.00)",
+          "TQC's seed mean is 917.7 at 80k and 954.3 at 90k; without any one seed its T stays "
+          "90k but without seed 5 (80k, ×0.88). TQC-CVaR's five seeds' is 946.9 at 80k, 1.6 under "
+          "f·R*, and 958.9 at 90k; without seed 0 or 1 its T is 80k (×0.88)",
+          "Both reach 990 before SAC does (230k and 210k, against 290k), and SAAC-MSD at 120k",
+          "Ours are TQC-CVaR < TQC < SAC < SAAC-MSD (114,126.80 for TQC-CVaR's five seeds, "
+          "150,204.56, 180,345.67, 242,712.78)",
+          "Against SAC, SAAC-MSD's are 1.35 times (Welch's t 1.30, p = 0.22), TQC's 0.833 times "
+          "(t -1.39, p = 0.19) and TQC-CVaR's 0.633 times (t -3.00, p = 0.013; Mann-Whitney p = "
+          "0.012). The paper's SAAC-MSD has 0.641 times its SAC's failures; at our SAC's mean "
+          "that ratio gives -64,694, outside the 95 % interval on our difference (-42,972 to "
+          "+167,706)",
+          "The paper's TQC-to-SAC ratio, 0.933, gives -12,109, inside our interval (-78,296 to "
+          "+18,014), and its TQC-CVaR-to-SAC ratio, 0.716, gives -51,131, inside ours (-115,137 "
+          "to -17,300)",
+          "At RWRL's c = 1 the order is TQC-CVaR < TQC < SAAC-MSD < SAC (1,384.60, 2,574.33, "
+          "18,280.67, 24,567.89): SAAC-MSD's 0.744 times SAC's (t -0.58, p = 0.57), TQC's 0.105 "
+          "times (t -2.65, p = 0.029) and TQC-CVaR's 0.056 times (t -2.80, p = 0.023)",
+          "Every row fails 12.7 (TQC-CVaR) to 30.1 (SAAC-MSD) times the paper's count at c = "
+          "0.7, SAC 14.3 times (table2's SAC 14.7 times)", "(35.3 % of SAC's in burst chunks",
+          "At c = 0.7 it has 180,345.67 ± 57,489.77 training failures per seed, 14.3 times the "
+          "paper's 12,583.43 ± 997.29 (the report flags the row at +168.2σ, in the paper's σ): "
+          "18.0 % of the training steps, its seeds 107,906 to 301,489, so the lowest, seed 3, is "
+          "8.58 times the paper's mean, and a 95 % t-interval of 133,475 to 227,217 per seed",
+          "99.6 % of them are joint-angle violations (179,708.67 per seed) and 0.7 % "
+          "joint-velocity ones (1,279.78; 642.8 steps per seed violate both)",
+          "give 24,567.89 ± 23,385.43 (432 to 76,676 by seed), 0.136 of the count at 0.7 and "
+          "1.95 times the paper's",
+          "68 of the seeds' 10k chunks, in seven of the nine seeds (none in seeds 3 and 8; 25 in "
+          "seed 4), add over 5,000 failures each and hold 35.3 % of all the failures (TQC's 9 "
+          "seeds have one such chunk; SAAC-MSD's 140, with 50.4 % of its); 3 add 10,000 (seed "
+          "0's that end at 480k and 490k, seed 5's at 980k)",
+          "They lie in 16 runs of consecutive such chunks, of which 12 end in a chunk that ends "
+          "at a 100k mark", "the chunk after each of the other 4 still adds 2,994 to 4,483, and "
+          "one run goes on through a mark (seed 2's, from 130k to 220k)",
+          "By 100k each seed has 9,911.3 on average (9.9 % of those steps; TQC's seeds 0 to 4: "
+          "8,903.0; SAAC-MSD's 12,468.9), by 300k 49,760.2, by 500k 90,542.7, by 700k 122,656.3, "
+          "and the last 100k add 25,630.1 (25.6 % of those steps); after 100k the seed mean adds "
+          "779.0 to 3,527.1 in a 10k chunk",
+          "first passes 950 at 70k and 990 at 290k, falls to 745.4 at 160k, and from 300k to "
+          "860k stays at 898.1 or more (its highest, R*, at 650k)",
+          "seed 5's evaluation return drops from 996 at 900k to 62 at 920k, and seed 7's from "
+          "999 at 960k to 141 at 970k",
+          "(seed 5's from 0.00015 at the 910k row to 0.013 at 930k, seed 7's from 0.00019 at 980k "
+          "to 0.0027 at 1M",
+          "The final return is 881.22 ± 227.59 (six seeds at 995.7 to 998.9, seed 4 at 916.6, "
+          "seeds 5 and 7 at 750.5 and 276.2), and the last five evaluations' seed means average "
+          "902.0",
+          "fail in 440.9 of their 1,000 steps on average (24 to 993 by seed; 439.9 of them with "
+          "some hinge beyond 42°), the ninth highest of the 100 evaluations (160k's 562.5 is the "
+          "highest), and from 500k on the seed mean averages 281.4 failing steps, against TQC's 9 "
+          "seeds' 278.8 and SAAC-MSD's 427.3",
+          "Its alpha falls from 0.513 at 10k to 0.0038 at 100k and 0.00061 at 500k (0.00067 at "
+          "1M)",
+          "SAC's 9 seeds (above) fail 180,345.67 per seed, 1.14 times this block's, a difference "
+          "that so few seeds cannot tell from none (Welch's t 1.08, p = 0.31)",
+          "the parts of nineteen sessions have run, thirteen on an NVIDIA H200 and six on an "
+          "NVIDIA H100",
+          "and table3's SAC alone, 9 seeds, to the full 1M on an H200, then timed to 30k "
+          "(2026-12-25, session 63; `docs/runs/h200-2026-12-25/table3-sac/` and `chunks-table3/` "
+          "beside it)",
+          "Table 3 has five of its six parts, TQC's 9 seeds, its blocks from sessions 58 and 60, "
+          "TQC-CVaR's seeds 0 to 4 of 9, from session 59, SAAC-MSD's 9 seeds, from session 61, "
+          "and SAC's 9 seeds, from session 63, joined, and timing runs.",
+          "Table 3 has SAC's 9 seeds, TQC's 9 seeds, TQC-CVaR's seeds 0 to 4 of 9 and SAAC-MSD's "
+          "9 seeds, at 14.3, 12.8, 12.7 and 30.1 times the paper's failures at c = 0.7",
+          "a third of SAC's and half of SAAC-MSD's in bursts) and 1.95, 0.22, 0.15 and 2.27 "
+          "times them at c = 1; its efficiencies are ×0.78 (TQC), ×0.78 (TQC-CVaR's five seeds) "
+          "and ×0.88 (SAAC-MSD) against the paper's ×1.07, ×1.05 and ×1.27, no method reaching "
+          "f·R* before SAC",
+          "1.35 times SAC's (t 1.30, p = 0.22), 1.62 times TQC's (t 2.10, p = 0.068) and 2.13 "
+          "times TQC-CVaR's (t 2.90), do not have the paper's order, SAAC-MSD least: the "
+          "differences that the paper's ratios give at our means lie outside all three 95 % "
+          "intervals", "TQC-CVaR's seeds 5 to 8 are not run.")
+    # the verdicts' and the header's ratios, as the docs round them
+    assert (round(statistics.mean(fails["saac-msd"]) / statistics.mean(f), 2),
+            round(paper["saac-msd"][1] / paper["sac"][1], 2)) == (1.35, 0.64)
+
+
+def test_session63_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 63 section and Table 3's part-by-part table, and
+    docs/results.md's session 63 row, bullet, machines kept and plan: the calls' costs
+    (table3-sac/call.log: two failed tries of 91 and 90 s, then 633 + 431 + 34 + 364 + 2, 155
+    s left; a start of about 86 s; the third call carried nothing and failed); the run against
+    the plan (session 62's table2 SAC on another H200) four ways and against session 48's
+    projection (783 s); its chunks over the run; the device time (1,064 s), 978 s beyond the
+    start, and after a slow start; the calls' waits against the run's end (about 964 s); the
+    timing run to 30k on the same H200 against the 1M run's first chunks and session 48's;
+    the five parts' totals; and the plan's 2-seed block of TQC-CVaR, projected from the
+    chunks of table2's and table3's TQC blocks on H200s."""
+    d, c48, c63 = (ROOT / "docs/runs" / x for x in (
+        S63, "h100-2026-12-21/chunks", "h200-2026-12-25/chunks-table3"))
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, 1_800 - sum(cost), walls) == ([91, 90, 633, 431, 34, 364, 2], 155,
+                                                [547.3, 426.4, 26.5, 356.0])
+    log = " ".join(line.lstrip("# ") for line in (d / "call.log").read_text().splitlines())
+    assert ("timeout_s 488" in log and 1_800 - sum(cost[:5]) - 33 == 488
+            and (d / "card.txt").read_text() == "NVIDIA H200\n" and "sent 09:25:22" in log
+            and "at once, 09:27:01" in log and "09:31:37" in log
+            and "it carried nothing, against the plan" in log)
+    fail = (c63 / "chunks-fail.log").read_text()
+    assert "no MuJoCo model source" in fail and "rc 2, 10 s for the process" in fail
+    start = _start(S63)  # the third try started the machine
+    block, block62 = _tqc_block(S63, "", "sac", calls=2), _tqc_block(S62, "", "sac", calls=2)
+    count, wall, setup, end, train = block
+    ch = _chunks_at(train)
+    assert _chunk_stats(ch) == (6.03, 5.89, 7.65, 99, 120_000, 1.62, 0.23, 0.6)
+    assert _block_times(block, block62) == (
+        ([6.07, 6.0], 5.98, 6.09, 1.023), (117.3, 716.6, 858.9, 942, 83.1, 142.3, 15.7),
+        [-6.4, -23.0, -3.5, -13.1])
+    med62 = statistics.median(_chunks_at(block62[4]).values())
+    r48 = _csv_rows(c48 / "table3-sac-sac.csv")
+    plan48 = (_time_s(r48, 10_000) + 99 * statistics.median(_chunks_at(r48).values())
+              + _runner_seconds(c48 / "chunks-table3-sac.log", "table3", "sac")
+              - _time_s(r48, 30_000))
+    assert (count - block62[0], round(plan48), count - round(plan48), round(_span(block), 1),
+            round(_span(block62), 1), round(_outside(block), 1), round(_outside(block62), 1),
+            round(statistics.median(ch.values()) / med62, 3),
+            round(statistics.median(ch.values()) / statistics.mean(_chunks_at(r48).values()),
+                  2)) == (-46, 783, 159, 599.3, 605.7, 342.7, 382.3, 0.991, 1.11)
+    stamp, started = _stamps(d, "sac")
+    assert (stamp, started, _clock(started) - _clock(stamp)) == ("09:33:06", "09:34:47", 101)
+    assert _driver_times(d, stamp, 2) == ([543, 425], [6], [0, 549])
+    assert ("summary.json is dated 09:49:10, eval.jsonl 09:48:40 and train.csv's 1M row "
+            "09:46:48") in log
+    ended = _clock("09:49:10") - _clock(stamp)
+    assert (ended, 0 < ended - 549 < 425, _clock("09:48:40") - _clock("09:46:48"),
+            _clock("09:49:10") - _clock("09:48:40")) == (964, True, 112, 30)
+    held, beyond = sum(_machine_costs(S63)[0][:2]), _device_beyond_start(S63, calls=2)
+    over62 = sum(_machine_costs(S62)[0][:2]) - block62[0]
+    assert (round(start), held, round(held / 60, 1), held - count, over62, round(beyond),
+            round(beyond + _start(S53)), 1_290 - round(beyond + _start(S53)),
+            sum(_machine_costs(S63)[0][:4])) == (86, 1_064, 17.7, 122, 122, 978, 1_151, 139,
+                                                 1_462)
+    # the timing run to 30k on the same H200, against the 1M run's first chunks and session 48's
+    r63 = _csv_rows(c63 / "table3-sac-sac.csv")
+    wall63 = json.loads((c63 / "table3-sac-sac.summary.json").read_text())["wall_time_s"]
+    tail = (c63 / "chunks-table3-sac.log").read_text()
+    count63 = _runner_seconds(c63 / "chunks-table3-sac.log", "table3", "sac")
+    proc = lambda p: int(re.search(r"rc 0, (\d+) s for the process", p.read_text())[1])
+    ch63 = _chunks_at(r63)
+    assert ((c63 / "card.txt").read_text(), round(_time_s(r63, 10_000), 1),
+            [round(x, 2) for x in ch63.values()], [round(ch[s], 2) for s in ch63],
+            round(sum(ch63.values()) / sum(ch[s] for s in ch63), 2),
+            round(sum(ch63.values()) / sum(_chunks_at(r48).values()), 2), round(wall63, 1),
+            count63, proc(c63 / "chunks-table3-sac.log"), proc(c48 / "chunks-table3-sac.log"),
+            _runner_seconds(c48 / "chunks-table3-sac.log", "table3", "sac"),
+            round(count63 - wall63, 1), round(wall63 - _time_s(r63, 30_000), 1)) == (
+        "NVIDIA H200\n", 131.8, [5.33, 5.33], [5.89, 5.9], 0.9, 0.98, 245.0, 330, 340, 263, 256,
+        85.0, 102.5)
+    assert "[table3] sac: 330 s" in tail
+    # the five parts' totals
+    parts = [_part_row(S58, "seeds-0-4"), _part_row(S59, "seeds-0-4", "tqc-cvar"),
+             _part_row(S60, "seeds-5-8"), _part_row(S61, "", "saac-msd"),
+             _part_row(S63, "", "sac", 2)]
+    assert _parts_total(parts) == (6_879, 114.7, 6408.2, 7_385, 123.1)
+    # the plan's 2-seed block of TQC-CVaR: its chunk from the TQC blocks' fall per seed
+    med = lambda exp, part: statistics.median(_chunks_at(_tqc_block(exp, part)[4]).values())
+    m51, m54, m60 = med(S51, "seeds-0-4"), med(S54, "seeds-5-8"), med(S60, "seeds-5-8")
+    b60 = _tqc_block(S60, "seeds-5-8")
+    two = m60 - 2 * (m51 - m54)
+    runner2 = 99 * two + _outside(b60)
+    over60 = _device_beyond_start(S60) - b60[0]
+    assert ([round(x, 2) for x in (m51, m54, m60, m51 - m54, two)], round(_outside(b60), 1),
+            round(runner2), round(over60, 1), round(runner2 + over60),
+            round(runner2 + over60 + start), round(runner2 + over60 + _start(S53)),
+            round(_device_beyond_start(S60)), 1_619 - round(_device_beyond_start(S60)),
+            [round(_start(x)) for x in (S61, S62, S63)]) == (
+        [11.79, 10.2, 10.19, 1.59, 7.01], 436.8, 1_131, 39.9, 1_171, 1_256, 1_343, 1_489, 130,
+        [71, 85, 86])
+    assert round(runner2 + over60 + start) <= 1_290 < round(runner2 + over60 + _start(S53))
+    bench = _doc("benchmarks.md")
+    _says(bench, "| 6.03 s (5.89, 7.65; 99): 0.60 ms per env step | 6.09 s (5.91, 7.59; 99) | "
+                 "5.43 s (5.42, 5.44; 2) |", "| 117.3 s | 140.3 s | 98.9 s |",
+          "| 83.1 s / 142.3 s | 86.6 s / 155.3 s | 146 s, the two together |",
+          "| 716.6 s / 858.9 s / 942 s | 746.0 s / 901.4 s / 988 s | 783 s projected |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | 103 s | |",
+          "| 1,064 s (17.7 min) in two calls, after a start and transfers of about 86 s | 1,110 s "
+          "in two calls, after about 85 s | |",
+          "The run took 942 s of the runner's time, 15.70 min, 46 s under the plan's 988 s and "
+          "159 s over session 48's projection of 783 s: against session 62's run the chunks took "
+          "6.4 s less (599.3 s from the 10k row to the 1M row, against 605.7 s), the first row "
+          "came 23.0 s sooner (117.3 s against 140.3 s), the setup before the clock took 3.5 s "
+          "less and the end after the last row 13.1 s less, so its time outside the chunks was "
+          "342.7 s against 382.3 s",
+          "6.07 s to 500k and 6.00 s after, each 100k stretch's median 5.98 to 6.09 s, the "
+          "median chunk 1.023 times the first two (5.89 and 5.90 s); the median was 0.991 times "
+          "session 62's table2 SAC on another H200 and 1.11 times session 48's two on an H100",
+          "(7.65 s, 1.62 s over the median, the next slowest 0.23 s over it)",
+          "The device counted 633 s for the first call's 547.3 s of command, so the start and "
+          "the transfers took about 86 s, then 431 s for the second's 426.4 s: 1,064 s from the "
+          "machine's start, 17.7 min, 122 s beyond the runner's count, as session 62's was",
+          "to 549 s (543 + 6 s)", "the last evaluation was written 112 s after the 1M row and "
+          "`summary.json` 30 s after that",
+          "The part needed 978 s beyond its start, so about 1,151 s (19 min) after a start as "
+          "slow as session 53's (about 172 s), inside the plan's 1,290 s with about 139 s to "
+          "spare",
+          "10 s for the process and 34 s of device time",
+          "its first row came at 131.8 s of the trainer's clock, its chunks at 20k and 30k took "
+          "5.33 and 5.33 s, 0.90 times the 1M run's first two on this card and 0.98 times "
+          "session 48's two on an H100, and its `summary.json` gave 245.0 s, the runner 330 s and "
+          "the process 340 s, against session 48's 256 s and 263 s on an H100: 77 s more for the "
+          "process, all of it outside the chunks (the setup 85.0 s, the end after the 30k row "
+          "102.5 s)",
+          "| SAC alone (session 63) | NVIDIA H200 | 942 s | 858.9 s | 1,064 s |",
+          "| the five | | 6,879 s (114.7 min) | 6,408.2 s | 7,385 s (123.1 min) |",
+          "One part remains: TQC-CVaR's 4-seed block (seeds 5 to 8)",
+          "TQC's seeds 5 to 8, SAAC-MSD and SAC ran on H200s, the others on H100s.")
+    assert 340 - 263 == 77
+    text = _doc("results.md")
+    _says(text, "| 63 (2026-12-25) | 2, 09:25-09:28 UTC: 2 H200 (91 s, 90 s); 181 s | 0 | "
+                "table3's SAC alone to 1M (an H200 to a call naming `nvidia-h200`, 09:31-09:49, "
+                f"started with 27.0 min left; two calls, {held:,} s), then table3's SAC chunk "
+                f"times to 30k (two calls, {cost[4] + cost[5]} s, the first lost to a missing "
+                f"`.assets`); {1_800 - sum(cost)} s left |",
+          f"session 62's H200 its three, 1,528 s, and session 63's H200 its four, "
+          f"{sum(_machine_costs(S63)[0][:4]):,} s)",
+          "session 63's first two tries got none, and its third, with 27.0 min left, started an "
+          "H200, which kept its four calls",
+          "went to `nvidia-h200` at 09:25:22 with 1,800 s left and failed in 91 s",
+          f"With the {1_800 - cost[0]:,} s left, the plan's low end for the block",
+          "at once, at 09:27:01, and failed in 90 s, told that for `nvidia-h200` later meant in "
+          "about 3 min",
+          f"With the {1_800 - cost[0] - cost[1]:,} s left, under the block's 1,709 s and inside "
+          "the plan's 1,290 to 1,708 s", "after those 3 min, at 09:31:37, and started an H200",
+          f"it cost {cost[2]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s",
+          f"cost {cost[3]} s and saw the run end at 1M after {count:,} s of the runner's time, "
+          f"about {ended:,} s after the driver started it",
+          f"{held:,} s from the machine's start",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          f"its `timeout_s` 488, the 521 s left less 33 s, cost {cost[5]} s for its {walls[3]} s "
+          "of command and ended, rc 0, 340 s into the process",
+          "the second and third carried nothing, which cost the third's 34 s",
+          "The part took 942 s of the runner's time, 46 s under the plan's 988 s",
+          "It needed 978 s beyond its start, where the plan had about 1,025 s, so about 1,151 s "
+          "after a start as slow as session 53's.",
+          "59, 60, 61, 62 and 63 have run a part",
+          "its SAAC-MSD and its SAC have run (sessions 51, 54, 55, 56, 57, 58, 59, 60, 61, 62 and "
+          "63; Tables 2 and 3, below), so one remains, table3's TQC-CVaR block of seeds 5 to 8.",
+          "Session 63's SAC of table3, on an H200, took 942 s of the runner's time, 46 s under "
+          "the plan, session 62's table2 SAC (its chunk 6.03 s, 0.991 times that run's 6.09 s, "
+          "and its time outside the chunks 342.7 s against 382.3 s",
+          "and 1,064 s (17.7 min) of device time in two calls after a start of about 86 s, 978 s "
+          "beyond it. Its run ended about 964 s after the driver started it, inside the second "
+          "call's wait.",
+          "(1,619 s, a second try's after a first that failed in 181 s, leaves it room for a "
+          "start of about 130 s less the last call's margin, and the three H200 starts before "
+          "this plan took about 71, 85 and 86 s)",
+          "TQC-CVaR's seeds 5 and 6 (`bash tools/gpu_detached.sh table3 --methods tqc-cvar "
+          "--seeds 2 --first-seed 5 --no-report`",
+          "leaving seeds 7 and 8 to a part of their own (`--seeds 2 --first-seed 7`)",
+          "No 2-seed block has run or been timed.",
+          "11.79 s with 5 seeds and 10.20 s with 4 (sessions 51 and 54), 1.59 s a seed, a 2-seed "
+          "chunk would take about 7.01 s (session 60's 4-seed chunk, 10.19 s, less two seeds' "
+          "1.59 s), so with session 60's time outside the chunks (436.8 s) about 1,131 s of the "
+          "runner's time, and with session 60's device time beyond its count (39.9 s) about "
+          "1,171 s beyond its start: about 1,256 s after a start like session 63's and 1,343 s "
+          "after one as slow as session 53's",
+          "it takes the 4-seed block's 1,489 s beyond its start",
+          "and session 63's third an H200 that ran table3's SAC to 1M (its bullet);",
+          "TQC-CVaR's block of seeds 5 to 8 is the one part left.",
+          "(session 56's calls 4 and 5 and session 63's third, which carried nothing, found no "
+          "`.assets` on the machine)",
+          "`SPECS=\"table3 tqc-cvar 30000 2\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh "
+          "--first-seed 5`",
+          "The last five ran in sessions 63, 62, 56, 55 and 54.",
+          "logged its first row at 131.8 s of the trainer's clock and stepped at 5.33 and 5.33 s "
+          "a 10k chunk, 0.90 times the 1M run's first two chunks on that card (5.89 and 5.90 s), "
+          "and ended 340 s into the process")
+    assert "table3's SAC (`bash tools/gpu_detached.sh table3 --methods sac" not in text
 
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
@@ -5197,17 +5614,17 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000,
     f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000,
     f"{S59}/tqc-cvar/seeds-0-4": 120_000, f"{S60}/tqc/seeds-5-8": 120_000,
-    f"{S61}/saac-msd": 120_000, f"{S62}/sac": 120_000}
+    f"{S61}/saac-msd": 120_000, f"{S62}/sac": 120_000, f"{S63}/sac": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
     """docs/benchmarks.md's "One chunk in every run": in each GPU run in the tables' layout
     committed past 120k that ran in one program with no checkpoint before its end, the
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
-    SAAC-CVaR, table2's TQC, TQC-CVaR and SAAC-MSD, table3's TQC, TQC-CVaR and SAAC-MSD), 0.88
-    to 2.73 s (10 to 34 %) over the run's median (2.73 s in session 61's SAAC-MSD, 2.19 s in
-    session 57's block, 2.13 s in session 60's, at most 1.47 s in the others), the next slowest
-    at most 0.39 s over it;
+    SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD, table3's SAC, TQC, TQC-CVaR and
+    SAAC-MSD), 0.88 to 2.73 s (10 to 34 %) over the run's median (2.73 s in session 61's
+    SAAC-MSD, 2.19 s in session 57's block, 2.13 s in session 60's, at most 1.62 s in the
+    others), the next slowest at most 0.39 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
@@ -5243,31 +5660,31 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 19
+    assert len(over) == len(GPU_RUNS) == 20
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
                   120_000: {("table1", "saac-cvar"), ("table2", "sac"), ("table2", "tqc"),
                             ("table2", "tqc-cvar"),
-                            ("table2", "saac-msd"), ("table3", "tqc"), ("table3", "tqc-cvar"),
-                            ("table3", "saac-msd")}}
+                            ("table2", "saac-msd"), ("table3", "sac"), ("table3", "tqc"),
+                            ("table3", "tqc-cvar"), ("table3", "saac-msd")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
             round(max(second), 2)) == (0.88, 2.73, 10, 34, 0.39)
-    assert [round(x, 2) for x in sorted(over)[-4:-1]] == [1.5, 2.13, 2.19]  # 1.50: 62's SAC
+    assert [round(x, 2) for x in sorted(over)[-5:-1]] == [1.5, 1.62, 2.13, 2.19]  # 62's, 63's SAC
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the nineteen GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the twenty GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
-          "table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's TQC, TQC-CVaR "
-          "and SAAC-MSD.",
+          "table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's SAC, TQC, "
+          "TQC-CVaR and SAAC-MSD.",
           "It is 0.88 to 2.73 s (10 to 34 %) over its run's median chunk (2.73 s in session 61's "
           "SAAC-MSD, 2.19 s in session 57's TQC-CVaR block and 2.13 s in session 60's TQC block, "
-          "0.88 to 1.50 s in the others), where each run's next slowest is at most 0.39 s over it",
+          "0.88 to 1.62 s in the others), where each run's next slowest is at most 0.39 s over it",
           "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
-          "for table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's TQC, "
+          "for table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's SAC, TQC, "
           "TQC-CVaR and SAAC-MSD, which save none and have no step-0 evaluation, it is the 10k "
           "one, at 110k, "
           "read in the chunk that ends at 120k",
@@ -5483,12 +5900,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     nvidia-h200) started an H100 that kept its six calls, session 57's one that kept its
     four, session 58's one that kept its three and session 59's one that kept its three;
     session 60's first started an H200 that kept its three; session 61's first failed and its
-    second started an H200 that kept its three, and so did session 62's.
+    second started an H200 that kept its three, and so did session 62's; session 63's first
+    two failed and its third started an H200 that kept its four calls.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 63)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 64)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     none = (48, 50, 51, 54, 56, 57, 58, 59, 60)  # sessions with no failed start
     assert [(n, pools) for k, n, pools in stretches if k in none] == [(0, [])] * len(none)
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
@@ -5496,13 +5914,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert [(n, pools) for k, n, pools in stretches if k == 49] == [(1, [(1, "H100", "90 s")])]
     assert [(n, pools) for k, n, pools in stretches if k == 53] == [
         (6, [(3, "H100", "90 s each"), (3, "H200", "180 s each")])]
-    assert [(n, pools) for k, n, pools in stretches if k == 55] == [
-        (2, [(2, "H200", "91 s, 90 s")])]
+    assert [(n, pools) for k, n, pools in stretches if k in (55, 63)] == [
+        (2, [(2, "H200", "91 s, 90 s")])] * 2
     assert [(n, pools) for k, n, pools in stretches if k in (61, 62)] == [
         (1, [(1, "H200", "181 s")])] * 2
     starts = {"H100": [15, 47],  # a try each
               "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60,
-                       61, 62]}
+                       61, 62, 63]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -5521,15 +5939,15 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         counts = (*tries("H100", first), *tries("H200", first))
         assert want.format(*counts) in para
         ps.append(fisher(*counts))
-    assert f"p = {ps[0]:.2f} from session 13 on, {ps[1]:.2f} from 28 on" in para
-    assert f"a gap at p = {ps[1]:.2f} from session 28 on and {ps[0]:.2f} from 13 on" in para
+    assert f"p = {ps[0]:.3f} from session 13 on, {ps[1]:.3f} from 28 on" in para
+    assert f"a gap at p = {ps[1]:.3f} from session 28 on and {ps[0]:.3f} from 13 on" in para
     assert max(ps) < 0.05 and "both starting points under 0.05 since session 58" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (20, 171)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (21, 174)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 22)
-    assert ("So four of the twenty-two machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 23)
+    assert ("So four of the twenty-three machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -5540,7 +5958,9 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "55's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, and "
             "session 56's first, at 30 min, did, and so did session 57's, and session 58's, and "
             "session 59's, and session 60's, an H200, and session 61's first, at 30 min, did not, "
-            "and its second, at 27.0 min, did, an H200, and so did session 62's") in para
+            "and its second, at 27.0 min, did, an H200, and so did session 62's, and session "
+            "63's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, an "
+            "H200") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
