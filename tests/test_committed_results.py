@@ -499,6 +499,10 @@ def _late_eval(ev: dict[int, dict]) -> list[float]:
     return [statistics.mean(x[i] for x in late) for i in range(len(late[0]))]
 
 
+SAC_LINES = ("| SAC | ×1.00 (T=", "| SAC | 24,567", "| SAC | `")  # the lines that table3's
+# SAC (session 63) adds to a report: its row, its c = 1 row and its run; the paper's row stays
+
+
 def _lines_but(text: str, *keys: str) -> list[str]:
     """A report's lines that hold none of ``keys``, a blank line that follows a blank one
     dropped too (a dropped line's paragraph leaves one): what a later join leaves as it was."""
@@ -3676,9 +3680,9 @@ def test_session58_table3_tqc_block_row_and_its_course_from_the_committed_logs(t
     # committed (joined) report is it but for the lines of its rows, seeds, joins and R*
     # (session 63's test rebuilds that one whole)
     rep = report.write_report(_copies(tmp_path, [S58], joins=False) / S58).read_text()
-    own = lambda r: _lines_but(r, "TQC", "SAAC-MSD", "| SAC |", "joined from",
-                               "Efficiency not computed", "efficiency threshold", "seeds used",
-                               "**Warning: not the paper's protocol**")
+    own = lambda r: _lines_but(r, "TQC", "SAAC-MSD", *SAC_LINES,
+                               "joined from", "Efficiency not computed", "efficiency threshold",
+                               "seeds used", "**Warning: not the paper's protocol**")
     assert "joined from other experiment directories" not in rep
     assert own(rep) == own((d / "report.md").read_text())
     _says(rep, "| TQC | n/a | 158,279.60 ± 5,664.59 | 961.65 ± 59.56 | +147.2σ **> 2σ** |",
@@ -3913,8 +3917,8 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     # the committed report, with session 60's block, session 61's SAAC-MSD and session 63's
     # SAC joined too, differs from it in TQC's, SAAC-MSD's and SAC's lines, TQC-CVaR's
     # efficiency, the seeds, the joins and R* only (session 63's test rebuilds it whole)
-    own = lambda r: _lines_but(r, "| TQC |", "| SAAC-MSD |", "| SAC |", "| TQC-CVaR | n/a |",
-                               "| TQC-CVaR | ×", "seeds used", "joined from",
+    own = lambda r: _lines_but(r, "| TQC |", "| SAAC-MSD |", *SAC_LINES,
+                               "| TQC-CVaR | n/a |", "(T=", "seeds used", "joined from",
                                "**Warning: not the paper's", "Efficiency not computed",
                                "efficiency threshold")
     assert own(joined) == own((d58 / "report.md").read_text())
@@ -4177,9 +4181,9 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     # the committed report, with session 61's SAAC-MSD and session 63's SAC joined too,
     # differs from it in SAAC-MSD's and SAC's lines, the efficiencies, the seeds, the joins
     # and R* only (session 63's test rebuilds it whole)
-    own = lambda r: _lines_but(r, "| SAAC-MSD |", "| SAC |", "| TQC | n/a |", "| TQC | ×",
-                               "| TQC-CVaR | n/a |", "| TQC-CVaR | ×", "seeds used",
-                               "joined from", "Efficiency not computed", "efficiency threshold")
+    own = lambda r: _lines_but(r, "| SAAC-MSD |", *SAC_LINES, "| TQC | n/a |",
+                               "| TQC-CVaR | n/a |", "(T=", "seeds used", "joined from",
+                               "Efficiency not computed", "efficiency threshold")
     assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, "| TQC | n/a | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
           "| TQC-CVaR | n/a | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ **> 2σ** |",
@@ -4543,10 +4547,10 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
         "../../h200-2026-12-25/table3-saac-msd"]}
     # the committed report, with session 63's SAC joined too, differs from it in SAC's lines,
     # the efficiencies, the seeds, the joins and R* only (session 63's test rebuilds it whole)
-    own = lambda r: _lines_but(r, "| SAC |", "| TQC | n/a |", "| TQC | ×", "| TQC-CVaR | n/a |",
-                               "| TQC-CVaR | ×", "| SAAC-MSD | n/a |", "| SAAC-MSD | ×",
-                               "seeds used", "joined from", "Efficiency not computed",
-                               "efficiency threshold")
+    own = lambda r: _lines_but(r, *SAC_LINES, "| TQC | n/a |", "| TQC-CVaR | n/a |",
+                               "| SAAC-MSD | n/a |", "(T=", "seeds used",
+                               "joined from other experiment directories",
+                               "Efficiency not computed", "efficiency threshold")
     assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, row, "| TQC | n/a | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
           "| SAAC-MSD | 18,280.67 ± 20,128.09 |",
@@ -5178,9 +5182,12 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
         ((180345.67, 57489.77), 107_906, 301_489, 3), (14.3, 8.58, 168.2, 18.0, 133_475, 227_217),
         179708.67, 1279.78, [99.6, 0.7, 642.8])
     f, c1 = _fails(train, 1_000_000), _fails_at_c1(train, 1_000_000)
+    paper_sac = PROTOCOLS["table3"].paper_rows()["sac"][1]
     assert (_mean_sd(c1), min(c1), max(c1), round(sum(c1) / sum(f), 3),
-            round(statistics.mean(c1) / PROTOCOLS["table3"].paper_rows()["sac"][1], 2)) == (
-        (24567.89, 23385.43), 432, 76_676, 0.136, 1.95)
+            round(statistics.mean(c1) / paper_sac, 2),
+            tuple(round(x) for x in _against_paper("table3", "sac", c1)[4]),  # its t-interval
+            sum(x < paper_sac for x in c1)) == (
+        (24567.89, 23385.43), 432, 76_676, 0.136, 1.95, (5_502, 43_634), 3)
     # the bursts: over 5,000 failures in a seed's 10k chunk, their runs, and the course
     burst = _bursts(train)
     assert (len(burst), _per_seed(burst, 9), round(100 * sum(burst.values()) / sum(f), 1),
@@ -5195,10 +5202,14 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
                 b += 10_000
             runs.append((i, a - 10_000, b))
     after = sorted(_added(train, b + 10_000)[i] for i, _, b in runs if b % 100_000)
-    assert (len(runs), sum(b % 100_000 == 0 for _, _, b in runs), after[0], after[-1],
-            [(i, a, b) for i, a, b in runs if a // 100_000 < (b - 1) // 100_000
-             and any(s % 100_000 == 0 for s in range(a + 10_000, b, 10_000))]) == (
-        16, 12, 2_994, 4_483, [(2, 130_000, 220_000)])
+    early = [(i, a, b) for i, a, b in runs if b < 1_000_000]
+    assert (len(runs), [i for i, _, b in runs if b == 1_000_000], len(early),
+            sum(b % 100_000 == 0 for _, _, b in early), after[0], after[-1],
+            [(i, a + 10_000, b) for i, a, b in runs
+             if any(s % 100_000 == 0 for s in range(a + 10_000, b, 10_000))]) == (
+        16, [5, 7], 14, 10, 2_994, 4_483, [(2, 140_000, 220_000)])
+    assert ([s for s, i in sorted(burst) if i == 5], [s for s, i in sorted(burst) if i == 7]) == (
+        list(range(920_000, 1_000_001, 10_000)), [990_000, 1_000_000])
     assert _table3_course(train)[:5] == ([9911.3, 49760.2, 90542.7, 122656.3], 25630.1, 779.0,
                                          3527.1, 9.9)
     assert _table3_course(train)[5] == 25.6
@@ -5214,16 +5225,23 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
         [70_000, 290_000], (745.4, 160_000), (898.1, 340_000), 650_000, (881.22, 227.59),
         [276.2, 750.5, 916.6, 995.7, 997.9, 998.2, 998.3, 998.7, 998.9], 902.0)
     seed = lambda i, steps: [round(ev[s]["return"][i]) for s in steps]
-    alpha = lambda i, s: f"{train[s]['alpha_per_seed'][i]:.2g}"
-    assert (seed(5, (900_000, 920_000)), seed(7, (960_000, 970_000)),
-            [alpha(5, s) for s in (910_000, 930_000)], [alpha(7, s) for s in (980_000, 1_000_000)],
-            round(train[990_000]["entropy_per_seed"][7], 1), cfg["target_entropy"]) == (
-        [996, 62], [999, 141], ["0.00015", "0.013"], ["0.00019", "0.0027"], -39.3, None)
-    assert [f"{train[s]['alpha']:.2g}" for s in (10_000, 100_000, 500_000, 1_000_000)] == [
-        "0.51", "0.0038", "0.00061", "0.00067"]
+    alpha = lambda i, s: train[s]["alpha_per_seed"][i]
+    assert (round(m[870_000], 1), round(m[900_000], 1), seed(4, (900_000,)),
+            max(m[s] for s in m if s >= 920_000 and s != 960_000) < 900 < m[960_000]) == (
+        946.5, 909.1, [202], True)
+    assert (seed(5, (900_000, 910_000, 920_000)), seed(7, (960_000, 970_000)),
+            [f"{alpha(5, s):.2g}" for s in (910_000, 930_000)],
+            [f"{alpha(7, s):.2g}" for s in (970_000, 990_000, 1_000_000)],
+            alpha(5, 930_000) / alpha(5, 910_000) >= 10,
+            alpha(7, 990_000) / alpha(7, 970_000) >= 10) == (
+        [996, 503, 62], [999, 141], ["0.00015", "0.013"], ["0.00016", "0.0019", "0.0027"],
+        True, True)
+    assert [f"{train[s]['alpha']:.2g}" for s in (100_000, 500_000, 1_000_000)] == [
+        "0.0038", "0.00061", "0.00067"] and f"{train[10_000]['alpha']:.3g}" == "0.513"
     (_, train58, ev58), (_, train60, ev60) = _run(f"{S58}/tqc/seeds-0-4"), _run(
         f"{S60}/tqc/seeds-5-8")
     ev61 = _run(f"{S61}/saac-msd")[2]
+    assert round(statistics.mean(_fails(train58, 100_000) + _fails(train60, 100_000)), 1) == 8783.7
     late = lambda *evs: round(statistics.mean(statistics.mean(
         [x for e in evs for x in e[s]["failures"]]) for s in evs[0] if s >= 500_000), 1)
     assert (_table3_eval(ev, ev58)[:2], late(ev), late(ev58, ev60), late(ev61)) == (
@@ -5236,9 +5254,10 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     target = 0.95 * max(m.values())
     assert (round(max(m.values()), 2), round(target, 2)) == (998.47, 948.54)
     t = {k: _first_at(v, target) for k, v in rows.items()}
-    assert ({k: round(t["sac"] / x, 2) for k, x in t.items()},
+    assert t == {"sac": 70_000, "tqc": 90_000, "tqc-cvar": 90_000, "saac-msd": 80_000}
+    assert ({k: round(t["sac"] / x, 2) for k, x in t.items() if k != "sac"},
             {k: _first_at(v, 990) for k, v in rows.items()}) == (
-        {"sac": 1.0, "tqc": 0.78, "tqc-cvar": 0.78, "saac-msd": 0.88},
+        {"tqc": 0.78, "tqc-cvar": 0.78, "saac-msd": 0.88},
         {"sac": 290_000, "tqc": 230_000, "tqc-cvar": 210_000, "saac-msd": 120_000})
     without = {k: [_first_at(v, target, leave_out=i) for i in range(len(v[10_000]))]
                for k, v in rows.items()}
@@ -5251,8 +5270,9 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     at = lambda k, s: round(statistics.mean(rows[k][s]), 1)
     assert [at("sac", 60_000), at("sac", 70_000), at("saac-msd", 70_000), at("saac-msd", 80_000),
             at("tqc", 80_000), at("tqc", 90_000), at("tqc-cvar", 80_000),
-            at("tqc-cvar", 90_000), round(target - at("tqc-cvar", 80_000), 1)] == [
-        942.6, 956.0, 923.2, 964.6, 917.7, 954.3, 946.9, 958.9, 1.6]
+            at("tqc-cvar", 90_000),
+            round(target - statistics.mean(rows["tqc-cvar"][80_000]), 1)] == [
+        942.6, 956.0, 923.2, 964.6, 917.7, 954.3, 946.9, 958.9, 1.7]
     # the failures: the order at both bounds, each row against SAC's, the paper's ratios
     paper = PROTOCOLS["table3"].paper_rows()
     fails = {"sac": f, **{k: v[1] for k, v in others.items()}}
@@ -5278,6 +5298,13 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
         ["tqc-cvar", "tqc", "saac-msd", "sac"],
         {"tqc": (0.105, -2.65, 0.029), "tqc-cvar": (0.056, -2.8, 0.023),
          "saac-msd": (0.744, -0.58, 0.573)})
+    angle = lambda *ts: sum(  # the joint-angle share of the failures of one row's blocks
+        float(t[1_000_000]["violations/joint_angle_constraint"])
+        * len(t[1_000_000]["failures_per_seed"]) for t in ts) / sum(
+        sum(_fails(t, 1_000_000)) for t in ts)
+    shares = [angle(train), angle(train58, train60), angle(_run(f"{S59}/tqc-cvar/seeds-0-4")[1]),
+              angle(_run(f"{S61}/saac-msd")[1])]
+    assert (round(100 * min(shares), 1), round(100 * max(shares), 1)) == (98.0, 99.7)
     f58 = _fails(train58, 1_000_000)  # TQC's seeds 0 to 4 against SAC's 9
     assert (round(statistics.mean(f) / statistics.mean(f58), 2), round(_welch(f58, f), 2),
             round(_welch_p(f, f58), 2)) == (1.14, 1.08, 0.31)
@@ -5310,9 +5337,13 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
           "Ours, **partial**: five parts of six, TQC's 9 seeds, its block of seeds 0 to 4 on an "
           "H100 and its block of seeds 5 to 8 on an H200, TQC-CVaR's seeds 0 to 4 of 9 on an H100, "
           "and SAAC-MSD's and SAC's 9 seeds on H200s, each to 1M (sessions 58, 60, 59, 61 and 63",
+          "`python -m experiments.report docs/runs/h100-2026-12-25/table3 --join "
+          "docs/runs/h100-2026-12-25/table3-tqc-cvar --join docs/runs/h200-2026-12-25/table3 "
           "--join docs/runs/h200-2026-12-25/table3-saac-msd --join "
           "docs/runs/h200-2026-12-25/table3-sac`: the first directory's `report.md` is this "
           "table with those four rows",
+          "TQC-CVaR's seeds 5 to 8 are not run, so its row has five seeds and its verdicts are "
+          "provisional",
           "R* is SAC's seed-mean return at 650k, 998.47, so f·R* = 948.54",
           "SAAC-MSD reaches f·R* after SAC, not before (×0.88 against ×1.27), TQC and TQC-CVaR's "
           "five seeds later too (×0.78 each, against ×1.07 and ×1.05), and the failures, 12.7 to "
@@ -5329,7 +5360,7 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
           "SAC's T stays 70k but without seed 0 or 7 (60k), and SAAC-MSD's stays 80k but without "
           "seed 6 (70k)", "(without seed 6 it draws level, ×1.00)",
           "TQC's seed mean is 917.7 at 80k and 954.3 at 90k; without any one seed its T stays "
-          "90k but without seed 5 (80k, ×0.88). TQC-CVaR's five seeds' is 946.9 at 80k, 1.6 under "
+          "90k but without seed 5 (80k, ×0.88). TQC-CVaR's five seeds' is 946.9 at 80k, 1.7 under "
           "f·R*, and 958.9 at 90k; without seed 0 or 1 its T is 80k (×0.88)",
           "Both reach 990 before SAC does (230k and 210k, against 290k), and SAAC-MSD at 120k",
           "Ours are TQC-CVaR < TQC < SAC < SAAC-MSD (114,126.80 for TQC-CVaR's five seeds, "
@@ -5359,19 +5390,32 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
           "seed 4), add over 5,000 failures each and hold 35.3 % of all the failures (TQC's 9 "
           "seeds have one such chunk; SAAC-MSD's 140, with 50.4 % of its); 3 add 10,000 (seed "
           "0's that end at 480k and 490k, seed 5's at 980k)",
-          "They lie in 16 runs of consecutive such chunks, of which 12 end in a chunk that ends "
-          "at a 100k mark", "the chunk after each of the other 4 still adds 2,994 to 4,483, and "
-          "one run goes on through a mark (seed 2's, from 130k to 220k)",
-          "By 100k each seed has 9,911.3 on average (9.9 % of those steps; TQC's seeds 0 to 4: "
-          "8,903.0; SAAC-MSD's 12,468.9), by 300k 49,760.2, by 500k 90,542.7, by 700k 122,656.3, "
+          "They lie in 16 runs of consecutive such chunks; of the 14 that end before 1M (seed 5's "
+          "and seed 7's last run on to the end), 10 end in a chunk that ends at a 100k mark",
+          "the chunk after each of the other 4 still adds 2,994 to 4,483, and one run goes on "
+          "through a mark (seed 2's, its chunks ending at 140k to 220k)",
+          "By 100k each seed has 9,911.3 on average (9.9 % of those steps; TQC's 9 seeds: "
+          "8,783.7; SAAC-MSD's 12,468.9), by 300k 49,760.2, by 500k 90,542.7, by 700k 122,656.3, "
           "and the last 100k add 25,630.1 (25.6 % of those steps); after 100k the seed mean adds "
           "779.0 to 3,527.1 in a 10k chunk",
           "first passes 950 at 70k and 990 at 290k, falls to 745.4 at 160k, and from 300k to "
           "860k stays at 898.1 or more (its highest, R*, at 650k)",
-          "seed 5's evaluation return drops from 996 at 900k to 62 at 920k, and seed 7's from "
-          "999 at 960k to 141 at 970k",
-          "(seed 5's from 0.00015 at the 910k row to 0.013 at 930k, seed 7's from 0.00019 at 980k "
-          "to 0.0027 at 1M",
+          "after 860k it dips (946.5 at 870k; 909.1 at 900k, where seed 4's is 202), and from "
+          "920k on it stays under 900 but at 960k as two seeds collapse: seed 5's evaluation "
+          "return drops from 996 at 900k to 62 at 920k, and seed 7's from 999 at 960k to 141 at "
+          "970k, each with burst chunks (seed 5's nine, ending at 920k to 1M, seed 7's two, "
+          "ending at 990k and 1M)",
+          "(seed 5's from 0.00015 at the 910k row to 0.013 at 930k, seed 7's from 0.00016 at "
+          "970k to 0.0019 at 990k, 0.0027 at 1M",
+          "our mean lies above the paper's at both bounds, though at c = 1 not by a margin nine "
+          "seeds establish (a 95 % t-interval of 5,502 to 43,634; three of the nine seeds below "
+          "the paper's mean)",
+          "**not reproduced**: the paper's ratios of SAAC-MSD to the other three lie outside all "
+          "three 95 % intervals on our differences, though a SAAC-MSD lower than SAC or TQC is "
+          "not ruled out (p = 0.22 and 0.068), only lower than TQC-CVaR's five seeds (p = 0.018; "
+          "provisional)",
+          "SAAC-MSD's mean excess over SAC (1.35 times, not established) comes in the same layout "
+          "with a beta that rises without bound", "whether the beta causes it is not tested",
           "The final return is 881.22 ± 227.59 (six seeds at 995.7 to 998.9, seed 4 at 916.6, "
           "seeds 5 and 7 at 750.5 and 276.2), and the last five evaluations' seed means average "
           "902.0",
@@ -5426,7 +5470,8 @@ def test_session63_times_and_calls_from_the_committed_logs():
     assert ("timeout_s 488" in log and 1_800 - sum(cost[:5]) - 33 == 488
             and (d / "card.txt").read_text() == "NVIDIA H200\n" and "sent 09:25:22" in log
             and "at once, 09:27:01" in log and "09:31:37" in log
-            and "it carried nothing, against the plan" in log)
+            and "it carried nothing, against the plan" in log
+            and "WAIT_S=575 bash tools/gpu_detached.sh table3 --methods sac --no-report" in log)
     fail = (c63 / "chunks-fail.log").read_text()
     assert "no MuJoCo model source" in fail and "rc 2, 10 s for the process" in fail
     start = _start(S63)  # the third try started the machine
@@ -5449,11 +5494,13 @@ def test_session63_times_and_calls_from_the_committed_logs():
                   2)) == (-46, 783, 159, 599.3, 605.7, 342.7, 382.3, 0.991, 1.11)
     stamp, started = _stamps(d, "sac")
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("09:33:06", "09:34:47", 101)
+    drivers, _, begun = _driver_times(d, stamp, 2)
     assert _driver_times(d, stamp, 2) == ([543, 425], [6], [0, 549])
     assert ("summary.json is dated 09:49:10, eval.jsonl 09:48:40 and train.csv's 1M row "
             "09:46:48") in log
-    ended = _clock("09:49:10") - _clock(stamp)
-    assert (ended, 0 < ended - 549 < 425, _clock("09:48:40") - _clock("09:46:48"),
+    ended = _clock("09:49:10") - _clock(stamp)  # inside the second call's wait
+    assert (ended, begun[1] < ended < begun[1] + drivers[1],
+            _clock("09:48:40") - _clock("09:46:48"),
             _clock("09:49:10") - _clock("09:48:40")) == (964, True, 112, 30)
     held, beyond = sum(_machine_costs(S63)[0][:2]), _device_beyond_start(S63, calls=2)
     over62 = sum(_machine_costs(S62)[0][:2]) - block62[0]
@@ -5464,7 +5511,6 @@ def test_session63_times_and_calls_from_the_committed_logs():
     # the timing run to 30k on the same H200, against the 1M run's first chunks and session 48's
     r63 = _csv_rows(c63 / "table3-sac-sac.csv")
     wall63 = json.loads((c63 / "table3-sac-sac.summary.json").read_text())["wall_time_s"]
-    tail = (c63 / "chunks-table3-sac.log").read_text()
     count63 = _runner_seconds(c63 / "chunks-table3-sac.log", "table3", "sac")
     proc = lambda p: int(re.search(r"rc 0, (\d+) s for the process", p.read_text())[1])
     ch63 = _chunks_at(r63)
@@ -5477,7 +5523,7 @@ def test_session63_times_and_calls_from_the_committed_logs():
             round(count63 - wall63, 1), round(wall63 - _time_s(r63, 30_000), 1)) == (
         "NVIDIA H200\n", 131.8, [5.33, 5.33], [5.89, 5.9], 0.9, 0.98, 245.0, 330, 340, 263, 256,
         85.0, 102.5)
-    assert "[table3] sac: 330 s" in tail
+    more = proc(c63 / "chunks-table3-sac.log") - proc(c48 / "chunks-table3-sac.log")
     # the five parts' totals
     parts = [_part_row(S58, "seeds-0-4"), _part_row(S59, "seeds-0-4", "tqc-cvar"),
              _part_row(S60, "seeds-5-8"), _part_row(S61, "", "saac-msd"),
@@ -5497,7 +5543,24 @@ def test_session63_times_and_calls_from_the_committed_logs():
             [round(_start(x)) for x in (S61, S62, S63)]) == (
         [11.79, 10.2, 10.19, 1.59, 7.01], 436.8, 1_131, 39.9, 1_171, 1_256, 1_343, 1_489, 130,
         [71, 85, 86])
-    assert round(runner2 + over60 + start) <= 1_290 < round(runner2 + over60 + _start(S53))
+    extra61 = _outside(_tqc_block(S61, "", "saac-msd")) - _outside(b60)  # session 61's outside
+    slow = runner2 + over60 + _start(S53)
+    assert (round(extra61, 1), round(runner2 + over60 + extra61 + start),
+            round(slow + extra61), round(_device_beyond_start(S60) + extra61),
+            1_619 - round(_device_beyond_start(S60)) - round(start)) == (
+        104.5, 1_361, 1_447, 1_593, 44)
+    # the 2-seed block's low end, 1,350 s: a slow start fits with session 60's time outside
+    # the chunks; at 1,619 s it fits either time outside after a slow start, the 4-seed block
+    # neither; a chunk that does not shrink fits 1,619 s after a start like this one's only
+    assert (round(slow) <= 1_350 < round(runner2 + over60 + extra61 + start),
+            round(slow + extra61) <= 1_619 < round(_device_beyond_start(S60) + extra61 + start),
+            round(_device_beyond_start(S60) + start) <= 1_619
+            < round(_device_beyond_start(S60) + _start(S53))) == (True, True, True)
+    t59, t60 = (_time_s(_run(p)[1], 10_000) for p in (f"{S59}/tqc-cvar/seeds-0-4",
+                                                      f"{S60}/tqc/seeds-5-8"))
+    assert (round(t59, 1), round(t60, 1)) == (128.5, 208.4)
+    assert not [p for n in ("seeds-5-6", "seeds-7-8")  # no 2-seed block has run
+                for p in (ROOT / "docs/runs").glob(f"*/*/tqc-cvar/{n}")]
     bench = _doc("benchmarks.md")
     _says(bench, "| 6.03 s (5.89, 7.65; 99): 0.60 ms per env step | 6.09 s (5.91, 7.59; 99) | "
                  "5.43 s (5.42, 5.44; 2) |", "| 117.3 s | 140.3 s | 98.9 s |",
@@ -5528,14 +5591,18 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "its first row came at 131.8 s of the trainer's clock, its chunks at 20k and 30k took "
           "5.33 and 5.33 s, 0.90 times the 1M run's first two on this card and 0.98 times "
           "session 48's two on an H100, and its `summary.json` gave 245.0 s, the runner 330 s and "
-          "the process 340 s, against session 48's 256 s and 263 s on an H100: 77 s more for the "
-          "process, all of it outside the chunks (the setup 85.0 s, the end after the 30k row "
-          "102.5 s)",
+          "the process 340 s, against session 48's 256 s and 263 s on an H100: "
+          f"{more} s more for the process, all of it outside the chunks (the setup 85.0 s, the "
+          "end after the 30k row 102.5 s)",
+          "since session 48's table3 SAC chunk was its table2 one (5.43 s against 5.49 s, on one "
+          "H100)", "projected about 783 s (its first row at 98.9 s, 99 chunks of its median 5.43 s "
+          "and 146 s after its last row)",
           "| SAC alone (session 63) | NVIDIA H200 | 942 s | 858.9 s | 1,064 s |",
           "| the five | | 6,879 s (114.7 min) | 6,408.2 s | 7,385 s (123.1 min) |",
-          "One part remains: TQC-CVaR's 4-seed block (seeds 5 to 8)",
+          "One part remains: TQC-CVaR's 4-seed block (seeds 5 to 8), or two, should the plan's "
+          "fallback of 2-seed blocks run",
           "TQC's seeds 5 to 8, SAAC-MSD and SAC ran on H200s, the others on H100s.")
-    assert 340 - 263 == 77
+    assert more == 77
     text = _doc("results.md")
     _says(text, "| 63 (2026-12-25) | 2, 09:25-09:28 UTC: 2 H200 (91 s, 90 s); 181 s | 0 | "
                 "table3's SAC alone to 1M (an H200 to a call naming `nvidia-h200`, 09:31-09:49, "
@@ -5561,21 +5628,41 @@ def test_session63_times_and_calls_from_the_committed_logs():
           f"its `timeout_s` 488, the 521 s left less 33 s, cost {cost[5]} s for its {walls[3]} s "
           "of command and ended, rc 0, 340 s into the process",
           "the second and third carried nothing, which cost the third's 34 s",
-          "The part took 942 s of the runner's time, 46 s under the plan's 988 s",
+          "The part took 942 s of the runner's time, 46 s under the plan's 988 s (session 62's "
+          "table2 SAC on another H200): its median chunk 6.03 s against 6.09 s and its time "
+          "outside the chunks 342.7 s against 382.3 s",
+          f"With {1_800 - sum(cost[:4])} s left, a third call on the same machine",
+          "it took 942 s on an H200, 46 s under the plan, session 62's table2 SAC on another H200",
+          "(session 63, `docs/runs/h200-2026-12-25/chunks-table3/`: the first row at 131.8 s of "
+          "the trainer's clock, the chunks at 5.33 and 5.33 s, 340 s for the process)",
           "It needed 978 s beyond its start, where the plan had about 1,025 s, so about 1,151 s "
           "after a start as slow as session 53's.",
           "59, 60, 61, 62 and 63 have run a part",
           "its SAAC-MSD and its SAC have run (sessions 51, 54, 55, 56, 57, 58, 59, 60, 61, 62 and "
-          "63; Tables 2 and 3, below), so one remains, table3's TQC-CVaR block of seeds 5 to 8.",
+          "63; Tables 2 and 3, below), so one remains, table3's TQC-CVaR block of seeds 5 to 8 (or "
+          "two, its seeds 5 and 6 and its seeds 7 and 8, should the fallback below run).",
           "Session 63's SAC of table3, on an H200, took 942 s of the runner's time, 46 s under "
           "the plan, session 62's table2 SAC (its chunk 6.03 s, 0.991 times that run's 6.09 s, "
           "and its time outside the chunks 342.7 s against 382.3 s",
           "and 1,064 s (17.7 min) of device time in two calls after a start of about 86 s, 978 s "
           "beyond it. Its run ended about 964 s after the driver started it, inside the second "
           "call's wait.",
-          "(1,619 s, a second try's after a first that failed in 181 s, leaves it room for a "
-          "start of about 130 s less the last call's margin, and the three H200 starts before "
-          "this plan took about 71, 85 and 86 s)",
+          "with 1,350 to 1,708 s (22.5 to 28.5 min), half of it, TQC-CVaR's seeds 5 and 6",
+          "two calls, the second with `WAIT_S=585`, and a short third if the run's end comes "
+          "later), leaving seeds 7 and 8",
+          "or, with session 61's time outside the chunks (104.5 s more), about 1,361 s and 1,447 "
+          "s", "so it is more likely above 7.01 s than below",
+          "The 4-seed block itself, with 1,619 s (a second try's after a first that failed in 181 "
+          "s), would have 130 s for the start and the last call's margin (25 to 35 s): 44 s to "
+          "spare after a start like session 63's (the three H200 starts before this plan took "
+          "about 71, 85 and 86 s), none after a slow start or with session 61's time outside the "
+          "chunks (1,593 s beyond its start)",
+          "(or two, its seeds 5 and 6 and its seeds 7 and 8, should the fallback below run)",
+          "With less than 22.5 min left, use the time",
+          "seeds 0 and 1, which step as seeds 5 and 6 would, since the driver reads "
+          "`<root>/table3/<method>/train.csv` and a `--first-seed` run writes one folder deeper",
+          "its first row may come as late as session 60's 4-seed TQC block's on an H200, 208.4 s "
+          "(session 59's on an H100: 128.5 s)",
           "TQC-CVaR's seeds 5 and 6 (`bash tools/gpu_detached.sh table3 --methods tqc-cvar "
           "--seeds 2 --first-seed 5 --no-report`",
           "leaving seeds 7 and 8 to a part of their own (`--seeds 2 --first-seed 7`)",
@@ -5586,13 +5673,13 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "runner's time, and with session 60's device time beyond its count (39.9 s) about "
           "1,171 s beyond its start: about 1,256 s after a start like session 63's and 1,343 s "
           "after one as slow as session 53's",
-          "it takes the 4-seed block's 1,489 s beyond its start",
+          "the part takes the 4-seed block's 1,489 s beyond its start",
           "and session 63's third an H200 that ran table3's SAC to 1M (its bullet);",
           "TQC-CVaR's block of seeds 5 to 8 is the one part left.",
           "(session 56's calls 4 and 5 and session 63's third, which carried nothing, found no "
           "`.assets` on the machine)",
-          "`SPECS=\"table3 tqc-cvar 30000 2\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh "
-          "--first-seed 5`",
+          "`SPECS=\"table3 tqc-cvar 30000 2\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh`, "
+          "TQC-CVaR's 2-seed block",
           "The last five ran in sessions 63, 62, 56, 55 and 54.",
           "logged its first row at 131.8 s of the trainer's clock and stepped at 5.33 and 5.33 s "
           "a 10k chunk, 0.90 times the 1M run's first two chunks on that card (5.89 and 5.90 s), "
