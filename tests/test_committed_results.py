@@ -5659,8 +5659,8 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "chunks (1,593 s beyond its start)",
           "(or two, its seeds 5 and 6 and its seeds 7 and 8, should the fallback below run)",
           "With less than 22.5 min left, use the time",
-          "seeds 0 and 1, which step as seeds 5 and 6 would, since the driver reads "
-          "`<root>/table3/<method>/train.csv` and a `--first-seed` run writes one folder deeper",
+          "seeds 0 and 1, which step as seeds 5 and 6 would (with `--first-seed 5` the run writes "
+          "one folder deeper, `tqc-cvar/seeds-5-6/`, which the driver reads too since session 63",
           "its first row may come as late as session 60's 4-seed TQC block's on an H200, 208.4 s "
           "(session 59's on an H100: 128.5 s)",
           "TQC-CVaR's seeds 5 and 6 (`bash tools/gpu_detached.sh table3 --methods tqc-cvar "

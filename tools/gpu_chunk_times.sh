@@ -2,7 +2,8 @@
 # Each spec "PROTOCOL METHODS STEPS SEEDS" trains in its own program (cold compile, then the
 # persistent cache), under its own results root, and its train.csv rows (env_steps,
 # time_s, steps_per_s) are printed and copied to $OUT/<protocol>-<methods>-<method>.csv
-# (the commas of METHODS as '_': $OUT's names take letters, digits, '.', '_', '-').
+# (the commas of METHODS as '_': $OUT's names take letters, digits, '.', '_', '-'); a seed
+# block's run (--first-seed) is found one folder deeper and named <method>-seeds-A-B.
 # A run that RUN_TIMEOUT cuts off is named, and so is one that logged no chunk. A run that
 # ended also has its summary.json copied (<...>.summary.json): its wall_time_s, beside the
 # last row's time_s and the runner's own count, splits the time outside the trainer's rows
@@ -28,12 +29,16 @@ for spec in "${specs[@]}"; do
   rc=${PIPESTATUS[0]}
   cut_off "$spec" "$rc" "${RUN_TIMEOUT:-300}"
   echo "== $spec: rc $rc, $(( $(date +%s) - t0 )) s for the process"
-  for f in "$root/$proto"/*/train.csv; do
-    [ -f "$f" ] || { echo "-- no train.csv under $root/$proto: no chunk was logged"; continue; }
-    m=$(basename "$(dirname "$f")")
+  # a method's run, or a seed block's one folder deeper (--first-seed: <method>/seeds-A-B/)
+  found=0
+  for f in "$root/$proto"/*/train.csv "$root/$proto"/*/seeds-*/train.csv; do
+    [ -f "$f" ] || continue
+    found=1
+    run=${f#"$root/$proto/"}; run=${run%/train.csv}; m=${run//\//-}
     echo "-- $m"; cut -d, -f1-3 "$f"
     cp "$f" "$OUT/$proto-${methods//,/_}-$m.csv"
     summary="$(dirname "$f")/summary.json"
     if [ -f "$summary" ]; then cp "$summary" "$OUT/$proto-${methods//,/_}-$m.summary.json"; fi
   done
+  [ "$found" = 1 ] || echo "-- no train.csv under $root/$proto: no chunk was logged"
 done
