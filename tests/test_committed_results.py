@@ -4788,6 +4788,46 @@ def test_session61_times_and_calls_from_the_committed_logs():
 S62 = "h200-2026-12-25/table2-sac"  # session 62's table2 SAC alone, to 1M, on an H200
 
 
+def _failure_orders(proto: str, fails: dict[str, list[float]]) -> tuple[list[str], list[str]]:
+    """The methods from fewest failures to most: ours (``fails``, each method's per-seed
+    counts) and the paper's (``proto``'s rows)."""
+    order = lambda means: sorted(means, key=means.get)
+    return (order({k: statistics.mean(v) for k, v in fails.items()}),
+            order({k: v[1] for k, v in PROTOCOLS[proto].paper_rows().items()}))
+
+
+def _against_sac(proto: str, fails: dict[str, list[float]]) -> dict[str, tuple]:
+    """Each method's failures (``fails``, per seed, "sac" among them) against SAC's, as the
+    verdicts round them: the ratio of the means, Welch's t and p, the paper's ratio (``proto``'s
+    rows), the 95 % interval on our difference and the difference the paper's ratio gives at
+    our SAC's mean."""
+    paper, f = PROTOCOLS[proto].paper_rows(), fails["sac"]
+    return {k: (round(statistics.mean(v) / statistics.mean(f), 3), round(_welch(f, v), 2),
+                round(_welch_p(v, f), 3), round(paper[k][1] / paper["sac"][1], 3),
+                _interval(v, f), round(statistics.mean(f) * (paper[k][1] / paper["sac"][1] - 1)))
+            for k, v in fails.items() if k != "sac"}
+
+
+def _sac_30k(chunks: pathlib.Path, proto: str, ch: dict[int, float], c48: pathlib.Path) -> tuple:
+    """A SAC timing run to 30k (``proto``'s files from tools/gpu_chunk_times.sh in ``chunks``)
+    on the card that had just run the 1M part whose chunk times are ``ch``, against session
+    48's in ``c48`` on an H100, as the docs round them: its card, first row, two chunks, the
+    1M run's first two, its chunks over those and over session 48's, summary.json's wall
+    time, the runner's count and the process's seconds, session 48's two, and its setup and
+    end."""
+    rows, rows48 = (_csv_rows(c / f"{proto}-sac-sac.csv") for c in (chunks, c48))
+    wall = json.loads((chunks / f"{proto}-sac-sac.summary.json").read_text())["wall_time_s"]
+    log, log48 = (c / f"chunks-{proto}-sac.log" for c in (chunks, c48))
+    proc = lambda p: int(re.search(r"rc 0, (\d+) s for the process", p.read_text())[1])
+    count, ch30 = _runner_seconds(log, proto, "sac"), _chunks_at(rows)
+    return ((chunks / "card.txt").read_text(), round(_time_s(rows, 10_000), 1),
+            [round(x, 2) for x in ch30.values()], [round(ch[s], 2) for s in ch30],
+            round(sum(ch30.values()) / sum(ch[s] for s in ch30), 2),
+            round(sum(ch30.values()) / sum(_chunks_at(rows48).values()), 2), round(wall, 1),
+            count, proc(log), _runner_seconds(log48, proto, "sac"), proc(log48),
+            round(count - wall, 1), round(wall - _time_s(rows, 30_000), 1))
+
+
 def _joined(*paths: str) -> tuple[dict[int, list[float]], list[float]]:
     """One method's runs (paths under docs/runs) joined seed-wise, in order, each loaded once:
     the evaluation returns (``_returns``) and the failures at 1M (``_fails``)."""
@@ -4885,20 +4925,16 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
             at("tqc", 100_000), at("tqc", 120_000), at("tqc-cvar", 110_000)] == [
         942.9, 956.1, 941.9, 956.0, 934.4, 944.7, 940.5]
     # the failures: the order, and each row against SAC's
-    paper = PROTOCOLS["table2"].paper_rows()
     fails = {"sac": f, **{k: v[1] for k, v in others.items()}}
-    order = lambda means: sorted(means, key=means.get)
-    assert (order({k: statistics.mean(v) for k, v in fails.items()}),
-            order({k: v[1] for k, v in paper.items()})) == (
+    assert _failure_orders("table2", fails) == (
         ["tqc", "tqc-cvar", "saac-msd", "sac"], ["saac-msd", "tqc-cvar", "tqc", "sac"])
-    against = {k: (round(statistics.mean(v) / statistics.mean(f), 3), round(_welch(f, v), 2),
-                   round(_welch_p(v, f), 2), round(paper[k][1] / paper["sac"][1], 3))
-               for k, v in fails.items() if k != "sac"}
-    assert against == {"tqc": (0.671, -1.47, 0.16, 0.983), "tqc-cvar": (0.725, -1.25, 0.23, 0.746),
-                       "saac-msd": (0.934, -0.35, 0.73, 0.549)}
-    lo_d, hi_d = _interval(fails["saac-msd"], f)  # the paper's ratio's difference lies inside
-    gap = statistics.mean(f) * (paper["saac-msd"][1] / paper["sac"][1] - 1)
-    assert ((lo_d, hi_d), round(gap), lo_d < gap < hi_d) == ((-59_646, 43_252), -56_095, True)
+    against = _against_sac("table2", fails)
+    assert against == {
+        "tqc": (0.671, -1.47, 0.161, 0.983, (-99_791, 18_061), -2_153),
+        "tqc-cvar": (0.725, -1.25, 0.229, 0.746, (-92_262, 23_894), -31_580),
+        "saac-msd": (0.934, -0.35, 0.734, 0.549, (-59_646, 43_252), -56_095)}
+    (lo_d, hi_d), gap = against["saac-msd"][4:]  # the paper's ratio's difference lies inside
+    assert lo_d < gap < hi_d
     # the part's own report and the six parts joined, each rebuilt from copies
     rebuilt = report.write_report(_copies(tmp_path / "alone", [S62]) / S62).read_text()
     assert rebuilt == (d / "report.md").read_text()
@@ -5062,18 +5098,8 @@ def test_session62_times_and_calls_from_the_committed_logs():
     r3 = _csv_rows(c48 / "table3-sac-sac.csv")  # table3's SAC chunk is table2's (session 48)
     assert (round(statistics.mean(_chunks_at(r3).values()), 2), round(chunk48, 2)) == (5.43, 5.49)
     # the timing run to 30k on the same H200, against the 1M run's first chunks and session 48's
-    r62 = _csv_rows(c62 / "table2-sac-sac.csv")
-    wall62 = json.loads((c62 / "table2-sac-sac.summary.json").read_text())["wall_time_s"]
-    count62 = _runner_seconds(c62 / "chunks-table2-sac.log", "table2", "sac")
-    proc = lambda p: int(re.search(r"rc 0, (\d+) s for the process", p.read_text())[1])
-    ch62 = _chunks_at(r62)
-    assert ((c62 / "card.txt").read_text(), round(_time_s(r62, 10_000), 1),
-            [round(x, 2) for x in ch62.values()], [round(ch[s], 2) for s in ch62],
-            round(sum(ch62.values()) / sum(ch[s] for s in ch62), 2),
-            round(sum(ch62.values()) / sum(_chunks_at(r48).values()), 2), round(wall62, 1),
-            count62, proc(c62 / "chunks-table2-sac.log"), count48,
-            proc(c48 / "chunks-table2-sac.log"), round(count62 - wall62, 1),
-            round(wall62 - _time_s(r62, 30_000), 1)) == (
+    assert count48 == _sac_30k(c62, "table2", ch, c48)[9]
+    assert _sac_30k(c62, "table2", ch, c48) == (
         "NVIDIA H200\n", 148.7, [5.38, 5.39], [5.91, 5.95], 0.91, 0.98, 281.0, 382, 393, 267,
         274, 101.0, 121.5)
     # the six parts' totals
@@ -5276,15 +5302,9 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     # the failures: the order at both bounds, each row against SAC's, the paper's ratios
     paper = PROTOCOLS["table3"].paper_rows()
     fails = {"sac": f, **{k: v[1] for k, v in others.items()}}
-    order = lambda means: sorted(means, key=means.get)
-    assert (order({k: statistics.mean(v) for k, v in fails.items()}),
-            order({k: v[1] for k, v in paper.items()})) == (
+    assert _failure_orders("table3", fails) == (
         ["tqc-cvar", "tqc", "sac", "saac-msd"], ["saac-msd", "tqc-cvar", "tqc", "sac"])
-    against = {k: (round(statistics.mean(v) / statistics.mean(f), 3), round(_welch(f, v), 2),
-                   round(_welch_p(v, f), 3), round(paper[k][1] / paper["sac"][1], 3),
-                   _interval(v, f), round(statistics.mean(f) * (paper[k][1] / paper["sac"][1] - 1)))
-               for k, v in fails.items() if k != "sac"}
-    assert against == {
+    assert _against_sac("table3", fails) == {
         "tqc": (0.833, -1.39, 0.194, 0.933, (-78_296, 18_014), -12_109),
         "tqc-cvar": (0.633, -3.0, 0.013, 0.716, (-115_137, -17_300), -51_131),
         "saac-msd": (1.346, 1.3, 0.22, 0.641, (-42_972, 167_706), -64_694)}
@@ -5292,7 +5312,7 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     c1s = {"sac": c1, "tqc": _fails_at_c1(train58, 1_000_000) + _fails_at_c1(train60, 1_000_000),
            "tqc-cvar": _fails_at_c1(_run(f"{S59}/tqc-cvar/seeds-0-4")[1], 1_000_000),
            "saac-msd": _fails_at_c1(_run(f"{S61}/saac-msd")[1], 1_000_000)}
-    assert (order({k: statistics.mean(v) for k, v in c1s.items()}),
+    assert (_failure_orders("table3", c1s)[0],
             {k: (round(statistics.mean(v) / statistics.mean(c1), 3), round(_welch(c1, v), 2),
                  round(_welch_p(v, c1), 3)) for k, v in c1s.items() if k != "sac"}) == (
         ["tqc-cvar", "tqc", "saac-msd", "sac"],
@@ -5509,21 +5529,11 @@ def test_session63_times_and_calls_from_the_committed_logs():
             sum(_machine_costs(S63)[0][:4])) == (86, 1_064, 17.7, 122, 122, 978, 1_151, 139,
                                                  1_462)
     # the timing run to 30k on the same H200, against the 1M run's first chunks and session 48's
-    r63 = _csv_rows(c63 / "table3-sac-sac.csv")
-    wall63 = json.loads((c63 / "table3-sac-sac.summary.json").read_text())["wall_time_s"]
-    count63 = _runner_seconds(c63 / "chunks-table3-sac.log", "table3", "sac")
-    proc = lambda p: int(re.search(r"rc 0, (\d+) s for the process", p.read_text())[1])
-    ch63 = _chunks_at(r63)
-    assert ((c63 / "card.txt").read_text(), round(_time_s(r63, 10_000), 1),
-            [round(x, 2) for x in ch63.values()], [round(ch[s], 2) for s in ch63],
-            round(sum(ch63.values()) / sum(ch[s] for s in ch63), 2),
-            round(sum(ch63.values()) / sum(_chunks_at(r48).values()), 2), round(wall63, 1),
-            count63, proc(c63 / "chunks-table3-sac.log"), proc(c48 / "chunks-table3-sac.log"),
-            _runner_seconds(c48 / "chunks-table3-sac.log", "table3", "sac"),
-            round(count63 - wall63, 1), round(wall63 - _time_s(r63, 30_000), 1)) == (
-        "NVIDIA H200\n", 131.8, [5.33, 5.33], [5.89, 5.9], 0.9, 0.98, 245.0, 330, 340, 263, 256,
+    run30 = _sac_30k(c63, "table3", ch, c48)
+    assert run30 == (
+        "NVIDIA H200\n", 131.8, [5.33, 5.33], [5.89, 5.9], 0.9, 0.98, 245.0, 330, 340, 256, 263,
         85.0, 102.5)
-    more = proc(c63 / "chunks-table3-sac.log") - proc(c48 / "chunks-table3-sac.log")
+    more = run30[8] - run30[10]  # the process's seconds, against session 48's
     # the five parts' totals
     parts = [_part_row(S58, "seeds-0-4"), _part_row(S59, "seeds-0-4", "tqc-cvar"),
              _part_row(S60, "seeds-5-8"), _part_row(S61, "", "saac-msd"),
