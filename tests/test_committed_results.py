@@ -4398,7 +4398,7 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "and session 60's an H200 that ran table3's TQC seeds 5 to 8 to 1M (its bullet), which "
           "completes table3's TQC row",
           "With both of table3's 5-seed blocks and TQC's 4-seed block run, TQC-CVaR's block of "
-          "seeds 5 to 8 is the one part left.")
+          "seeds 5 to 8 is the one part left")
     assert round(med56, 2) == 10.92
     assert ("bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 4 --first-seed 5 "
             "--no-report  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 "
@@ -5245,7 +5245,7 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     final = ev[1_000_000]["return"]
     assert ([_first_at(returns, x) for x in (950, 990)], (round(m[160_000], 1),
              min(m, key=lambda s: m[s] if s > 70_000 else 1e9)),
-            min((round(m[s], 1), s) for s in m if 300_000 <= s <= 860_000),
+            min((round(m[s], 1), s) for s in m if 300_000 <= s <= 910_000),
             max(m, key=m.get), _mean_sd(final), sorted(round(x, 1) for x in final),
             round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
         [70_000, 290_000], (745.4, 160_000), (898.1, 340_000), 650_000, (881.22, 227.59),
@@ -5411,7 +5411,7 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
           "seeds have one such chunk; SAAC-MSD's 140, with 50.4 % of its); 3 add 10,000 (seed "
           "0's that end at 480k and 490k, seed 5's at 980k)",
           "They lie in 16 runs of consecutive such chunks; of the 14 that end before 1M (seed 5's "
-          "and seed 7's last run on to the end), 10 end in a chunk that ends at a 100k mark",
+          "and seed 7's last runs go on to 1M), 10 end in a chunk that ends at a 100k mark",
           "the chunk after each of the other 4 still adds 2,994 to 4,483, and one run goes on "
           "through a mark (seed 2's, its chunks ending at 140k to 220k)",
           "By 100k each seed has 9,911.3 on average (9.9 % of those steps; TQC's 9 seeds: "
@@ -5419,9 +5419,9 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
           "and the last 100k add 25,630.1 (25.6 % of those steps); after 100k the seed mean adds "
           "779.0 to 3,527.1 in a 10k chunk",
           "first passes 950 at 70k and 990 at 290k, falls to 745.4 at 160k, and from 300k to "
-          "860k stays at 898.1 or more (its highest, R*, at 650k)",
-          "after 860k it dips (946.5 at 870k; 909.1 at 900k, where seed 4's is 202), and from "
-          "920k on it stays under 900 but at 960k as two seeds collapse: seed 5's evaluation "
+          "910k stays at 898.1 or more (its highest, R*, at 650k)",
+          "dipping after 860k (946.5 at 870k; 909.1 at 900k, where seed 4's is 202); from 920k on "
+          "it stays under 900, except 986.5 at 960k, as two seeds collapse: seed 5's evaluation "
           "return drops from 996 at 900k to 62 at 920k, and seed 7's from 999 at 960k to 141 at "
           "970k, each with burst chunks (seed 5's nine, ending at 920k to 1M, seed 7's two, "
           "ending at 990k and 1M)",
@@ -5432,8 +5432,8 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
           "the paper's mean)",
           "**not reproduced**: the paper's ratios of SAAC-MSD to the other three lie outside all "
           "three 95 % intervals on our differences, though a SAAC-MSD lower than SAC or TQC is "
-          "not ruled out (p = 0.22 and 0.068), only lower than TQC-CVaR's five seeds (p = 0.018; "
-          "provisional)",
+          "not ruled out (p = 0.22 and 0.068); only a SAAC-MSD lower than TQC-CVaR's five seeds is "
+          "ruled out (p = 0.018; provisional)",
           "SAAC-MSD's mean excess over SAC (1.35 times, not established) comes in the same layout "
           "with a beta that rises without bound", "whether the beta causes it is not tested",
           "The final return is 881.22 ± 227.59 (six seeds at 995.7 to 998.9, seed 4 at 916.6, "
@@ -5559,13 +5559,17 @@ def test_session63_times_and_calls_from_the_committed_logs():
             round(slow + extra61), round(_device_beyond_start(S60) + extra61),
             1_619 - round(_device_beyond_start(S60)) - round(start)) == (
         104.5, 1_361, 1_447, 1_593, 44)
-    # the 2-seed block's low end, 1,350 s: a slow start fits with session 60's time outside
-    # the chunks; at 1,619 s it fits either time outside after a slow start, the 4-seed block
-    # neither; a chunk that does not shrink fits 1,619 s after a start like this one's only
-    assert (round(slow) <= 1_350 < round(runner2 + over60 + extra61 + start),
-            round(slow + extra61) <= 1_619 < round(_device_beyond_start(S60) + extra61 + start),
-            round(_device_beyond_start(S60) + start) <= 1_619
-            < round(_device_beyond_start(S60) + _start(S53))) == (True, True, True)
+    # the 2-seed block's low end, 1,350 s: a start like this one's fits with the last call's
+    # margin (25 to 35 s), a slow start or session 61's time outside the chunks does not; at
+    # 1,619 s it fits either time outside after a slow start, the 4-seed block (a chunk that
+    # does not shrink) only after a start like this one's, with 9 to 19 s to spare
+    no_shrink = _device_beyond_start(S60)
+    assert (round(runner2 + over60 + start) + 35 <= 1_350 < round(slow) + 25,
+            1_350 < round(runner2 + over60 + extra61 + start),
+            round(slow + extra61) + 35 <= 1_619 < round(no_shrink + extra61 + start),
+            round(no_shrink + start) + 35 <= 1_619 < round(no_shrink + _start(S53)),
+            [1_619 - round(no_shrink + start) - m for m in (35, 25)]) == (
+        True, True, True, True, [9, 19])
     t59, t60 = (_time_s(_run(p)[1], 10_000) for p in (f"{S59}/tqc-cvar/seeds-0-4",
                                                       f"{S60}/tqc/seeds-5-8"))
     assert (round(t59, 1), round(t60, 1)) == (128.5, 208.4)
@@ -5595,8 +5599,8 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "to 549 s (543 + 6 s)", "the last evaluation was written 112 s after the 1M row and "
           "`summary.json` 30 s after that",
           "The part needed 978 s beyond its start, so about 1,151 s (19 min) after a start as "
-          "slow as session 53's (about 172 s), inside the plan's 1,290 s with about 139 s to "
-          "spare",
+          "slow as session 53's (about 172 s), inside the plan's low end then, 1,290 s, with about "
+          "139 s to spare",
           "10 s for the process and 34 s of device time",
           "its first row came at 131.8 s of the trainer's clock, its chunks at 20k and 30k took "
           "5.33 and 5.33 s, 0.90 times the 1M run's first two on this card and 0.98 times "
@@ -5606,7 +5610,7 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "end after the 30k row 102.5 s)",
           "since session 48's table3 SAC chunk was its table2 one (5.43 s against 5.49 s, on one "
           "H100)", "projected about 783 s (its first row at 98.9 s, 99 chunks of its median 5.43 s "
-          "and 146 s after its last row)",
+          "and 146 s for the setup before its clock and the end after its last row)",
           "| SAC alone (session 63) | NVIDIA H200 | 942 s | 858.9 s | 1,064 s |",
           "| the five | | 6,879 s (114.7 min) | 6,408.2 s | 7,385 s (123.1 min) |",
           "One part remains: TQC-CVaR's 4-seed block (seeds 5 to 8), or two, should the plan's "
@@ -5663,16 +5667,20 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "or, with session 61's time outside the chunks (104.5 s more), about 1,361 s and 1,447 "
           "s", "so it is more likely above 7.01 s than below",
           "The 4-seed block itself, with 1,619 s (a second try's after a first that failed in 181 "
-          "s), would have 130 s for the start and the last call's margin (25 to 35 s): 44 s to "
-          "spare after a start like session 63's (the three H200 starts before this plan took "
-          "about 71, 85 and 86 s), none after a slow start or with session 61's time outside the "
-          "chunks (1,593 s beyond its start)",
+          "s), would have 130 s for the start and the last call's margin: 44 s for the margin "
+          "after a start like session 63's, 9 to 19 s to spare (the three H200 starts before "
+          "this plan took about 71, 85 and 86 s), none after a slow start or with session 61's "
+          "time outside the chunks (1,593 s beyond its start)",
+          "so at the low end, 1,350 s, it fits a start like session 63's with room for the last "
+          "call's margin (25 to 35 s), but neither a slow start nor session 61's time outside the "
+          "chunks", "except a chunk that does not shrink, after a slow start or with session 61's "
+          "time outside the chunks", "with less than 1,350 s, the timing runs below",
           "(or two, its seeds 5 and 6 and its seeds 7 and 8, should the fallback below run)",
           "With less than 22.5 min left, use the time",
           "seeds 0 and 1, which step as seeds 5 and 6 would (with `--first-seed 5` the run writes "
           "one folder deeper, `tqc-cvar/seeds-5-6/`, which the driver reads too since session 63",
           "its first row may come as late as session 60's 4-seed TQC block's on an H200, 208.4 s "
-          "(session 59's on an H100: 128.5 s)",
+          "(session 59's 5-seed TQC-CVaR block on an H100: 128.5 s)",
           "TQC-CVaR's seeds 5 and 6 (`bash tools/gpu_detached.sh table3 --methods tqc-cvar "
           "--seeds 2 --first-seed 5 --no-report`",
           "leaving seeds 7 and 8 to a part of their own (`--seeds 2 --first-seed 7`)",
@@ -5685,7 +5693,7 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "after one as slow as session 53's",
           "the part takes the 4-seed block's 1,489 s beyond its start",
           "and session 63's third an H200 that ran table3's SAC to 1M (its bullet);",
-          "TQC-CVaR's block of seeds 5 to 8 is the one part left.",
+          "TQC-CVaR's block of seeds 5 to 8 is the one part left (or its two 2-seed halves).",
           "(session 56's calls 4 and 5 and session 63's third, which carried nothing, found no "
           "`.assets` on the machine)",
           "`SPECS=\"table3 tqc-cvar 30000 2\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh`, "
