@@ -488,6 +488,20 @@ def _bursts(rows: dict[int, dict]) -> dict[tuple[int, int], float]:
             if x > 5_000}
 
 
+def _burst_runs(burst: dict[tuple[int, int], float], seeds: int) -> list[tuple[int, int, int]]:
+    """Each seed's runs of consecutive ``_bursts`` chunks: (the seed, the step its first chunk
+    ends at, the step its last chunk ends at), in seed and step order."""
+    runs = []
+    for i in range(seeds):
+        at = sorted(s for s, k in burst if k == i)
+        for a in (s for s in at if s - 10_000 not in at):
+            b = a
+            while b + 10_000 in at:
+                b += 10_000
+            runs.append((i, a, b))
+    return runs
+
+
 def _per_seed(burst: dict[tuple[int, int], float], seeds: int) -> list[int]:
     """How many of ``_bursts``' chunks each seed has."""
     return [sum(1 for _, i in burst if i == k) for k in range(seeds)]
@@ -4467,16 +4481,8 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
         140, [13, 0, 9, 59, 0, 21, 14, 18, 6], 50.4, 9_992, (600_000, 5), 1)
     assert _table3_course(train) == ([12468.9, 52733.1, 94307.9, 155815.1], 26094.7, 728.9,
                                      4379.2, 12.5, 26.1, (9_992, 600_000, 5))
-    stretches = []  # runs of 10 or more consecutive burst chunks: (seed, from, to)
-    for i in range(9):
-        at = sorted(s for s, k in burst if k == i)
-        starts = [s for s in at if s - 10_000 not in at]
-        for a in starts:
-            b = a
-            while b + 10_000 in at:
-                b += 10_000
-            if (b - a) // 10_000 + 1 >= 10:
-                stretches.append((i, a - 10_000, b))
+    stretches = [(i, a - 10_000, b) for i, a, b in _burst_runs(burst, 9)  # 10 chunks or more:
+                 if (b - a) // 10_000 + 1 >= 10]  # (seed, from, to)
     assert sorted(stretches) == [(0, 570_000, 700_000), (3, 350_000, 590_000),
                                  (3, 680_000, 900_000), (7, 170_000, 330_000)]
     # the repulsion: beta falls, then rises without bound; the KL estimate's negative rows
@@ -5219,20 +5225,13 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     assert (len(burst), _per_seed(burst, 9), round(100 * sum(burst.values()) / sum(f), 1),
             sorted((i, s) for (s, i), x in burst.items() if x == 10_000)) == (
         68, [8, 9, 13, 0, 25, 9, 2, 2, 0], 35.3, [(0, 480_000), (0, 490_000), (5, 980_000)])
-    runs = []  # (seed, the step before its first chunk, its last chunk's end)
-    for i in range(9):
-        at = sorted(s for s, k in burst if k == i)
-        for a in (s for s in at if s - 10_000 not in at):
-            b = a
-            while b + 10_000 in at:
-                b += 10_000
-            runs.append((i, a - 10_000, b))
+    runs = _burst_runs(burst, 9)
     after = sorted(_added(train, b + 10_000)[i] for i, _, b in runs if b % 100_000)
     early = [(i, a, b) for i, a, b in runs if b < 1_000_000]
     assert (len(runs), [i for i, _, b in runs if b == 1_000_000], len(early),
             sum(b % 100_000 == 0 for _, _, b in early), after[0], after[-1],
-            [(i, a + 10_000, b) for i, a, b in runs
-             if any(s % 100_000 == 0 for s in range(a + 10_000, b, 10_000))]) == (
+            [(i, a, b) for i, a, b in runs
+             if any(s % 100_000 == 0 for s in range(a, b, 10_000))]) == (
         16, [5, 7], 14, 10, 2_994, 4_483, [(2, 140_000, 220_000)])
     assert ([s for s, i in sorted(burst) if i == 5], [s for s, i in sorted(burst) if i == 7]) == (
         list(range(920_000, 1_000_001, 10_000)), [990_000, 1_000_000])
