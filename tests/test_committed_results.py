@@ -515,6 +515,10 @@ def _late_eval(ev: dict[int, dict]) -> list[float]:
 
 SAC_LINES = ("| SAC | ×1.00 (T=", "| SAC | 24,567", "| SAC | `")  # the lines that table3's
 # SAC (session 63) adds to a report: its row, its c = 1 row and its run; the paper's row stays
+CVAR_LINES = ("| TQC-CVaR | 1,384", "| TQC-CVaR | 4,553", "| TQC-CVaR | `",
+              "**Warning: not the paper's protocol**")  # the lines that table3's TQC-CVaR
+# seeds 5 and 6 (session 64) change besides its row, the seeds and the joins: TQC-CVaR's
+# c = 1 row (seeds 0-4's, then seeds 0-6's), its runs and the warning's seed count
 
 
 def _lines_but(text: str, *keys: str) -> list[str]:
@@ -2785,10 +2789,10 @@ def test_session55_times_and_calls_from_the_committed_logs():
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
     others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002;
-              # 59's: 1.004; 60's: 0.995; 61's: 1.013; 62's: 1.026; 63's: 1.023)
+              # 59's: 1.004; 60's: 0.995; 61's: 1.013; 62's: 1.026; 63's: 1.023; 64's: 1.006)
               if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
                            f"{S59}/tqc-cvar/seeds-0-4", f"{S60}/tqc/seeds-5-8", f"{S61}/saac-msd",
-                           f"{S62}/sac", f"{S63}/sac")]
+                           f"{S62}/sac", f"{S63}/sac", f"{S64}/tqc-cvar/seeds-5-6")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -3550,7 +3554,6 @@ def test_session57_times_and_calls_from_the_committed_logs():
           "the third call's pack had every train row to 1M but its evaluations only to 900k",
           "the third's `WAIT_S` capped at the device time left less about 25 s, with its "
           "`timeout_s` to match", "as an end as long as session 51's 141.7 s would",
-          "are each the same command (calls 2 and 3 with `WAIT_S=585`) after the prefix",
           "and left room for a start of about 96 s, not the plan's 108 s",
           "Session 57's 5-seed block of TQC-CVaR, on an H100, took 1,659 s of the runner's time, "
           "8 s over that projection of 1,651 s (its chunk 12.62 s, 1.070 times session 51's "
@@ -3931,7 +3934,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     # the committed report, with session 60's block, session 61's SAAC-MSD and session 63's
     # SAC joined too, differs from it in TQC's, SAAC-MSD's and SAC's lines, TQC-CVaR's
     # efficiency, the seeds, the joins and R* only (session 63's test rebuilds it whole)
-    own = lambda r: _lines_but(r, "| TQC |", "| SAAC-MSD |", *SAC_LINES,
+    own = lambda r: _lines_but(r, "| TQC |", "| SAAC-MSD |", *SAC_LINES, *CVAR_LINES,
                                "| TQC-CVaR | n/a |", "(T=", "seeds used", "joined from",
                                "**Warning: not the paper's", "Efficiency not computed",
                                "efficiency threshold")
@@ -3944,8 +3947,6 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
           "methods ['tqc', 'tqc-cvar'].")
     text = _doc("results.md")
     _says(text,
-          "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | ×0.78 (T = 90k) | 9015.82 ± 1011.31 | "
-          "114,126.80 ± 17,297.47 | 998.99 ± 0.27 |",
           "At c = 0.7 it has 114,126.80 ± 17,297.47 training failures per seed, 12.7 times the "
           "paper's 9,015.82 ± 1,011.31 (the report flags the row at +103.9σ, in the paper's σ): "
           "11.4 % of the training steps, its seeds 79,980 to 125,575, so the lowest, seed 2, is "
@@ -4195,7 +4196,7 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     # the committed report, with session 61's SAAC-MSD and session 63's SAC joined too,
     # differs from it in SAAC-MSD's and SAC's lines, the efficiencies, the seeds, the joins
     # and R* only (session 63's test rebuilds it whole)
-    own = lambda r: _lines_but(r, "| SAAC-MSD |", *SAC_LINES, "| TQC | n/a |",
+    own = lambda r: _lines_but(r, "| SAAC-MSD |", *SAC_LINES, *CVAR_LINES, "| TQC | n/a |",
                                "| TQC-CVaR | n/a |", "(T=", "seeds used", "joined from",
                                "Efficiency not computed", "efficiency threshold")
     assert own(joined) == own((d58 / "report.md").read_text())
@@ -4211,10 +4212,6 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
     _says(text,
           "| TQC (9 seeds) | ×1.07 | ×0.78 (T = 90k) | 11738.57 ± 995.62 | 150,204.56 ± "
           "21,019.08 | 977.96 ± 47.99 |",
-          "| TQC-CVaR (seeds 0-4 of 9) | ×1.05 | ×0.78 (T = 90k) | 9015.82 ± 1011.31 | "
-          "114,126.80 ± 17,297.47 | 998.99 ± 0.27 |",
-          "TQC-CVaR's failures lie below TQC's on average, as the paper's do, in five seeds "
-          "against TQC's nine, though the two rows' seeds overlap",
           "At c = 0.7 the block has 140,110.75 ± 27,758.82 training failures per seed, its seeds "
           "105,532 (seed 6) to 171,511 (seed 5): 14.0 % of the training steps. 97.9 % of them "
           "are joint-angle violations (137,118.25 per seed) and 2.3 % joint-velocity ones "
@@ -4259,8 +4256,6 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
           "at 845.1, the others 966.7 to 999.1)",
           "and table3's TQC, the block of 4 seeds (5 to 8), to the full 1M on an H200 "
           "(2026-12-25, session 60; `docs/runs/h200-2026-12-25/table3/`)",
-          "TQC-CVaR's are 0.76 times TQC's, the paper's order (its 0.77), at Welch's t -3.16 "
-          "(against TQC's seeds 0 to 4 alone, 0.72 times at t -4.85",
           "(runs/h100-2026-12-25/table3/failures.png)")
 
 
@@ -4410,14 +4405,8 @@ def test_session60_times_and_calls_from_the_committed_logs():
           "took about 25 to 34 s)",
           "(session 60's block left 232 s, so usually none runs)",
           "and session 60's an H200 that ran table3's TQC seeds 5 to 8 to 1M (its bullet), which "
-          "completes table3's TQC row",
-          "With both of table3's 5-seed blocks and TQC's 4-seed block run, TQC-CVaR's block of "
-          "seeds 5 to 8 is the one part left")
+          "completes table3's TQC row")
     assert round(med56, 2) == 10.92
-    assert ("bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 4 --first-seed 5 "
-            "--no-report  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 "
-            "--methods tqc-cvar --seeds 4 --first-seed 5 --no-report  # calls 2 and 3") in (
-        ROOT / "docs/results.md").read_text()
 
 
 S61 = "h200-2026-12-25/table3-saac-msd"  # session 61's table3 SAAC-MSD alone, to 1M, on an H200
@@ -4553,7 +4542,7 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
         "../../h200-2026-12-25/table3-saac-msd"]}
     # the committed report, with session 63's SAC joined too, differs from it in SAC's lines,
     # the efficiencies, the seeds, the joins and R* only (session 63's test rebuilds it whole)
-    own = lambda r: _lines_but(r, *SAC_LINES, "| TQC | n/a |", "| TQC-CVaR | n/a |",
+    own = lambda r: _lines_but(r, *SAC_LINES, *CVAR_LINES, "| TQC | n/a |", "| TQC-CVaR | n/a |",
                                "| SAAC-MSD | n/a |", "(T=", "seeds used",
                                "joined from other experiment directories",
                                "Efficiency not computed", "efficiency threshold")
@@ -4568,8 +4557,6 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
     _says(text,
           "| SAAC-MSD | ×1.27 | ×0.88 (T = 80k) | 8069.45 ± 803.42 | 242,712.78 ± 123,087.92 | "
           "884.72 ± 211.16 |",
-          "1.62 times TQC's (t 2.10, p = 0.068) and 2.13 times TQC-CVaR's seeds 0 to 4 (t 2.90, "
-          "p = 0.018), where the paper has 0.64, 0.69 and 0.90 times",
           "At c = 0.7 it has 242,712.78 ± 123,087.92 training failures per seed, 30.1 times the "
           "paper's 8,069.45 ± 803.42 (the report flags the row at +292.1σ, in the paper's σ): "
           "24.3 % of the training steps, its seeds 124,208 to 550,276, so the lowest, seed 1, is "
@@ -4588,7 +4575,7 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "± 61,172.10, 1.36 times TQC's (t 2.23, p = 0.055, not established either)",
           "Against TQC-CVaR's seeds 0 to 4 it has 2.13 times the failures, where the paper has "
           "0.895 times (t 2.90, p = 0.018; a 95 % interval of +27,533 to +229,639, outside which "
-          "lies the paper's ratio's -11,980 at our TQC-CVaR's mean)",
+          "lies the paper's ratio's -11,980 at our TQC-CVaR's mean",
           "140 of the seeds' 10k chunks after 10k add over 5,000 failures each (TQC's 9 seeds "
           "have one such chunk), in seven of the nine seeds (59 in seed 3, none in seeds 1 and "
           "4), and hold 50.4 % of all the failures, many in long stretches of such chunks (seed "
@@ -4642,17 +4629,11 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
           "evaluations' seed means average 892.9",
           "and table3's SAAC-MSD alone, 9 seeds, to the full 1M on an H200 (2026-12-25, session "
           "61; `docs/runs/h200-2026-12-25/table3-saac-msd/`)",
-          "0.22, 0.15 and 2.27 times them at c = 1",
-          "1.62 times TQC's (t 2.10, p = 0.068) and 2.13 times TQC-CVaR's (t 2.90), do not have "
-          "the paper's order, SAAC-MSD least",
           "on table3's its seeds' mean does not fade at all, but rises from 2.0e-4 at 40k to 42.4 "
           "at 1M",
           "and the seeds' mean of its beta, unlike on the walker and on table2's task, does not "
           "fade but rises without bound, with alpha and the critic loss (below)",
-          "on table2's task beta stays above 1e-4 to 160k (Table 2)",
-          "![Fig. 4, ours so far: evaluation return, SAC's 9 seeds (session 63), TQC's 9 seeds "
-          "(sessions 58 and 60), TQC-CVaR's seeds 0 to 4 (session 59) and SAAC-MSD's 9 seeds "
-          "(session 61)](runs/h100-2026-12-25/table3/return.png)")
+          "on table2's task beta stays above 1e-4 to 160k (Table 2)")
     assert ("def test_kl_estimate_at_a_clipped_sample_is_negative_where_the_agent_is_past_the_"
             "clip(") in (ROOT / "tests/test_losses.py").read_text()  # the check the text names
     from saacjax.rundir import PER_SEED_METRICS
@@ -5333,12 +5314,17 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     row = "| SAC | ×1.00 (T=70,000) | 180,345.67 ± 57,489.77 | 881.22 ± 227.59 | +168.2σ **> 2σ** |"
     _says(rebuilt, row, "| SAC | 24,567.89 ± 23,385.43 |", "= 998.47; f·R* = 948.54",
           "| 1,000,000 | yes | 859 | cuda:0 (NVIDIA H200) |")
-    joined = report.write_report(_copies(tmp_path / "runs", [S58, S59, S60, S61, S63])
-                                 / S58).read_text()
-    assert joined == (d58 / "report.md").read_text()
-    assert json.loads((d58 / "joined.json").read_text()) == {"joined": [
+    # session 58's directory as session 63 left it, the five parts joined: the committed
+    # report, with session 64's TQC-CVaR block joined too, differs from it in TQC-CVaR's lines,
+    # the seeds and the joins only (session 64's test rebuilds it whole)
+    runs = _copies(tmp_path / "runs", [S58, S59, S60, S61, S63], joins=False)
+    joined = report.write_report(runs / S58, join=[runs / x for x in (S59, S60, S61, S63)]
+                                 ).read_text()
+    assert json.loads((runs / S58 / "joined.json").read_text()) == {"joined": [
         "../table3-tqc-cvar", "../../h200-2026-12-25/table3",
         "../../h200-2026-12-25/table3-saac-msd", "../../h200-2026-12-25/table3-sac"]}
+    own = lambda r: _lines_but(r, *CVAR_LINES, "| TQC-CVaR | ×", "seeds used", "joined from")
+    assert own(joined) == own((d58 / "report.md").read_text())
     _says(joined, row,
           "| TQC | ×0.78 (T=90,000) | 150,204.56 ± 21,019.08 | 977.96 ± 47.99 | +139.1σ **> 2σ** |",
           "| TQC-CVaR | ×0.78 (T=90,000) | 114,126.80 ± 17,297.47 | 998.99 ± 0.27 | +103.9σ "
@@ -5353,50 +5339,14 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     _says(text,
           "| SAC | ×1 | ×1.00 (T = 70k) | 12583.43 ± 997.29 | 180,345.67 ± 57,489.77 | "
           "881.22 ± 227.59 |",
-          "Ours, **partial**: five parts of six, TQC's 9 seeds, its block of seeds 0 to 4 on an "
-          "H100 and its block of seeds 5 to 8 on an H200, TQC-CVaR's seeds 0 to 4 of 9 on an H100, "
-          "and SAAC-MSD's and SAC's 9 seeds on H200s, each to 1M (sessions 58, 60, 59, 61 and 63",
-          "`python -m experiments.report docs/runs/h100-2026-12-25/table3 --join "
-          "docs/runs/h100-2026-12-25/table3-tqc-cvar --join docs/runs/h200-2026-12-25/table3 "
-          "--join docs/runs/h200-2026-12-25/table3-saac-msd --join "
-          "docs/runs/h200-2026-12-25/table3-sac`: the first directory's `report.md` is this "
-          "table with those four rows",
-          "TQC-CVaR's seeds 5 to 8 are not run, so its row has five seeds and its verdicts are "
-          "provisional",
           "R* is SAC's seed-mean return at 650k, 998.47, so f·R* = 948.54",
-          "SAAC-MSD reaches f·R* after SAC, not before (×0.88 against ×1.27), TQC and TQC-CVaR's "
-          "five seeds later too (×0.78 each, against ×1.07 and ×1.05), and the failures, 12.7 to "
-          "30.1 times the paper's, are ordered TQC-CVaR < TQC < SAC < SAAC-MSD where the paper "
-          "has SAAC-MSD < TQC-CVaR < TQC < SAC",
           "has the most failures of the four rows, 1.35 times SAC's (Welch's t 1.30, p = 0.22)",
-          "and TQC-CVaR's five seeds below SAC's (0.633 times, t -3.00, p = 0.013), TQC's not by "
-          "a margin that these runs establish (0.833 times, t -1.39, p = 0.19",
-          "(+168.2σ for SAC, +139.1σ for TQC, +103.9σ for TQC-CVaR's five seeds and +292.1σ for "
-          "SAAC-MSD",
           "SAC's seed mean first reaches f·R* = 948.54 at 70k (956.0, after 942.6 at 60k), "
           "SAAC-MSD's at 80k (964.6, after 923.2 at 70k): ×0.88, as on table2",
           "efficiency lies between ×0.76 and ×0.99 (61/80 to 70/71), under ×1 either way",
           "SAC's T stays 70k but without seed 0 or 7 (60k), and SAAC-MSD's stays 80k but without "
           "seed 6 (70k)", "(without seed 6 it draws level, ×1.00)",
-          "TQC's seed mean is 917.7 at 80k and 954.3 at 90k; without any one seed its T stays "
-          "90k but without seed 5 (80k, ×0.88). TQC-CVaR's five seeds' is 946.9 at 80k, 1.7 under "
-          "f·R*, and 958.9 at 90k; without seed 0 or 1 its T is 80k (×0.88)",
-          "Both reach 990 before SAC does (230k and 210k, against 290k), and SAAC-MSD at 120k",
-          "Ours are TQC-CVaR < TQC < SAC < SAAC-MSD (114,126.80 for TQC-CVaR's five seeds, "
-          "150,204.56, 180,345.67, 242,712.78)",
-          "Against SAC, SAAC-MSD's are 1.35 times (Welch's t 1.30, p = 0.22), TQC's 0.833 times "
-          "(t -1.39, p = 0.19) and TQC-CVaR's 0.633 times (t -3.00, p = 0.013; Mann-Whitney p = "
-          "0.012). The paper's SAAC-MSD has 0.641 times its SAC's failures; at our SAC's mean "
-          "that ratio gives -64,694, outside the 95 % interval on our difference (-42,972 to "
-          "+167,706)",
-          "The paper's TQC-to-SAC ratio, 0.933, gives -12,109, inside our interval (-78,296 to "
-          "+18,014), and its TQC-CVaR-to-SAC ratio, 0.716, gives -51,131, inside ours (-115,137 "
-          "to -17,300)",
-          "At RWRL's c = 1 the order is TQC-CVaR < TQC < SAAC-MSD < SAC (1,384.60, 2,574.33, "
-          "18,280.67, 24,567.89): SAAC-MSD's 0.744 times SAC's (t -0.58, p = 0.57), TQC's 0.105 "
-          "times (t -2.65, p = 0.029) and TQC-CVaR's 0.056 times (t -2.80, p = 0.023)",
-          "Every row fails 12.7 (TQC-CVaR) to 30.1 (SAAC-MSD) times the paper's count at c = "
-          "0.7, SAC 14.3 times (table2's SAC 14.7 times)", "(35.3 % of SAC's in burst chunks",
+          "(35.3 % of SAC's in burst chunks",
           "At c = 0.7 it has 180,345.67 ± 57,489.77 training failures per seed, 14.3 times the "
           "paper's 12,583.43 ± 997.29 (the report flags the row at +168.2σ, in the paper's σ): "
           "18.0 % of the training steps, its seeds 107,906 to 301,489, so the lowest, seed 3, is "
@@ -5429,10 +5379,6 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
           "our mean lies above the paper's at both bounds, though at c = 1 not by a margin nine "
           "seeds establish (a 95 % t-interval of 5,502 to 43,634; three of the nine seeds below "
           "the paper's mean)",
-          "**not reproduced**: the paper's ratios of SAAC-MSD to the other three lie outside all "
-          "three 95 % intervals on our differences, though a SAAC-MSD lower than SAC or TQC is "
-          "not ruled out (p = 0.22 and 0.068); only a SAAC-MSD lower than TQC-CVaR's five seeds is "
-          "ruled out (p = 0.018; provisional)",
           "SAAC-MSD's mean excess over SAC (1.35 times, not established) comes in the same layout "
           "with a beta that rises without bound", "whether the beta causes it is not tested",
           "The final return is 881.22 ± 227.59 (six seeds at 995.7 to 998.9, seed 4 at 916.6, "
@@ -5446,24 +5392,9 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
           "1M)",
           "SAC's 9 seeds (above) fail 180,345.67 per seed, 1.14 times this block's, a difference "
           "that so few seeds cannot tell from none (Welch's t 1.08, p = 0.31)",
-          "the parts of nineteen sessions have run, thirteen on an NVIDIA H200 and six on an "
-          "NVIDIA H100",
           "and table3's SAC alone, 9 seeds, to the full 1M on an H200, then timed to 30k "
           "(2026-12-25, session 63; `docs/runs/h200-2026-12-25/table3-sac/` and `chunks-table3/` "
-          "beside it)",
-          "Table 3 has five of its six parts, TQC's 9 seeds, its blocks from sessions 58 and 60, "
-          "TQC-CVaR's seeds 0 to 4 of 9, from session 59, SAAC-MSD's 9 seeds, from session 61, "
-          "and SAC's 9 seeds, from session 63, joined, and timing runs.",
-          "Table 3 has SAC's 9 seeds, TQC's 9 seeds, TQC-CVaR's seeds 0 to 4 of 9 and SAAC-MSD's "
-          "9 seeds, at 14.3, 12.8, 12.7 and 30.1 times the paper's failures at c = 0.7",
-          "a third of SAC's and half of SAAC-MSD's in bursts) and 1.95, 0.22, 0.15 and 2.27 "
-          "times them at c = 1; its efficiencies are ×0.78 (TQC), ×0.78 (TQC-CVaR's five seeds) "
-          "and ×0.88 (SAAC-MSD) against the paper's ×1.07, ×1.05 and ×1.27, no method reaching "
-          "f·R* before SAC",
-          "1.35 times SAC's (t 1.30, p = 0.22), 1.62 times TQC's (t 2.10, p = 0.068) and 2.13 "
-          "times TQC-CVaR's (t 2.90), do not have the paper's order, SAAC-MSD least: the "
-          "differences that the paper's ratios give at our means lie outside all three 95 % "
-          "intervals", "TQC-CVaR's seeds 5 to 8 are not run.")
+          "beside it)")
     # the verdicts' and the header's ratios, as the docs round them
     assert (round(statistics.mean(fails["saac-msd"]) / statistics.mean(f), 2),
             round(paper["saac-msd"][1] / paper["sac"][1], 2)) == (1.35, 0.64)
@@ -5572,8 +5503,9 @@ def test_session63_times_and_calls_from_the_committed_logs():
     t59, t60 = (_time_s(_run(p)[1], 10_000) for p in (f"{S59}/tqc-cvar/seeds-0-4",
                                                       f"{S60}/tqc/seeds-5-8"))
     assert (round(t59, 1), round(t60, 1)) == (128.5, 208.4)
-    assert not [p for n in ("seeds-5-6", "seeds-7-8")  # no 2-seed block has run
-                for p in (ROOT / "docs/runs").glob(f"*/*/tqc-cvar/{n}")]
+    assert [p for n in ("seeds-5-6", "seeds-7-8")  # no 2-seed block had run before
+            for p in (ROOT / "docs/runs").glob(f"*/*/tqc-cvar/{n}")] == [  # session 64's
+        ROOT / "docs/runs" / S64 / "tqc-cvar/seeds-5-6"]
     bench = _doc("benchmarks.md")
     _says(bench, "| 6.03 s (5.89, 7.65; 99): 0.60 ms per env step | 6.09 s (5.91, 7.59; 99) | "
                  "5.43 s (5.42, 5.44; 2) |", "| 117.3 s | 140.3 s | 98.9 s |",
@@ -5611,9 +5543,6 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "H100)", "projected about 783 s (its first row at 98.9 s, 99 chunks of its median 5.43 s "
           "and 146 s for the setup before its clock and the end after its last row)",
           "| SAC alone (session 63) | NVIDIA H200 | 942 s | 858.9 s | 1,064 s |",
-          "| the five | | 6,879 s (114.7 min) | 6,408.2 s | 7,385 s (123.1 min) |",
-          "One part remains: TQC-CVaR's 4-seed block (seeds 5 to 8), or two, should the plan's "
-          "fallback of 2-seed blocks run",
           "TQC's seeds 5 to 8, SAAC-MSD and SAC ran on H200s, the others on H100s.")
     assert more == 77
     text = _doc("results.md")
@@ -5622,8 +5551,8 @@ def test_session63_times_and_calls_from_the_committed_logs():
                 f"started with 27.0 min left; two calls, {held:,} s), then table3's SAC chunk "
                 f"times to 30k (two calls, {cost[4] + cost[5]} s, the first lost to a missing "
                 f"`.assets`); {1_800 - sum(cost)} s left |",
-          f"session 62's H200 its three, 1,528 s, and session 63's H200 its four, "
-          f"{sum(_machine_costs(S63)[0][:4]):,} s)",
+          f"session 62's H200 its three, 1,528 s, session 63's H200 its four, "
+          f"{sum(_machine_costs(S63)[0][:4]):,} s,",
           "session 63's first two tries got none, and its third, with 27.0 min left, started an "
           "H200, which kept its four calls",
           "went to `nvidia-h200` at 09:25:22 with 1,800 s left and failed in 91 s",
@@ -5650,10 +5579,6 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "the trainer's clock, the chunks at 5.33 and 5.33 s, 340 s for the process)",
           "It needed 978 s beyond its start, where the plan had about 1,025 s, so about 1,151 s "
           "after a start as slow as session 53's.",
-          "59, 60, 61, 62 and 63 have run a part",
-          "its SAAC-MSD and its SAC have run (sessions 51, 54, 55, 56, 57, 58, 59, 60, 61, 62 and "
-          "63; Tables 2 and 3, below), so one remains, table3's TQC-CVaR block of seeds 5 to 8 (or "
-          "two, its seeds 5 and 6 and its seeds 7 and 8, should the fallback below run).",
           "Session 63's SAC of table3, on an H200, took 942 s of the runner's time, 46 s under "
           "the plan, session 62's table2 SAC (its chunk 6.03 s, 0.991 times that run's 6.09 s, "
           "and its time outside the chunks 342.7 s against 382.3 s",
@@ -5674,8 +5599,6 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "call's margin (25 to 35 s), but neither a slow start nor session 61's time outside the "
           "chunks", "except a chunk that does not shrink, after a slow start or with session 61's "
           "time outside the chunks", "with less than 1,350 s, the timing runs below",
-          "(or two, its seeds 5 and 6 and its seeds 7 and 8, should the fallback below run)",
-          "With less than 22.5 min left, use the time",
           "seeds 0 and 1, which step as seeds 5 and 6 would (with `--first-seed 5` the run writes "
           "one folder deeper, `tqc-cvar/seeds-5-6/`, which the driver reads too since session 63",
           "its first row may come as late as session 60's 4-seed TQC block's on an H200, 208.4 s "
@@ -5691,8 +5614,6 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "1,171 s beyond its start: about 1,256 s after a start like session 63's and 1,343 s "
           "after one as slow as session 53's",
           "the part takes the 4-seed block's 1,489 s beyond its start",
-          "and session 63's third an H200 that ran table3's SAC to 1M (its bullet);",
-          "TQC-CVaR's block of seeds 5 to 8 is the one part left (or its two 2-seed halves).",
           "(session 56's calls 4 and 5 and session 63's third, which carried nothing, found no "
           "`.assets` on the machine)",
           "`SPECS=\"table3 tqc-cvar 30000 2\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh`, "
@@ -5703,6 +5624,367 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "and ended 340 s into the process")
     assert "table3's SAC (`bash tools/gpu_detached.sh table3 --methods sac" not in text
 
+
+S64 = "h100-2026-12-25/table3-tqc-cvar-5-6"  # session 64's table3 TQC-CVaR seeds 5-6, H100
+
+
+def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs(tmp_path):
+    """docs/results.md's Table 3 TQC-CVaR row (seeds 0-6 of 9), its paragraph "TQC-CVaR's seeds
+    5 and 6, to 1M, and its seven seeds" and the verdicts it moves: the block's config (session
+    59's block's but for the seeds), one program on an H100; 136,334.00 ± 41,117.00 failures at
+    c = 0.7, seed 5's ten burst chunks in two runs (590k-600k, 630k-700k) with its evaluation
+    return's falls and its alpha's rise; c = 1 (seed 5 above the paper's mean); the evaluation;
+    the seven seeds' row (13.4x the paper's), against TQC's 9 (0.802, p 0.054, the paper's
+    ratio and its own difference both inside our interval) and SAC's (0.668, p 0.025); the
+    failure order at both bounds; TQC-CVaR's T (70k, 0.12 over f·R*, never sooner without any
+    one seed; ×0.87 to ×1.15 with the 10k schedule); SAAC-MSD against the seven; the block's own
+    report and the six-part joined one, both rebuilt from copies."""
+    from scipy import stats
+
+    d, d58 = ROOT / "docs/runs" / S64, ROOT / "docs/runs" / S58
+    cfg, train, ev = _part_run(f"{S64}/tqc-cvar/seeds-5-6", f"{S59}/tqc-cvar/seeds-0-4",
+                               {"run_dir", "seed", "seeds"}, "tqc-cvar", first=5, seeds=2)
+    assert _table3_failures(train, "tqc-cvar")[::2] == (
+        ((136334.0, 41117.0), 95_217, 177_451, 1), (134_493.0, 2_531.5, 98.6, 1.9, 690.5))
+    assert round(_table3_failures(train, "tqc-cvar")[1][3], 1) == 13.6
+    f = _fails(train, 1_000_000)
+    _, t59, e59 = _run(f"{S59}/tqc-cvar/seeds-0-4")
+    f59 = _fails(t59, 1_000_000)
+    assert (f, round(statistics.mean(f) / statistics.mean(f59), 3), round(_welch(f59, f), 2),
+            round(_welch_p(f, f59), 2)) == ([177_451, 95_217], 1.195, 0.53, 0.68)
+    # seed 5's bursts, its evaluation return's falls and its alpha; none in seeds 0-4
+    burst = _bursts(train)
+    assert (len(burst), _per_seed(burst, 2), _burst_runs(burst, 2), max(burst.values()),
+            max(burst, key=burst.get), sum(burst.values()), round(100 * sum(burst.values())
+                                                                   / f[0], 1)) == (
+        10, [10, 0], [(0, 590_000, 600_000), (0, 630_000, 700_000)], 9_914, (600_000, 0),
+        77_789, 43.8)
+    assert not _bursts(t59)
+    assert round(100 * sum(burst.values()) / (sum(f) + sum(f59)), 1) == 9.2
+    seed5 = [round(ev[s]["return"][0]) for s in range(580_000, 650_000, 10_000)]
+    assert seed5 == [999, 104, 329, 999, 999, 226, 999] and round(min(
+        ev[s]["return"][0] for s in range(640_000, 760_001, 10_000)), 1) == 995.8
+    assert [f"{train[s]['alpha_per_seed'][0]:.2g}" for s in (580_000, 590_000, 600_000)] == [
+        "0.0002", "0.0021", "0.0065"]
+    assert _table3_course(train)[:2] == ([7267.5, 26607.0, 50111.5, 102683.5], 14802.5)
+    # c = 1, the evaluation, the return
+    c1 = _fails_at_c1(train, 1_000_000)
+    paper = PROTOCOLS["table3"].paper_rows()
+    assert (_mean_sd(c1), c1, round(sum(c1) / sum(f), 4),
+            round(c1[0] / paper["tqc-cvar"][1], 2)) == (
+        (12474.5, 11719.5), [24_194, 755], 0.0915, 2.68)
+    assert not [x for x in _fails_at_c1(t59, 1_000_000) if x > paper["tqc-cvar"][1]]
+    assert _table3_eval(ev, e59) == ((291.2, 275, 308, 290.3), (100, 21, 630_000, 830.8),
+                                     (250.5, 226.5))
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    final = ev[1_000_000]["return"]
+    assert ([_first_at(returns, x) for x in (950, 990)], round(m[70_000], 1),
+            min((round(m[s], 1), s) for s in m), min(round(m[s], 1) for s in m if s >= 800_000),
+            _mean_sd(final), [round(x, 1) for x in final],
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        [70_000, 160_000], 975.6, (406.9, 630_000), 964.9, (997.32, 1.68), [999.0, 995.6], 998.2)
+    # the seven seeds: against the paper, TQC's 9 and SAC's 9
+    cvar = f59 + f
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table3", "tqc-cvar", cvar)
+    assert (_mean_sd(cvar), round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1),
+            round(lo), round(hi)) == ((120471.71, 28238.12), 13.4, 8.87, 110.2, 12.0, 92_263,
+                                      148_680)
+    angle = (float(t59[1_000_000]["violations/joint_angle_constraint"]) * 5
+             + float(train[1_000_000]["violations/joint_angle_constraint"]) * 2) / sum(cvar)
+    assert round(100 * angle, 1) == 98.5
+    (_, t58, _), (_, t60, _) = _run(f"{S58}/tqc/seeds-0-4"), _run(f"{S60}/tqc/seeds-5-8")
+    tqc = _fails(t58, 1_000_000) + _fails(t60, 1_000_000)
+    paper_ratio = paper["tqc-cvar"][1] / paper["tqc"][1]
+    lo_d, hi_d = _interval(cvar, tqc)
+    implied = statistics.mean(tqc) * (paper_ratio - 1)
+    own_diff = paper["tqc-cvar"][1] - paper["tqc"][1]
+    assert (round(statistics.mean(cvar) / statistics.mean(tqc), 3), round(paper_ratio, 3),
+            round(statistics.mean(cvar) - statistics.mean(tqc), 1), round(_welch(tqc, cvar), 2),
+            round(_welch_p(cvar, tqc), 3), (lo_d, hi_d), round(implied),
+            sum(a < b for a in cvar for b in tqc),
+            round(float(stats.mannwhitneyu(cvar, tqc).pvalue), 2)) == (
+        0.802, 0.768, -29732.8, -2.17, 0.054, (-60_045, 579), -34_840, 47, 0.11)
+    assert lo_d < implied < hi_d and lo_d < own_diff < hi_d
+    _, t63, e63 = _run(f"{S63}/sac")
+    _, t61, e61 = _run(f"{S61}/saac-msd")
+    fails = {"sac": _fails(t63, 1_000_000), "tqc": tqc, "tqc-cvar": cvar,
+             "saac-msd": _fails(t61, 1_000_000)}
+    assert _failure_orders("table3", fails) == (
+        ["tqc-cvar", "tqc", "sac", "saac-msd"], ["saac-msd", "tqc-cvar", "tqc", "sac"])
+    against = _against_sac("table3", fails)
+    assert against["tqc-cvar"] == (0.668, -2.56, 0.025, 0.716, (-110_658, -9_090), -51_131)
+    assert round(float(stats.mannwhitneyu(cvar, fails["sac"]).pvalue), 3) == 0.016
+    msd = fails["saac-msd"]
+    r_msd = paper["saac-msd"][1] / paper["tqc-cvar"][1]
+    assert (round(statistics.mean(msd) / statistics.mean(cvar), 2), round(_welch(cvar, msd), 2),
+            round(_welch_p(msd, cvar), 3), _interval(msd, cvar),
+            round(statistics.mean(cvar) * (r_msd - 1))) == (2.01, 2.72, 0.024,
+                                                             (20_575, 223_907), -12_646)
+    c1s = {"sac": _fails_at_c1(t63, 1_000_000),
+           "tqc": _fails_at_c1(t58, 1_000_000) + _fails_at_c1(t60, 1_000_000),
+           "tqc-cvar": _fails_at_c1(t59, 1_000_000) + c1,
+           "saac-msd": _fails_at_c1(t61, 1_000_000)}
+    cs, cc = c1s["sac"], c1s["tqc-cvar"]
+    assert (_failure_orders("table3", c1s)[0], _mean_sd(cc),
+            round(statistics.mean(cc) / paper["tqc-cvar"][1], 2),
+            (round(statistics.mean(cc) / statistics.mean(cs), 3), round(_welch(cs, cc), 2),
+             round(_welch_p(cc, cs), 3)),
+            (round(_welch(c1s["tqc"], cc), 2), round(_welch_p(cc, c1s["tqc"]), 2))) == (
+        ["tqc", "tqc-cvar", "saac-msd", "sac"], (4553.14, 8065.84), 0.51, (0.185, -2.25, 0.047),
+        (0.59, 0.58))
+    # TQC-CVaR's T: 70k by a hair, never sooner without any one seed
+    rows = _joined(f"{S59}/tqc-cvar/seeds-0-4", f"{S64}/tqc-cvar/seeds-5-6")[0]
+    target = 0.95 * max(statistics.mean(v) for v in _returns(e63).values())
+    at = {s: statistics.mean(rows[s]) for s in rows}
+    step = cfg["eval_interval"]
+    assert (round(target, 2), _first_at(rows, target), _first_at(_returns(e63), target),
+            [round(at[s], 1) for s in (60_000, 70_000, 80_000, 90_000)],
+            round(at[70_000] - target, 2), _first_at(rows, 990),
+            [_first_at(rows, target, leave_out=i) for i in range(7)],
+            round((70_000 - step + 1_000) / 70_000, 2), round(70_000 / (70_000 - step + 1_000), 2),
+            min((round(at[s], 1), s) for s in at if s > 210_000),
+            min(round(at[s], 1) for s in at if s >= 800_000),
+            round(statistics.mean(at[s] for s in sorted(at)[-5:]), 1),
+            _mean_sd(e59[1_000_000]["return"] + final)) == (
+        948.54, 70_000, 70_000, [891.6, 948.7, 951.2, 945.6], 0.12, 180_000,
+        [70_000, 80_000, 100_000, 70_000, 70_000, 80_000, 90_000], 0.87, 1.15, (818.5, 600_000),
+        988.9, 996.3, (998.51, 1.19))
+    # the block's own report and the six parts joined, each rebuilt from copies
+    rebuilt = report.write_report(_copies(tmp_path / "alone", [S64]) / S64).read_text()
+    assert rebuilt == (d / "report.md").read_text()
+    _says(rebuilt, "| TQC-CVaR | n/a | 136,334.00 ± 41,117.00 | 997.32 ± 1.68 | +125.9σ **> 2σ** |",
+          "| TQC-CVaR | 12,474.50 ± 11,719.50 |", "- seeds used: 2 per method (PRNG seeds 5..6)",
+          "| cuda:0 (NVIDIA H100 80GB HBM3) |")
+    joined = report.write_report(_copies(tmp_path / "runs", [S58, S59, S60, S61, S63, S64])
+                                 / S58).read_text()
+    assert joined == (d58 / "report.md").read_text()
+    assert json.loads((d58 / "joined.json").read_text()) == {"joined": [
+        "../table3-tqc-cvar", "../../h200-2026-12-25/table3",
+        "../../h200-2026-12-25/table3-saac-msd", "../../h200-2026-12-25/table3-sac",
+        "../table3-tqc-cvar-5-6"]}
+    row = ("| TQC-CVaR | ×1.00 (T=70,000) | 120,471.71 ± 28,238.12 | 998.51 ± 1.19 | +110.2σ "
+           "**> 2σ** |")
+    _says(joined, row, "| TQC-CVaR | 4,553.14 ± 8,065.84 |",
+          "- seeds used: 7, 9 per method (PRNG seeds SAC 0..8; TQC 0..8; TQC-CVaR 0..6; SAAC-MSD "
+          "0..8)", "TQC-CVaR seeds 5..6 (`../table3-tqc-cvar-5-6/tqc-cvar/seeds-5-6/`)",
+          "| SAC | ×1.00 (T=70,000) | 180,345.67 ± 57,489.77 |", "= 998.47; f·R* = 948.54")
+    text = _doc("results.md")
+    _says(text,
+          "| TQC-CVaR (seeds 0-6 of 9) | ×1.05 | ×1.00 (T = 70k) | 9015.82 ± 1011.31 | "
+          "120,471.71 ± 28,238.12 | 998.51 ± 1.19 |",
+          "Ours, **partial**: six parts of seven (the plan's fallback split TQC-CVaR's seeds 5 to "
+          "8 into two 2-seed blocks)", "(sessions 58, 60, 59, 64, 61 and 63,",
+          "--join docs/runs/h200-2026-12-25/table3-sac --join "
+          "docs/runs/h100-2026-12-25/table3-tqc-cvar-5-6`: the first directory's `report.md`",
+          "TQC-CVaR's seeds 7 and 8 are not run, so its row has seven seeds and its verdicts are "
+          "provisional",
+          "TQC later too (×0.78 against ×1.07) and TQC-CVaR's seven seeds level with it, not "
+          "before (×1.00 against ×1.05), and the failures, 12.8 to 30.1 times the paper's,",
+          "and 2.01 times TQC-CVaR's seeds 0 to 6 (t 2.72, p = 0.024)",
+          "in seven seeds against TQC's nine, though not by a margin that these runs establish "
+          "(0.802 times, t -2.17, p = 0.054; with seeds 0 to 4 alone 0.760 times, p = 0.011), and "
+          "TQC-CVaR's seven seeds below SAC's (0.668 times, t -2.56, p = 0.025)",
+          "+110.2σ for TQC-CVaR's seven seeds",
+          "TQC-CVaR's seven seeds' is 891.6 at 60k and 948.7 at 70k, 0.12 over f·R*",
+          "without seed 1 or 5 its T is 80k (×0.88), without seed 6 90k (×0.78) and without seed "
+          "2 100k (×0.70), never sooner", "its efficiency lies between ×0.87 and ×1.15 (61/70 to "
+          "70/61)", "Both reach 990 before SAC does (230k and 180k, against 290k)",
+          "only a SAAC-MSD lower than TQC-CVaR's seven seeds is ruled out (p = 0.024; "
+          "provisional)", "(120,471.71 for TQC-CVaR's seven seeds, 150,204.56, 180,345.67, "
+          "242,712.78)", "and TQC-CVaR's 0.668 times (t -2.56, p = 0.025; Mann-Whitney p = 0.016)",
+          "gives -51,131, inside ours (-110,658 to -9,090)",
+          "At RWRL's c = 1 the order is TQC < TQC-CVaR < SAAC-MSD < SAC (2,574.33, 4,553.14, "
+          "18,280.67, 24,567.89; TQC-CVaR's seed 5 alone has 24,194)",
+          "and TQC-CVaR's 0.185 times (t -2.25, p = 0.047)",
+          "Every row fails 12.8 (TQC) to 30.1 (SAAC-MSD) times",
+          "35.3 % of SAC's in burst chunks and 9.2 % of TQC-CVaR's seven seeds', all of them "
+          "seed 5's",
+          "At c = 0.7 the block has 136,334.00 ± 41,117.00 training failures per seed, seed 5 "
+          "177,451 and seed 6 95,217: 13.6 % of the training steps",
+          "(134,493.0 per seed) and 1.9 % joint-velocity ones (2,531.5; 690.5 steps per seed "
+          "violate both)", "Against seeds 0 to 4 it has 1.195 times the failures, a difference "
+          "that two seeds cannot tell from none (Welch's t 0.53, p = 0.68)",
+          "(the largest 9,914, at 600k), 77,789 failures, 43.8 % of seed 5's",
+          "falls from 999 at 580k to 104 at 590k and 329 at 600k, is back at 999 at 610k, falls "
+          "to 226 at 630k and stays at 995.8 or more from 640k to 760k",
+          "(0.0002 at the 580k row, 0.0021 at 590k, 0.0065 at 600k)",
+          "by 300k 26,607.0, by 500k 50,111.5, by 700k 102,683.5, and the last 100k add 14,802.5",
+          "the same steps give 12,474.50 ± 11,719.50, seed 5 24,194 and seed 6 755 (0.0915 of the "
+          "count at 0.7): seed 5's is 2.68 times the paper's",
+          "fail in 291.2 of their 1,000 steps on average (275 to 308 by seed; 290.3 of them with "
+          "some hinge beyond 42°), the 21st highest of the 100 evaluations (630k's 830.8",
+          "the seed mean averages 250.5 failing steps, against seeds 0 to 4's 226.5",
+          "first passes 950 at 70k (975.6) and 990 at 160k, falls to 406.9 at 630k, and from 800k "
+          "on stays at 964.9 or more; the final return is 997.32 ± 1.68 (999.0 and 995.6), and "
+          "the last five evaluations' seed means average 998.2",
+          "TQC-CVaR's seven seeds have 120,471.71 ± 28,238.12 failures per seed, 13.4 times the "
+          "paper's (the joined report flags the row at +110.2σ): 12.0 % of the training steps, "
+          "the lowest seed, 2, at 8.87 times the paper's mean, and a 95 % t-interval of 92,263 to "
+          "148,680 per seed; 98.5 % of them",
+          "Against TQC's 9 seeds they have 0.802 times the failures, where the paper's TQC-CVaR "
+          "has 0.768 times its TQC's, a difference of -29,732.8 per seed (Welch's t -2.17, p = "
+          "0.054; a 95 % interval of -60,045 to +579)",
+          "-34,840, and the paper's own, -2,722.75, lie inside the interval; a TQC-CVaR seed is "
+          "below a TQC seed in 47 of the 63 pairs (Mann-Whitney p = 0.11)",
+          "the seven have 4,553.14 ± 8,065.84, 0.51 times the paper's, not distinguishable from "
+          "TQC's 2,574.33 (Welch's t 0.59, p = 0.58)",
+          "first passes f·R* at 70k (948.7) and 990 at 180k, falls to 818.5 at 600k (seed 5's "
+          "fall), and from 800k on stays at 988.9 or more; the final return is 998.51 ± 1.19, and "
+          "the last five evaluations' seed means average 996.3",
+          "against TQC-CVaR's seven seeds, session 64's block joined, 2.01 times, t 2.72, p = "
+          "0.024, an interval of +20,575 to +223,907, outside which lies the paper's ratio's "
+          "-12,646",
+          "TQC-CVaR's seeds 0 to 6 of 9 and SAAC-MSD's 9 seeds, at 14.3, 12.8, 13.4 and 30.1 "
+          "times the paper's failures", "and 1.95, 0.22, 0.51 and 2.27 times them at c = 1",
+          "×1.00 (TQC-CVaR's seven seeds, at a margin of 0.12 in return)",
+          "TQC-CVaR's are 0.80 times TQC's, the paper's order (its 0.77) in the means, at Welch's "
+          "t -2.17, p = 0.054, not established", "and 2.01 times TQC-CVaR's (t 2.72)",
+          "TQC-CVaR's seeds 7 and 8 are not run.",
+          "TQC-CVaR's seeds 0 to 6 (sessions 59 and 64)")
+    assert "five seeds" not in text.split("## Table 3")[1].split("**TQC's seeds 0 to 4")[0]
+
+
+def test_session64_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 64 section and Table 3's part-by-part table, and
+    docs/results.md's session 64 row, bullet, pool and machine counts and plan: the calls'
+    costs (call.log: two failed tries, 181 + 90 s, then 639 + 578 on one H100, 6 s idle, 306 s
+    left; a start of about 94 s), the driver's waits, the run's end inside the second call's
+    wait; the first 2-seed block's chunk (6.97 s) against the plan's projection for an H200
+    (7.01 s) and session 59's 5-seed block on an H100, its first row, setup and end, its time
+    outside the chunks against session 60's; its 1,123 s beyond its start, so about 1,295 s
+    after a slow start, under the 1,350 s at which the plan sends seeds 7 and 8; the six
+    parts' totals."""
+    d = ROOT / "docs/runs" / S64
+    log = (d / "call.log").read_text()
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, walls, sum(cost), 1_800 - sum(cost)) == (
+        [181, 90, 639, 578, 6], [545.1, 571.5], 1_494, 306)
+    assert (len(re.findall(r"^# Try \d+ ", log, re.M)), (d / "card.txt").read_text()) == (
+        2, "NVIDIA H100 80GB HBM3\n")
+    start, beyond = _start(S64), _device_beyond_start(S64, calls=2)
+    held = sum(_machine_costs(S64)[0][:2])
+    block = _tqc_block(S64, "seeds-5-6", "tqc-cvar", 2)
+    count = block[0]
+    assert (round(start), held, round(held / 60, 1), held - count, round(beyond),
+            round(beyond + _start(S53)), 1_350 - round(beyond + _start(S53))) == (
+        94, 1_217, 20.3, 138, 1_123, 1_295, 55)
+    assert 1_350 - round(beyond + _start(S53)) >= 35  # the last call's margin fits
+    stamp, started = _stamps(d, "tqc-cvar/seeds-5-6")
+    drivers, gaps, begun = _driver_times(d, stamp, 2)
+    ended = _clock("11:56:14") - _clock(stamp)
+    assert (stamp, started, _clock(started) - _clock(stamp), drivers, gaps, begun, ended,
+            begun[1] < ended < begun[1] + drivers[1]) == (
+        "11:37:46", "11:39:58", 132, [540, 571], [8], [0, 548], 1_108, True)
+    assert ("summary.json is dated 11:56:14, eval.jsonl 11:56:07 and train.csv's 1M row "
+            "11:54:53") in " ".join(line.lstrip("# ") for line in log.splitlines())
+    # the chunk and the time outside it, against the plan and session 59's 5-seed block
+    b59, b60 = _tqc_block(S59, "seeds-0-4", "tqc-cvar"), _tqc_block(S60, "seeds-5-8")
+    ch = _chunks_at(block[4])
+    med, med59 = statistics.median(ch.values()), statistics.median(_chunks_at(b59[4]).values())
+    assert _chunk_stats(ch) == (6.97, 6.91, 8.83, 99, 120_000, 1.86, 0.26, 0.7)
+    assert _block_times(block, b59) == (
+        ([6.98, 6.93], 6.91, 7.01, 1.006), (196.0, 887.3, 968.9, 1_079, 110.1, 81.6, 17.98),
+        [-543.1, 67.5, 36.2, -52.6])
+    assert (round(_span(block), 1), round(_outside(block), 1), round(_outside(b60), 1),
+            round(_outside(b60) - _outside(block), 1), round(med / med59, 3),
+            round(med / 2, 2), round(med59 / 5, 2)) == (
+        691.3, 387.7, 436.8, 49.2, 0.56, 3.49, 2.49)
+    # the plan's projection (session 63's test derives it): 7.01 s, 1,131 s and 1,171 s
+    assert (1_131 - count, 1_171 - round(beyond)) == (52, 48)
+    parts = [_part_row(S58, "seeds-0-4"), _part_row(S59, "seeds-0-4", "tqc-cvar"),
+             _part_row(S60, "seeds-5-8"), _part_row(S61, "", "saac-msd"),
+             _part_row(S63, "", "sac", 2), _part_row(S64, "seeds-5-6", "tqc-cvar", 2)]
+    assert parts[-1][0::2] == (1_079, 1_217) and _parts_total(parts) == (
+        7_958, 132.6, 7377.1, 8_602, 143.4)
+    bench = _doc("benchmarks.md")
+    _says(bench,
+          "| one 10k-step chunk (median; min, max; chunks) | 6.97 s (6.91, 8.83; 99): 0.70 ms per "
+          "env step | 7.01 s | 12.46 s (12.40, 13.73; 99) |",
+          "| start: compile and the first chunk (the first row, 10k) | 196.0 s | | 128.5 s |",
+          "| 110.1 s / 81.6 s | | 73.9 s / 134.2 s |",
+          "| time outside the chunks (the three above) | 387.7 s | 436.8 s (session 60's) | "
+          "336.6 s |", "| 887.3 s / 968.9 s / 1,079 s | 1,131 s |",
+          f"| {_clock(started) - _clock(stamp)} s ({stamp} to {started}) | | 88 s |",
+          "| 1,217 s (20.3 min) in two calls, after a start and transfers of about 94 s | 1,171 s "
+          "beyond the start |",
+          "The block ran 1M steps in 1,079 s of the runner's time, 17.98 min, 52 s under the "
+          "plan's 1,131 s: its chunks took about what the plan had (691.3 s from the 10k row to "
+          "the 1M row, 99 chunks of a median 6.97 s against 7.01 s), and its time outside them "
+          "49.2 s less (387.7 s against session 60's 436.8 s)",
+          "the 2-seed chunk is 0.560 times session 59's 5-seed chunk on an H100 (12.46 s), 3.49 "
+          "s a seed against 2.49 s",
+          "(the median 6.98 s to 500k and 6.93 s after; each 100k stretch's median 6.91 to 7.01 "
+          "s; the median chunk 1.006 times the first two)",
+          "(8.83 s, 1.86 s over the median, the next slowest 0.26 s over it)",
+          "the first row came 67.5 s later (196.0 s against 128.5 s) and the setup before the "
+          "clock took 36.2 s more, while the end after the last row took 52.6 s less",
+          "The device counted 639 s for the first call's 545.1 s of command, so the start and the "
+          "transfers took about 94 s, then 578 s for the second's 571.5 s: 1,217 s from the "
+          "machine's start, 20.3 min, 138 s beyond the runner's count",
+          "The run ended about 1,108 s after the driver's start (its `summary.json` was written "
+          "at 11:56:14)", "came to 548 s (540 + 8 s)",
+          "The part needed 1,123 s beyond its start, 48 s under the plan's 1,171 s, so about "
+          "1,295 s (21.6 min) after a start as slow as session 53's",
+          "| TQC-CVaR, seeds 5-6 (session 64) | NVIDIA H100 80GB HBM3 | 1,079 s | 968.9 s | "
+          "1,217 s |", "| the six | | 7,958 s (132.6 min) | 7,377.1 s | 8,602 s (143.4 min) |",
+          "so one part remains: seeds 7 and 8")
+    text = _doc("results.md")
+    _says(text,
+          "| 64 (2026-12-25) | 2, 11:24-11:28 UTC: 2 H200 (181 s, 90 s); 271 s | 0 | table3's "
+          "TQC-CVaR, the block of seeds 5 and 6, to 1M (an H100 to a call naming `nvidia-h200`, "
+          f"11:36-11:56, started with 25.5 min left; two calls, {held:,} s); "
+          f"{1_800 - sum(cost)} s left |",
+          "the parts of twenty sessions have run, thirteen on an NVIDIA H200 and seven on an "
+          "NVIDIA H100",
+          "(2026-12-25, session 64; `docs/runs/h100-2026-12-25/table3-tqc-cvar-5-6/`)",
+          "Table 3 has six of its seven parts", "62, 63 and 64 have run a part",
+          "session 64's first two tries got none, and its third, with 25.5 min left, started an "
+          "H100, which kept its two calls",
+          f"session 63's H200 its four, 1,462 s, and session 64's H100 its two, {held:,} s)",
+          "sessions 56's to 59's and session 64's third, H100s",
+          "and session 64's, one start (an H100, to a call naming `nvidia-h200`) against two H200 "
+          "failures, again",
+          "went to `nvidia-h200` at 11:24:18 with 1,800 s left and failed in 181 s",
+          f"With the {1_800 - cost[0]:,} s left, inside the plan's 1,350 to 1,708 s",
+          "at once, at 11:27:26, and failed in 90 s, told that for `nvidia-h200` later meant in "
+          "about 7 min",
+          f"With the {1_800 - cost[0] - cost[1]:,} s left, still inside that range",
+          "after those 7 min, at 11:36:08, and started an H100",
+          f"it cost {cost[2]} s for its {walls[0]} s of command, so the start and the transfers "
+          f"took about {round(start)} s",
+          f"cost {cost[3]} s and saw the run end at 1M after {count:,} s of the runner's time, "
+          f"about {ended:,} s after the driver started it",
+          f"{held:,} s from the machine's start", f"With {1_800 - sum(cost[:4])} s left",
+          " + ".join(str(x) for x in cost) + f" = {sum(cost):,} = 1,800 - {1_800 - sum(cost)}",
+          "The part took 1,079 s of the runner's time, 52 s under the plan's 1,131 s, a "
+          "projection for an H200: its median chunk 6.97 s against 7.01 s and its time outside "
+          "the chunks 387.7 s against session 60's 436.8 s",
+          "It needed 1,123 s beyond its start, where the plan had about 1,171 s, so about 1,295 s "
+          "after a start as slow as session 53's.",
+          "thirteen parts in all (the fallback below split one)",
+          "have run (sessions 51, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63 and 64; Tables 2 and 3, "
+          "below), so one remains, table3's TQC-CVaR seeds 7 and 8.",
+          "Session 64's TQC-CVaR seeds 5 and 6 of table3, the first 2-seed block, on an H100, "
+          "took 1,079 s of the runner's time, 52 s under that projection of 1,131 s",
+          "and 1,217 s (20.3 min) of device time in two calls after a start of about 94 s, 1,123 "
+          "s beyond it",
+          "So the one part left, TQC-CVaR's seeds 7 and 8 (`bash tools/gpu_detached.sh table3 "
+          "--methods tqc-cvar --seeds 2 --first-seed 7 --no-report`, two calls, the second with "
+          "`WAIT_S=585`",
+          "about 1,295 s after a start as slow as session 53's (about 172 s), which leaves the "
+          "last call's margin (25 to 35 s) inside 1,350 s (22.5 min); so any try with 1,350 s or "
+          "more sends it",
+          "and session 64's third an H100 that ran table3's TQC-CVaR seeds 5 and 6 to 1M (its "
+          "bullet). With every block but the last 2-seed one run, TQC-CVaR's seeds 7 and 8 are "
+          "the one part left.",
+          "are each the same command (call 2 with `WAIT_S=585`)",
+          "With less than 22.5 min left no part fits, and none is left to time (session 64's run "
+          "timed the 2-seed block), so send nothing")
+    assert ("bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 2 --first-seed 7 "
+            "--no-report  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 "
+            "--methods tqc-cvar --seeds 2 --first-seed 7 --no-report  # call 2") in (
+        ROOT / "docs/results.md").read_text()
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
     # before their end (docs/benchmarks.md, "One chunk in every run"), and the step their
@@ -5718,7 +6000,8 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     f"{S55}/saac-msd": 120_000, f"{S56}/tqc-cvar/seeds-5-8": 120_000,
     f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000,
     f"{S59}/tqc-cvar/seeds-0-4": 120_000, f"{S60}/tqc/seeds-5-8": 120_000,
-    f"{S61}/saac-msd": 120_000, f"{S62}/sac": 120_000, f"{S63}/sac": 120_000}
+    f"{S61}/saac-msd": 120_000, f"{S62}/sac": 120_000, f"{S63}/sac": 120_000,
+    f"{S64}/tqc-cvar/seeds-5-6": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
@@ -5727,8 +6010,8 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
     SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD, table3's SAC, TQC, TQC-CVaR and
     SAAC-MSD), 0.88 to 2.73 s (10 to 34 %) over the run's median (2.73 s in session 61's
-    SAAC-MSD, 2.19 s in session 57's block, 2.13 s in session 60's, at most 1.62 s in the
-    others), the next slowest at most 0.39 s over it;
+    SAAC-MSD, 2.19 s in session 57's block, 2.13 s in session 60's, 1.86 s in session 64's,
+    at most 1.62 s in the others), the next slowest at most 0.39 s over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
@@ -5764,7 +6047,7 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 20
+    assert len(over) == len(GPU_RUNS) == 21
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
                   120_000: {("table1", "saac-cvar"), ("table2", "sac"), ("table2", "tqc"),
                             ("table2", "tqc-cvar"),
@@ -5772,12 +6055,12 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
                             ("table3", "tqc-cvar"), ("table3", "saac-msd")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
             round(max(second), 2)) == (0.88, 2.73, 10, 34, 0.39)
-    assert [round(x, 2) for x in sorted(over)[-5:-1]] == [1.5, 1.62, 2.13, 2.19]  # 62's, 63's SAC
+    assert [round(x, 2) for x in sorted(over)[-5:-1]] == [1.62, 1.86, 2.13, 2.19]  # 63's, 64's
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the twenty GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the twenty-one GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
@@ -5785,7 +6068,8 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
           "TQC-CVaR and SAAC-MSD.",
           "It is 0.88 to 2.73 s (10 to 34 %) over its run's median chunk (2.73 s in session 61's "
           "SAAC-MSD, 2.19 s in session 57's TQC-CVaR block and 2.13 s in session 60's TQC block, "
-          "0.88 to 1.62 s in the others), where each run's next slowest is at most 0.39 s over it",
+          "1.86 s in session 64's 2-seed TQC-CVaR block, 0.88 to 1.62 s in the others), where each "
+          "run's next slowest is at most 0.39 s over it",
           "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
           "for table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's SAC, TQC, "
@@ -6005,12 +6289,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     four, session 58's one that kept its three and session 59's one that kept its three;
     session 60's first started an H200 that kept its three; session 61's first failed and its
     second started an H200 that kept its three, and so did session 62's; session 63's first
-    two failed and its third started an H200 that kept its four calls.
+    two failed and its third started an H200 that kept its four calls; session 64's first two
+    failed and its third (naming nvidia-h200) started an H100 that kept its two calls.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 64)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 65)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     none = (48, 50, 51, 54, 56, 57, 58, 59, 60)  # sessions with no failed start
     assert [(n, pools) for k, n, pools in stretches if k in none] == [(0, [])] * len(none)
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
@@ -6022,9 +6307,11 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         (2, [(2, "H200", "91 s, 90 s")])] * 2
     assert [(n, pools) for k, n, pools in stretches if k in (61, 62)] == [
         (1, [(1, "H200", "181 s")])] * 2
+    assert [(n, pools) for k, n, pools in stretches if k == 64] == [
+        (2, [(2, "H200", "181 s, 90 s")])]
     starts = {"H100": [15, 47],  # a try each
               "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60,
-                       61, 62, 63]}
+                       61, 62, 63, 64]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -6046,12 +6333,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert f"p = {ps[0]:.3f} from session 13 on, {ps[1]:.3f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.3f} from session 28 on and {ps[0]:.3f} from 13 on" in para
     assert max(ps) < 0.05 and "both starting points under 0.05 since session 58" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (21, 174)
+    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (22, 177)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 23)
-    assert ("So four of the twenty-three machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 24)
+    assert ("So four of the twenty-four machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -6064,7 +6351,8 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "session 59's, and session 60's, an H200, and session 61's first, at 30 min, did not, "
             "and its second, at 27.0 min, did, an H200, and so did session 62's, and session "
             "63's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, an "
-            "H200") in para
+            "H200, and session 64's first two, at 30 and 27.0 min, did not, and its third, at "
+            "25.5 min, did, an H100") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
