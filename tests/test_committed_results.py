@@ -5598,7 +5598,8 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "so at the low end, 1,350 s, it fits a start like session 63's with room for the last "
           "call's margin (25 to 35 s), but neither a slow start nor session 61's time outside the "
           "chunks", "except a chunk that does not shrink, after a slow start or with session 61's "
-          "time outside the chunks", "with less than 1,350 s, the timing runs below",
+          "time outside the chunks",
+          "with less than 1,350 s, the timing runs (no longer planned: below)",
           "seeds 0 and 1, which step as seeds 5 and 6 would (with `--first-seed 5` the run writes "
           "one folder deeper, `tqc-cvar/seeds-5-6/`, which the driver reads too since session 63",
           "its first row may come as late as session 60's 4-seed TQC block's on an H200, 208.4 s "
@@ -5606,7 +5607,7 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "TQC-CVaR's seeds 5 and 6 (`bash tools/gpu_detached.sh table3 --methods tqc-cvar "
           "--seeds 2 --first-seed 5 --no-report`",
           "leaving seeds 7 and 8 to a part of their own (`--seeds 2 --first-seed 7`)",
-          "No 2-seed block has run or been timed.",
+          "No 2-seed block had run or been timed.",
           "11.79 s with 5 seeds and 10.20 s with 4 (sessions 51 and 54), 1.59 s a seed, a 2-seed "
           "chunk would take about 7.01 s (session 60's 4-seed chunk, 10.19 s, less two seeds' "
           "1.59 s), so with session 60's time outside the chunks (436.8 s) about 1,131 s of the "
@@ -5870,6 +5871,10 @@ def test_session64_times_and_calls_from_the_committed_logs():
             round(beyond + _start(S53)), 1_350 - round(beyond + _start(S53))) == (
         94, 1_217, 20.3, 138, 1_123, 1_295, 55)
     assert 1_350 - round(beyond + _start(S53)) >= 35  # the last call's margin fits
+    extra60 = _outside(_tqc_block(S60, "seeds-5-8")) - _outside(block)
+    extra61 = _outside(_tqc_block(S61, "", "saac-msd")) - _outside(_tqc_block(S60, "seeds-5-8"))
+    assert (round(extra60, 1), round(beyond + extra60 + _start(S53)), round(extra61, 1),
+            round(beyond + extra60 + extra61 + _start(S53))) == (49.2, 1_345, 104.5, 1_449)
     stamp, started = _stamps(d, "tqc-cvar/seeds-5-6")
     drivers, gaps, begun = _driver_times(d, stamp, 2)
     ended = _clock("11:56:14") - _clock(stamp)
@@ -5975,6 +5980,9 @@ def test_session64_times_and_calls_from_the_committed_logs():
           "about 1,295 s after a start as slow as session 53's (about 172 s), which leaves the "
           "last call's margin (25 to 35 s) inside 1,350 s (22.5 min); so any try with 1,350 s or "
           "more sends it",
+          "with session 60's (436.8 s, 49.2 s more) the part needs about 1,345 s after a slow "
+          "start, no room for the margin, and with session 61's (104.5 s more again) about 1,449 "
+          "s", "naming all six directories that `joined.json` records",
           "and session 64's third an H100 that ran table3's TQC-CVaR seeds 5 and 6 to 1M (its "
           "bullet). With every block but the last 2-seed one run, TQC-CVaR's seeds 7 and 8 are "
           "the one part left.",
