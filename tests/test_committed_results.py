@@ -9,6 +9,7 @@ import dataclasses
 import functools
 import json
 import math
+import os
 import pathlib
 import re
 import shutil
@@ -49,6 +50,20 @@ def _copies(tmp: pathlib.Path, exps: list[str] | None = None, joins: bool = True
     for exp in exps or [""]:
         shutil.copytree(ROOT / "docs/runs" / exp, tmp / exp, ignore=shutil.ignore_patterns(*skip))
     return tmp
+
+
+def _rebuilt(tmp: pathlib.Path, exp: str, *joined: str) -> str:
+    """docs/runs/<exp>'s report rebuilt from copies of its logs (and, with ``joined``, of the
+    experiment directories its joined.json names, in that order, which it must name): the text
+    must equal the committed report.md. Returns it."""
+    runs = _copies(tmp / "rebuilt", [exp, *joined])
+    if joined:
+        first = ROOT / "docs/runs" / exp
+        assert json.loads((first / "joined.json").read_text()) == {"joined": [
+            os.path.relpath(ROOT / "docs/runs" / x, first) for x in joined]}
+    text = report.write_report(runs / exp).read_text()
+    assert text == (ROOT / "docs/runs" / exp / "report.md").read_text()
+    return text
 
 
 def test_some_results_are_committed():
@@ -3865,7 +3880,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
     report and the joined one as session 59 left it, with this block alone joined (both
     rebuilt; the committed one, with session 60's block joined too, matches it but for TQC's
     lines, the seeds and the joins)."""
-    d, d58 = ROOT / "docs/runs" / S59, ROOT / "docs/runs" / S58
+    d58 = ROOT / "docs/runs" / S58
     cfg, train, ev = _part_run(f"{S59}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
                                    {"run_dir", "variant"}, "tqc-cvar")
     cfg58, train58, ev58 = _run(f"{S58}/tqc/seeds-0-4")
@@ -3924,8 +3939,7 @@ def test_session59_table3_tqc_cvar_block_row_against_tqc_from_the_committed_logs
         (998.99, 0.27), 998.5, 999.2)
     # the block's own report, rebuilt, and the joined one (session 58's directory with this
     # one joined), rebuilt from copies of both directories
-    rebuilt = report.write_report(_copies(tmp_path / "alone", [S59]) / S59).read_text()
-    assert rebuilt == (d / "report.md").read_text()
+    _rebuilt(tmp_path / "alone", S59)
     # session 58's directory as session 59 left it: this one joined
     both = _copies(tmp_path / "both", [S58, S59], joins=False)
     joined = report.write_report(both / S58, join=[both / S59]).read_text()
@@ -4182,8 +4196,7 @@ def test_session60_table3_tqc_block_and_nine_seeds_from_the_committed_logs(tmp_p
         (998.33, 0.52), 997.8, 999.1, (977.96, 47.99), 845.1, 966.7, 999.1)
     # the block's own report, rebuilt, and the joined one (session 58's directory with 59's
     # and this one joined), rebuilt from copies of the three in docs/runs' layout
-    rebuilt = report.write_report(_copies(tmp_path / "alone", [S60]) / S60).read_text()
-    assert rebuilt == (d / "report.md").read_text()
+    _rebuilt(tmp_path / "alone", S60)
     _says((d / "report.md").read_text(),
           "| TQC | n/a | 140,110.75 ± 27,758.82 | 998.33 ± 0.52 | +128.9σ **> 2σ** |",
           "| TQC | 3,322.00 ± 2,725.04 |", "- seeds used: 4 per method (PRNG seeds 5..8)",
@@ -4426,7 +4439,7 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
     not match", the repulsion's bullet and Fig. 4's caption."""
     from scipy import stats
 
-    d, d58 = ROOT / "docs/runs" / S61, ROOT / "docs/runs" / S58
+    d58 = ROOT / "docs/runs" / S58
     cfg, train, ev = _part_run(f"{S61}/saac-msd", f"{S55}/saac-msd", {"run_dir", "task"},
                                "saac-msd", seeds=9, card="NVIDIA H200")
     assert (cfg["beta_rule"], cfg["target_kl"], cfg["init_beta"]) == ("paper", None, 0.01)
@@ -4530,8 +4543,7 @@ def test_session61_table3_saac_msd_row_and_its_repulsion_from_the_committed_logs
         [479.0, 500.6, 995.3, 996.0, 998.0, 998.1, 998.4, 998.5, 998.6], 479.0, 500.6, 892.9)
     # the part's own report, rebuilt, and the joined one as this session left it (session
     # 58's directory with 59's, 60's and this one joined), rebuilt from copies of the four
-    rebuilt = report.write_report(_copies(tmp_path / "alone", [S61]) / S61).read_text()
-    assert rebuilt == (d / "report.md").read_text()
+    rebuilt = _rebuilt(tmp_path / "alone", S61)
     row = "| SAAC-MSD | n/a | 242,712.78 ± 123,087.92 | 884.72 ± 211.16 | +292.1σ **> 2σ** |"
     _says(rebuilt, row, "| SAAC-MSD | 18,280.67 ± 20,128.09 |",
           "- seeds used: 9 per method (PRNG seeds 0..8)", "| 1192 | cuda:0 (NVIDIA H200) |")
@@ -4923,14 +4935,11 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
     (lo_d, hi_d), gap = against["saac-msd"][4:]  # the paper's ratio's difference lies inside
     assert lo_d < gap < hi_d
     # the part's own report and the six parts joined, each rebuilt from copies
-    rebuilt = report.write_report(_copies(tmp_path / "alone", [S62]) / S62).read_text()
-    assert rebuilt == (d / "report.md").read_text()
+    rebuilt = _rebuilt(tmp_path / "alone", S62)
     row = "| SAC | ×1.00 (T=70,000) | 124,283.78 ± 59,605.58 | 996.51 ± 1.93 | +166.3σ **> 2σ** |"
     _says(rebuilt, row, "| SAC | 120,811.22 ± 58,412.19 |", "= 997.89; f·R* = 947.99",
           "| 1,000,000 | yes | 901 | cuda:0 (NVIDIA H200) |")
-    joined = report.write_report(_copies(tmp_path / "runs", [S51, S54, S55, S56, S57, S62])
-                                 / S51).read_text()
-    assert joined == (d51 / "report.md").read_text()
+    joined = _rebuilt(tmp_path / "runs", S51, S54, S55, S56, S57, S62)
     assert json.loads((d51 / "joined.json").read_text()) == {"joined": [
         "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd",
         "../../h100-2026-12-24/table2", "../../h100-2026-12-25/table2",
@@ -5186,7 +5195,7 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     "Results that do not match" and Fig. 4's caption."""
     from scipy import stats
 
-    d, d58 = ROOT / "docs/runs" / S63, ROOT / "docs/runs" / S58
+    d58 = ROOT / "docs/runs" / S58
     cfg, train, ev = _part_run(f"{S63}/sac", f"{S61}/saac-msd", {"run_dir", "variant"}, "sac",
                                seeds=9, card="NVIDIA H200")
     assert (_differs(cfg, _run(f"{S62}/sac")[0]), cfg["num_envs"]) == ({"run_dir", "task"}, 100)
@@ -5309,8 +5318,7 @@ def test_session63_table3_sac_row_and_the_joined_table_from_the_committed_logs(t
     assert (round(statistics.mean(f) / statistics.mean(f58), 2), round(_welch(f58, f), 2),
             round(_welch_p(f, f58), 2)) == (1.14, 1.08, 0.31)
     # the part's own report and the five parts joined, each rebuilt from copies
-    rebuilt = report.write_report(_copies(tmp_path / "alone", [S63]) / S63).read_text()
-    assert rebuilt == (d / "report.md").read_text()
+    rebuilt = _rebuilt(tmp_path / "alone", S63)
     row = "| SAC | ×1.00 (T=70,000) | 180,345.67 ± 57,489.77 | 881.22 ± 227.59 | +168.2σ **> 2σ** |"
     _says(rebuilt, row, "| SAC | 24,567.89 ± 23,385.43 |", "= 998.47; f·R* = 948.54",
           "| 1,000,000 | yes | 859 | cuda:0 (NVIDIA H200) |")
@@ -5642,12 +5650,12 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
     report and the six-part joined one, both rebuilt from copies."""
     from scipy import stats
 
-    d, d58 = ROOT / "docs/runs" / S64, ROOT / "docs/runs" / S58
+    d58 = ROOT / "docs/runs" / S58
     cfg, train, ev = _part_run(f"{S64}/tqc-cvar/seeds-5-6", f"{S59}/tqc-cvar/seeds-0-4",
                                {"run_dir", "seed", "seeds"}, "tqc-cvar", first=5, seeds=2)
-    assert _table3_failures(train, "tqc-cvar")[::2] == (
-        ((136334.0, 41117.0), 95_217, 177_451, 1), (134_493.0, 2_531.5, 98.6, 1.9, 690.5))
-    assert round(_table3_failures(train, "tqc-cvar")[1][3], 1) == 13.6
+    own, paper_cmp, by_kind = _table3_failures(train, "tqc-cvar")
+    assert (own, paper_cmp[3], by_kind) == (
+        ((136334.0, 41117.0), 95_217, 177_451, 1), 13.6, (134_493.0, 2_531.5, 98.6, 1.9, 690.5))
     f = _fails(train, 1_000_000)
     _, t59, e59 = _run(f"{S59}/tqc-cvar/seeds-0-4")
     f59 = _fails(t59, 1_000_000)
@@ -5752,14 +5760,11 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
         [70_000, 80_000, 100_000, 70_000, 70_000, 80_000, 90_000], 0.87, 1.15, (818.5, 600_000),
         988.9, 996.3, (998.51, 1.19))
     # the block's own report and the six parts joined, each rebuilt from copies
-    rebuilt = report.write_report(_copies(tmp_path / "alone", [S64]) / S64).read_text()
-    assert rebuilt == (d / "report.md").read_text()
+    rebuilt = _rebuilt(tmp_path / "alone", S64)
     _says(rebuilt, "| TQC-CVaR | n/a | 136,334.00 ± 41,117.00 | 997.32 ± 1.68 | +125.9σ **> 2σ** |",
           "| TQC-CVaR | 12,474.50 ± 11,719.50 |", "- seeds used: 2 per method (PRNG seeds 5..6)",
           "| cuda:0 (NVIDIA H100 80GB HBM3) |")
-    joined = report.write_report(_copies(tmp_path / "runs", [S58, S59, S60, S61, S63, S64])
-                                 / S58).read_text()
-    assert joined == (d58 / "report.md").read_text()
+    joined = _rebuilt(tmp_path / "runs", S58, S59, S60, S61, S63, S64)
     assert json.loads((d58 / "joined.json").read_text()) == {"joined": [
         "../table3-tqc-cvar", "../../h200-2026-12-25/table3",
         "../../h200-2026-12-25/table3-saac-msd", "../../h200-2026-12-25/table3-sac",
@@ -5871,8 +5876,9 @@ def test_session64_times_and_calls_from_the_committed_logs():
             round(beyond + _start(S53)), 1_350 - round(beyond + _start(S53))) == (
         94, 1_217, 20.3, 138, 1_123, 1_295, 55)
     assert 1_350 - round(beyond + _start(S53)) >= 35  # the last call's margin fits
-    extra60 = _outside(_tqc_block(S60, "seeds-5-8")) - _outside(block)
-    extra61 = _outside(_tqc_block(S61, "", "saac-msd")) - _outside(_tqc_block(S60, "seeds-5-8"))
+    b59, b60 = _tqc_block(S59, "seeds-0-4", "tqc-cvar"), _tqc_block(S60, "seeds-5-8")
+    extra60 = _outside(b60) - _outside(block)
+    extra61 = _outside(_tqc_block(S61, "", "saac-msd")) - _outside(b60)
     assert (round(extra60, 1), round(beyond + extra60 + _start(S53)), round(extra61, 1),
             round(beyond + extra60 + extra61 + _start(S53))) == (49.2, 1_345, 104.5, 1_449)
     stamp, started = _stamps(d, "tqc-cvar/seeds-5-6")
@@ -5884,7 +5890,6 @@ def test_session64_times_and_calls_from_the_committed_logs():
     assert ("summary.json is dated 11:56:14, eval.jsonl 11:56:07 and train.csv's 1M row "
             "11:54:53") in " ".join(line.lstrip("# ") for line in log.splitlines())
     # the chunk and the time outside it, against the plan and session 59's 5-seed block
-    b59, b60 = _tqc_block(S59, "seeds-0-4", "tqc-cvar"), _tqc_block(S60, "seeds-5-8")
     ch = _chunks_at(block[4])
     med, med59 = statistics.median(ch.values()), statistics.median(_chunks_at(b59[4]).values())
     assert _chunk_stats(ch) == (6.97, 6.91, 8.83, 99, 120_000, 1.86, 0.26, 0.7)
