@@ -5991,13 +5991,130 @@ def test_session64_times_and_calls_from_the_committed_logs():
           "and session 64's third an H100 that ran table3's TQC-CVaR seeds 5 and 6 to 1M (its "
           "bullet). With every block but the last 2-seed one run, TQC-CVaR's seeds 7 and 8 are "
           "the one part left.",
-          "are each the same command (call 2 with `WAIT_S=585`)",
-          "With less than 22.5 min left no part fits, and none is left to time (session 64's run "
-          "timed the 2-seed block), so send nothing")
+          "are each the same command (call 2 with `WAIT_S=585`)")
     assert ("bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 2 --first-seed 7 "
             "--no-report  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 "
             "--methods tqc-cvar --seeds 2 --first-seed 7 --no-report  # call 2") in (
         ROOT / "docs/results.md").read_text()
+
+# session 65's tries, in docs/results.md's bullet: (sent, kind named, left before, cost, the
+# answer's time and the window it named in minutes, or None)
+S65_TRIES = [("12:38:47", "nvidia-h200", 1_800, 91, None),
+             ("12:40:25", "nvidia-h200", 1_709, 180, ("12:43:27", 10)),
+             ("12:53:45", "nvidia-h200", 1_529, 180, ("12:56:47", 10)),
+             ("13:07:05", "nvidia-h200", 1_349, 180, ("13:10:07", 9)),
+             ("13:19:06", "nvidia-h200", 1_169, 180, ("13:22:09", 10)),
+             ("13:32:16", "nvidia-h200", 989, 180, ("13:35:18", 9)),
+             ("13:44:30", "nvidia-h200", 809, 180, ("13:47:32", 9)),
+             ("13:57:45", "nvidia-h100-x1", 629, 90, None),
+             ("13:59:28", "nvidia-h200", 539, 180, ("14:02:30", 9))]
+
+
+def test_session65_tries_and_the_one_seed_fallback():
+    """docs/results.md's session 65 row and bullet (nine failed tries, no machine), and the
+    plan's fallback that came of them: the tries' costs chain from 1,800 s to the 359 s left
+    and match the row's pools; each try after a window went within 18 s of its end (the
+    H100 try 1.2 min after); the fourth try's 1,349 s against the sum the plan's 1,350 s rests
+    on (session 64's 1,123 s beyond its start, a slow start, the margin). The 1-seed block of
+    seed 7, planned for 1,150 to 1,349 s, from the line through table3's TQC-CVaR chunks on an
+    H100 (session 59's 5 seeds, session 64's 2): its chunk, its time beyond its start, after a
+    slow start and with sessions 60's and 61's time outside the chunks, and the start it
+    leaves room for should the chunk not shrink; and the timing runs' chunks against their 1M
+    runs' (sessions 62 and 63)."""
+    text = _doc("results.md")
+    stretch = [(n, pools) for k, n, pools in _session_stretches(
+        (ROOT / "docs/results.md").read_text()) if k == 65]
+    assert stretch == [(9, [(8, "H200", "one 91 s, seven 180 s"), (1, "H100", "90 s")])]
+    costs = [c for _, _, _, c, _ in S65_TRIES]
+    lefts = [left for _, _, left, _, _ in S65_TRIES] + [1_800 - sum(costs)]
+    assert all(a - c == b for a, c, b in zip(lefts, costs, lefts[1:])) and lefts[-1] == 359
+    h200 = [c for _, kind, _, c, _ in S65_TRIES if kind == "nvidia-h200"]
+    assert (len(h200), sorted(h200), len(costs) - len(h200)) == (8, [91] + [180] * 7, 1)
+    # how long after the last window's end each later try went (windows count from the answer)
+    ends = [_clock(w[0]) + 60 * w[1] if w else None for *_, w in S65_TRIES]
+    gaps = [_clock(t[0]) - e for t, e in zip(S65_TRIES[1:], ends) if e is not None]
+    assert gaps == [18, 18, -1, 7, 12, 73] and max(gaps[:-1]) <= 18
+    assert [round(left / 60, 1) for _, _, left, _, _ in S65_TRIES[4:7]] == [19.5, 16.5, 13.5]
+    # the fourth try's 1,349 s against the plan's 1,350 s and the sum under it
+    beyond64 = _device_beyond_start(S64, calls=2)
+    assert (round(beyond64), round(beyond64 + _start(S53)), round(beyond64 + _start(S53)) + 35,
+            lefts[3]) == (1_123, 1_295, 1_330, 1_349)
+    _says(text,
+          "| 65 (2026-12-25) | 9, 12:38-14:02 UTC: 8 H200 (one 91 s, seven 180 s), 1 H100 (90 s); "
+          "1,441 s | 0 | nothing (stopped at 6.0 min left) |",
+          "session 65's nine tries got none)",
+          "and session 65's, eight H200 failures and one H100 failure, narrowed it)",
+          "and session 65's first four, at 30, 28.5, 25.5 and 22.5 min, did not, nor did its "
+          "later five (below).",
+          "went to `nvidia-h200` at 12:38:47 with 1,800 s left and failed in 91 s",
+          "at 12:40:25, and failed in 180 s, told about 10 min (12:43:27)",
+          "18 s after that window, at 12:53:45 with 1,529 s left, failed in 180 s, told about "
+          "10 min (12:56:47). That left 1,349 s, a second under the plan's 1,350 s.",
+          "went 18 s after the window, at 13:07:05, since the sum that the plan's 1,350 s rests "
+          "on, about 1,295 s after a slow start and the last call's margin of 35 s, is 1,330 s; "
+          "it failed in 180 s, told about 9 min (13:10:07)",
+          "With 1,169 s, too few for the 2-seed block, its fifth went at the window's end, "
+          "13:19:06, to seed 7 alone (`--seeds 1 --first-seed 7`)",
+          "on a projection of about 942 s beyond its start",
+          "and failed in 180 s, told about 10 min (13:22:09). With 989 s, too few for that",
+          "at 13:32:16 (180 s, told about 9 min, 13:35:18) and at 13:44:30 (180 s, told about "
+          "9 min, 13:47:32). With 629 s, its eighth went to `nvidia-h100-x1`, 1.2 min after the "
+          "window, at 13:57:45, and failed in 90 s, told about 10 min, and its ninth, with 539 s, "
+          "to `nvidia-h200` at once, at 13:59:28",
+          "`RUN_TIMEOUT=340` and a `timeout_s` of 514 to fit, and failed in 180 s, told about 9 "
+          "min (14:02:30). That left 359 s, 6.0 min",
+          "its fifth to seventh tries, with 19.5, 16.5 and 13.5 min left, went to `nvidia-h200` "
+          "alone", "went within 18 s of the window's end, not a minute or more after it",
+          f"91 + 7 x 180 + 90 = {sum(costs):,} = 1,800 - {lefts[-1]}, as `status` gave")
+    # the fallback: seed 7 alone, from the line through the 5- and 2-seed chunks on an H100
+    b59 = _tqc_block(S59, "seeds-0-4", "tqc-cvar")
+    b64 = _tqc_block(S64, "seeds-5-6", "tqc-cvar", 2)
+    ch59, ch64 = _chunks_at(b59[4]), _chunks_at(b64[4])
+    med59, med64 = statistics.median(ch59.values()), statistics.median(ch64.values())
+    per = (med59 - med64) / 3
+    one = beyond64 - len(ch64) * per
+    slow = one + _start(S53)
+    b60, b61 = _tqc_block(S60, "seeds-5-8"), _tqc_block(S61, "", "saac-msd")
+    extra60, extra61 = _outside(b60) - _outside(b64), _outside(b61) - _outside(b60)
+    assert (round(med59, 2), round(med64, 2), round(per, 2), round(med64 - per, 2), len(ch64),
+            round(one), round(slow), round(slow + extra60), round(extra61, 1),
+            round(slow + extra60 + extra61)) == (
+        12.46, 6.97, 1.83, 5.15, 99, 942, 1_114, 1_164, 104.5, 1_268)
+    assert round(slow) + 35 <= 1_150 < round(slow + extra60) + 35  # the margin, at the low end
+    # should the chunk not shrink below 2 seeds': the start left, with the margin
+    assert (1_349 - 35 - round(beyond64), 1_150 - 35 - round(beyond64) < 0) == (191, True)
+    assert (round(1_150 / 60, 1), round(1_349 / 60, 1), 480 / 60) == (19.2, 22.5, 8)
+    c48 = ROOT / "docs/runs/h100-2026-12-21/chunks"
+    ratios = [_sac_30k(ROOT / "docs/runs" / c, proto,
+                       _chunks_at(_tqc_block(s, "", "sac", calls=2)[4]), c48)[4]
+              for s, c, proto in ((S62, "h200-2026-12-25/chunks", "table2"),
+                                  (S63, "h200-2026-12-25/chunks-table3", "table3"))]
+    assert ratios == [0.91, 0.9]
+    _says(text,
+          "With less than 22.5 min left the 2-seed block does not fit; from 19.2 min (1,150 s) "
+          "seed 7 alone is sent instead, and with less than that, but 8 min (480 s) or more, the "
+          "1-seed block's timing run (both in the next paragraph)",
+          "From session 66 on, a try with 1,150 to 1,349 s (19.2 to 22.5 min) sends seed 7 alone "
+          "(`bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 1 --first-seed 7 "
+          "--no-report`, two calls as above, the second's `WAIT_S` capped at the time left less "
+          "about 35 s), which leaves seed 8 to a part of its own (`--seeds 1 --first-seed 8`)",
+          "No 1-seed block has run or been timed on a GPU.",
+          f"12.46 s with 5 seeds (session 59) and 6.97 s with 2 (session 64), {per:.2f} s a seed, "
+          f"a 1-seed chunk would take about {med64 - per:.2f} s, so the block would need about "
+          f"{one:,.0f} s beyond its start (session 64's {beyond64:,.0f} s less {len(ch64)} chunks "
+          f"of {per:.2f} s), about {slow:,.0f} s after a start as slow as session 53's (about "
+          f"{_start(S53):.0f} s), which leaves the last call's margin (35 s) inside 1,150 s",
+          f"with session 60's time outside the chunks ({extra60:.1f} s more) it needs about "
+          f"{slow + extra60:,.0f} s after a slow start, and with session 61's ({extra61:.1f} s "
+          f"more again) about {slow + extra60 + extra61:,.0f} s",
+          "(3.49 s a seed with 2, 2.49 s with 5;",
+          "which leaves room, with the margin, for a start of about 190 s with 1,349 s and of "
+          "none with 1,150 s.",
+          "`SPECS=\"table3 tqc-cvar 30000 1\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh` "
+          "(seed 0 alone to 30k, a row every 10k as the part logs)",
+          "a timing run's chunks have come at 0.90 to 0.91 times its 1M run's on the same card "
+          "(sessions 62 and 63)")
+
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
     # before their end (docs/benchmarks.md, "One chunk in every run"), and the step their
@@ -6303,12 +6420,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     session 60's first started an H200 that kept its three; session 61's first failed and its
     second started an H200 that kept its three, and so did session 62's; session 63's first
     two failed and its third started an H200 that kept its four calls; session 64's first two
-    failed and its third (naming nvidia-h200) started an H100 that kept its two calls.
+    failed and its third (naming nvidia-h200) started an H100 that kept its two calls;
+    session 65's nine calls (eight naming nvidia-h200, one nvidia-h100-x1) started nothing.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 65)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 66)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     none = (48, 50, 51, 54, 56, 57, 58, 59, 60)  # sessions with no failed start
     assert [(n, pools) for k, n, pools in stretches if k in none] == [(0, [])] * len(none)
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
@@ -6322,6 +6440,8 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         (1, [(1, "H200", "181 s")])] * 2
     assert [(n, pools) for k, n, pools in stretches if k == 64] == [
         (2, [(2, "H200", "181 s, 90 s")])]
+    assert [(n, pools) for k, n, pools in stretches if k == 65] == [
+        (9, [(8, "H200", "one 91 s, seven 180 s"), (1, "H100", "90 s")])]
     starts = {"H100": [15, 47],  # a try each
               "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60,
                        61, 62, 63, 64]}
@@ -6346,7 +6466,7 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert f"p = {ps[0]:.3f} from session 13 on, {ps[1]:.3f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.3f} from session 28 on and {ps[0]:.3f} from 13 on" in para
     assert max(ps) < 0.05 and "both starting points under 0.05 since session 58" in para
-    assert tries("H100", 13) == (2, 146) and tries("H200", 28) == (22, 177)
+    assert tries("H100", 13) == (2, 147) and tries("H200", 28) == (22, 185)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
@@ -6365,7 +6485,8 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "and its second, at 27.0 min, did, an H200, and so did session 62's, and session "
             "63's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, an "
             "H200, and session 64's first two, at 30 and 27.0 min, did not, and its third, at "
-            "25.5 min, did, an H100") in para
+            "25.5 min, did, an H100, and session 65's first four, at 30, 28.5, 25.5 and 22.5 "
+            "min, did not, nor did its later five") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
