@@ -5607,7 +5607,8 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "call's margin (25 to 35 s), but neither a slow start nor session 61's time outside the "
           "chunks", "except a chunk that does not shrink, after a slow start or with session 61's "
           "time outside the chunks",
-          "with less than 1,350 s, the timing runs (no longer planned: below)",
+          "with less than 1,350 s, the timing runs (not planned in sessions 64 and 65; from "
+          "session 66 on, the 1-seed block's: below)",
           "seeds 0 and 1, which step as seeds 5 and 6 would (with `--first-seed 5` the run writes "
           "one folder deeper, `tqc-cvar/seeds-5-6/`, which the driver reads too since session 63",
           "its first row may come as late as session 60's 4-seed TQC block's on an H200, 208.4 s "
@@ -6006,7 +6007,7 @@ S65_TRIES = [("12:38:47", "nvidia-h200", 1_800, 91, None),
              ("13:19:06", "nvidia-h200", 1_169, 180, ("13:22:09", 10)),
              ("13:32:16", "nvidia-h200", 989, 180, ("13:35:18", 9)),
              ("13:44:30", "nvidia-h200", 809, 180, ("13:47:32", 9)),
-             ("13:57:45", "nvidia-h100-x1", 629, 90, None),
+             ("13:57:45", "nvidia-h100-x1", 629, 90, ("13:59:17", 10)),
              ("13:59:28", "nvidia-h200", 539, 180, ("14:02:30", 9))]
 
 
@@ -6030,10 +6031,19 @@ def test_session65_tries_and_the_one_seed_fallback():
     assert all(a - c == b for a, c, b in zip(lefts, costs, lefts[1:])) and lefts[-1] == 359
     h200 = [c for _, kind, _, c, _ in S65_TRIES if kind == "nvidia-h200"]
     assert (len(h200), sorted(h200), len(costs) - len(h200)) == (8, [91] + [180] * 7, 1)
-    # how long after the last window's end each later try went (windows count from the answer)
-    ends = [_clock(w[0]) + 60 * w[1] if w else None for *_, w in S65_TRIES]
-    gaps = [_clock(t[0]) - e for t, e in zip(S65_TRIES[1:], ends) if e is not None]
-    assert gaps == [18, 18, -1, 7, 12, 73] and max(gaps[:-1]) <= 18
+    # how long after the end of the window that held its pool each try went (a window counts
+    # from its answer; an H200 failure's holds both pools, an H100 one's the H100 pool)
+    gaps, h200_end, h100_end = [], None, None
+    for sent, kind, _, _, window in S65_TRIES:
+        end = h200_end if kind == "nvidia-h200" else max(filter(None, (h100_end, h200_end)))
+        gaps.append(None if end is None else _clock(sent) - end)
+        if window:
+            close = _clock(window[0]) + 60 * window[1]
+            h100_end = close if kind == "nvidia-h100-x1" else h100_end
+            h200_end = close if kind == "nvidia-h200" else h200_end
+    assert gaps == [None, None, 18, 18, -1, 7, 12, 73, 176]
+    assert (min(gaps[2:7]), max(gaps[2:7]), round(gaps[7] / 60, 1), round(gaps[8] / 60, 1)) == (
+        -1, 18, 1.2, 2.9)
     assert [round(left / 60, 1) for _, _, left, _, _ in S65_TRIES[4:7]] == [19.5, 16.5, 13.5]
     # the fourth try's 1,349 s against the plan's 1,350 s and the sum under it
     beyond64 = _device_beyond_start(S64, calls=2)
@@ -6053,18 +6063,22 @@ def test_session65_tries_and_the_one_seed_fallback():
           "went 18 s after the window, at 13:07:05, since the sum that the plan's 1,350 s rests "
           "on, about 1,295 s after a slow start and the last call's margin of 35 s, is 1,330 s; "
           "it failed in 180 s, told about 9 min (13:10:07)",
-          "With 1,169 s, too few for the 2-seed block, its fifth went at the window's end, "
-          "13:19:06, to seed 7 alone (`--seeds 1 --first-seed 7`)",
+          "With 1,169 s, too few for the 2-seed block, its fifth went 1 s before the window's "
+          "end, at 13:19:06, to seed 7 alone (`--seeds 1 --first-seed 7`)",
           "on a projection of about 942 s beyond its start",
           "and failed in 180 s, told about 10 min (13:22:09). With 989 s, too few for that",
           "at 13:32:16 (180 s, told about 9 min, 13:35:18) and at 13:44:30 (180 s, told about "
           "9 min, 13:47:32). With 629 s, its eighth went to `nvidia-h100-x1`, 1.2 min after the "
-          "window, at 13:57:45, and failed in 90 s, told about 10 min, and its ninth, with 539 s, "
-          "to `nvidia-h200` at once, at 13:59:28",
+          "window, at 13:57:45, and failed in 90 s, told about 10 min (13:59:17), and its ninth, "
+          "with 539 s, to `nvidia-h200` at once, at 13:59:28",
           "`RUN_TIMEOUT=340` and a `timeout_s` of 514 to fit, and failed in 180 s, told about 9 "
           "min (14:02:30). That left 359 s, 6.0 min",
-          "its fifth to seventh tries, with 19.5, 16.5 and 13.5 min left, went to `nvidia-h200` "
-          "alone", "went within 18 s of the window's end, not a minute or more after it",
+          "the fourth try went with 1,349 s, under the plan's 1,350 s; the fifth sent a part that "
+          "the plan did not have, and the sixth to ninth a timing run that it had dropped; the "
+          "fifth to seventh, with 19.5, 16.5 and 13.5 min left, went to `nvidia-h200` alone",
+          "and its H200 tries sent after a window of their own went from 1 s before its end to "
+          "18 s after, not a minute or more after it (the ninth, at once after the H100 failure, "
+          "2.9 min after). None was refused.",
           f"91 + 7 x 180 + 90 = {sum(costs):,} = 1,800 - {lefts[-1]}, as `status` gave")
     # the fallback: seed 7 alone, from the line through the 5- and 2-seed chunks on an H100
     b59 = _tqc_block(S59, "seeds-0-4", "tqc-cvar")
@@ -6081,40 +6095,75 @@ def test_session65_tries_and_the_one_seed_fallback():
             round(slow + extra60 + extra61)) == (
         12.46, 6.97, 1.83, 5.15, 99, 942, 1_114, 1_164, 104.5, 1_268)
     assert round(slow) + 35 <= 1_150 < round(slow + extra60) + 35  # the margin, at the low end
+    assert round(1_150 - slow - 35, 1) == 0.5
+    # the 2-seed block's threshold: session 64's sum, which its 1,350 s rounded up
+    assert (round(beyond64 + _start(S53)) + 35, round(1_330 / 60, 1), round(1_350 / 60, 1)) == (
+        1_330, 22.2, 22.5)
     # should the chunk not shrink below 2 seeds': the start left, with the margin
-    assert (1_349 - 35 - round(beyond64), 1_150 - 35 - round(beyond64) < 0) == (191, True)
-    assert (round(1_150 / 60, 1), round(1_349 / 60, 1), 480 / 60) == (19.2, 22.5, 8)
+    assert (1_329 - 35 - round(beyond64), 1_150 - 35 - round(beyond64) < 0) == (171, True)
+    assert (round(1_150 / 60, 1), round(500 / 60, 1), 500 - 200) == (19.2, 8.3, 300)
     c48 = ROOT / "docs/runs/h100-2026-12-21/chunks"
     ratios = [_sac_30k(ROOT / "docs/runs" / c, proto,
                        _chunks_at(_tqc_block(s, "", "sac", calls=2)[4]), c48)[4]
               for s, c, proto in ((S62, "h200-2026-12-25/chunks", "table2"),
                                   (S63, "h200-2026-12-25/chunks-table3", "table3"))]
     assert ratios == [0.91, 0.9]
+    # two 1-seed blocks, run on CPU to 10k, joined into one row (the rebuild itself:
+    # test_committed_report_rebuilds_from_the_committed_logs)
+    cpu = "cpu-2026-12-25/table3-seed-7"
+    blocks = [_run(f"{cpu}/tqc-cvar/seeds-7-7"), _run("cpu-2026-12-25/table3-seed-8/tqc-cvar/"
+                                                      "seeds-8-8")]
+    assert [(c["seed"], c["seeds"], c["total_steps"]) for c, _, _ in blocks] == [
+        (7, 1, 10_000), (8, 1, 10_000)]
+    fails = [x for _, train, _ in blocks for x in _fails(train, 10_000)]
+    final = [x for _, _, ev in blocks for x in ev[10_000]["return"]]
+    assert json.loads((ROOT / "docs/runs" / cpu / "joined.json").read_text()) == {
+        "joined": ["../table3-seed-8"]}
+    (m, sd), (r, rsd) = _mean_sd(fails), _mean_sd(final)
+    _says(" ".join((ROOT / "docs/runs" / cpu / "report.md").read_text().split()),
+          "seeds used: 2 per method (PRNG seeds 7..8)",
+          f"| TQC-CVaR | n/a | {m:,.2f} ± {sd:,.2f} | {r:,.2f} ± {rsd:,.2f} |",
+          "| TQC-CVaR | `tqc-cvar/seeds-7-7/` (seeds 7), `../table3-seed-8/tqc-cvar/seeds-8-8/` "
+          "(seeds 8) | 10,000 | yes |")
     _says(text,
-          "With less than 22.5 min left the 2-seed block does not fit; from 19.2 min (1,150 s) "
-          "seed 7 alone is sent instead, and with less than that, but 8 min (480 s) or more, the "
-          "1-seed block's timing run (both in the next paragraph)",
-          "From session 66 on, a try with 1,150 to 1,349 s (19.2 to 22.5 min) sends seed 7 alone "
-          "(`bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 1 --first-seed 7 "
-          "--no-report`, two calls as above, the second's `WAIT_S` capped at the time left less "
-          "about 35 s), which leaves seed 8 to a part of its own (`--seeds 1 --first-seed 8`)",
-          "No 1-seed block has run or been timed on a GPU.",
+          "With less than 1,330 s (22.2 min) left the 2-seed block does not fit; from 1,150 s "
+          "(19.2 min) seed 7 alone is sent instead, and with less than that, but 500 s (8.3 min) "
+          "or more, the 1-seed block's timing run (both in the next paragraph)",
+          "Until session 64, and again from session 66 (below), the plan gave such time to",
+          "the timing runs (not planned in sessions 64 and 65; from session 66 on, the 1-seed "
+          "block's: below).", "so session 64's plan did not send one (from session 66 on, the "
+          "thresholds of the paragraph on session 65's tries, below).",
+          "From session 66 on, these thresholds replace those above. A try with 1,330 s (22.2 "
+          "min) or more sends the 2-seed block: 1,330 s is the sum that session 64's 1,350 s "
+          "(22.5 min) rounded up, about 1,295 s after a slow start and the last call's margin of "
+          "35 s, and session 65's fourth try went by it.",
+          "A try with 1,150 to 1,329 s (19.2 to 22.2 min) sends seed 7 alone (`bash "
+          "tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 1 --first-seed 7 --no-report`, "
+          "two calls as above, the second's `WAIT_S` capped at the time left less about 35 s), "
+          "which leaves seed 8 to a part of its own (`--seeds 1 --first-seed 8`)",
+          "Table 3 then has eight parts, fourteen in all, and its join adds both new directories.",
+          "join into one row of 2 seeds (`docs/runs/cpu-2026-12-25/table3-seed-7/report.md`)",
+          "the rule above that waits for the H200 window while one is (21 min or more left) "
+          "holds down to 19.2 min", "No 1-seed block has run or been timed on a GPU.",
           f"12.46 s with 5 seeds (session 59) and 6.97 s with 2 (session 64), {per:.2f} s a seed, "
-          f"a 1-seed chunk would take about {med64 - per:.2f} s, so the block would need about "
-          f"{one:,.0f} s beyond its start (session 64's {beyond64:,.0f} s less {len(ch64)} chunks "
-          f"of {per:.2f} s), about {slow:,.0f} s after a start as slow as session 53's (about "
-          f"{_start(S53):.0f} s), which leaves the last call's margin (35 s) inside 1,150 s",
+          f"a 1-seed chunk would take about {med64 - per:.2f} s (from the unrounded medians), so "
+          f"the block would need about {one:,.0f} s beyond its start (session 64's "
+          f"{beyond64:,.0f} s less {len(ch64)} chunks of {per:.2f} s), about {slow:,.0f} s after "
+          f"a start as slow as session 53's (about {_start(S53):.0f} s), which leaves the last "
+          "call's margin (35 s) inside 1,150 s with half a second to spare",
           f"with session 60's time outside the chunks ({extra60:.1f} s more) it needs about "
           f"{slow + extra60:,.0f} s after a slow start, and with session 61's ({extra61:.1f} s "
           f"more again) about {slow + extra60 + extra61:,.0f} s",
           "(3.49 s a seed with 2, 2.49 s with 5;",
-          "which leaves room, with the margin, for a start of about 190 s with 1,349 s and of "
+          "which leaves room, with the margin, for a start of about 170 s with 1,329 s and of "
           "none with 1,150 s.",
           "`SPECS=\"table3 tqc-cvar 30000 1\" RUN_TIMEOUT=450 bash tools/gpu_chunk_times.sh` "
-          "(seed 0 alone to 30k, a row every 10k as the part logs)",
-          "a timing run's chunks have come at 0.90 to 0.91 times its 1M run's on the same card "
-          "(sessions 62 and 63)")
-
+          "(seed 0 alone to 30k, a row every 10k as the part logs), with its `RUN_TIMEOUT` at the "
+          "time left less about 200 s for the start (450 s at most, 300 s at least) and its "
+          "`timeout_s` at the time left less about 25 s",
+          "A timing run's chunks have come at 0.90 to 0.91 times its 1M run's (sessions 62 and "
+          "63, SAC on the H200 that had just run its part), so the part's chunk would be about "
+          "the timing run's divided by 0.90")
 
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
     # before their end (docs/benchmarks.md, "One chunk in every run"), and the step their
