@@ -4847,7 +4847,7 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
     with the paper's SAAC-MSD-to-SAC ratio inside our interval; the part's own report and the
     six-part joined one, both rebuilt from copies; the header, the status and "Results that do
     not match"."""
-    d, d51 = ROOT / "docs/runs" / S62, ROOT / "docs/runs" / S51
+    d = ROOT / "docs/runs" / S62
     cfg, train, ev = _part_run(f"{S62}/sac", f"{S55}/saac-msd", {"run_dir", "variant"}, "sac",
                                seeds=9, card="NVIDIA H200", task="quadruped_upright_walk")
     assert cfg["num_envs"] == 100
@@ -4939,11 +4939,7 @@ def test_session62_table2_sac_row_and_the_complete_table_from_the_committed_logs
     row = "| SAC | ×1.00 (T=70,000) | 124,283.78 ± 59,605.58 | 996.51 ± 1.93 | +166.3σ **> 2σ** |"
     _says(rebuilt, row, "| SAC | 120,811.22 ± 58,412.19 |", "= 997.89; f·R* = 947.99",
           "| 1,000,000 | yes | 901 | cuda:0 (NVIDIA H200) |")
-    joined = _rebuilt(tmp_path / "runs", S51, S54, S55, S56, S57, S62)
-    assert json.loads((d51 / "joined.json").read_text()) == {"joined": [
-        "../../h200-2026-12-24/table2", "../../h200-2026-12-24/table2-saac-msd",
-        "../../h100-2026-12-24/table2", "../../h100-2026-12-25/table2",
-        "../../h200-2026-12-25/table2-sac"]}
+    joined = _rebuilt(tmp_path / "runs", S51, S54, S55, S56, S57, S62)  # checks joined.json too
     _says(joined, row,
           "| TQC | ×0.44 (T=160,000) | 83,418.78 ± 51,035.12 | 984.60 ± 40.03 | +107.6σ **> 2σ** |",
           "| TQC-CVaR | ×0.50 (T=140,000) | 90,099.78 ± 49,156.22 | 998.81 ± 0.55 | +77.7σ "
@@ -5651,7 +5647,6 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
     report and the six-part joined one, both rebuilt from copies."""
     from scipy import stats
 
-    d58 = ROOT / "docs/runs" / S58
     cfg, train, ev = _part_run(f"{S64}/tqc-cvar/seeds-5-6", f"{S59}/tqc-cvar/seeds-0-4",
                                {"run_dir", "seed", "seeds"}, "tqc-cvar", first=5, seeds=2)
     own, paper_cmp, by_kind = _table3_failures(train, "tqc-cvar")
@@ -5765,11 +5760,7 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
     _says(rebuilt, "| TQC-CVaR | n/a | 136,334.00 ± 41,117.00 | 997.32 ± 1.68 | +125.9σ **> 2σ** |",
           "| TQC-CVaR | 12,474.50 ± 11,719.50 |", "- seeds used: 2 per method (PRNG seeds 5..6)",
           "| cuda:0 (NVIDIA H100 80GB HBM3) |")
-    joined = _rebuilt(tmp_path / "runs", S58, S59, S60, S61, S63, S64)
-    assert json.loads((d58 / "joined.json").read_text()) == {"joined": [
-        "../table3-tqc-cvar", "../../h200-2026-12-25/table3",
-        "../../h200-2026-12-25/table3-saac-msd", "../../h200-2026-12-25/table3-sac",
-        "../table3-tqc-cvar-5-6"]}
+    joined = _rebuilt(tmp_path / "runs", S58, S59, S60, S61, S63, S64)  # checks joined.json too
     row = ("| TQC-CVaR | ×1.00 (T=70,000) | 120,471.71 ± 28,238.12 | 998.51 ± 1.19 | +110.2σ "
            "**> 2σ** |")
     _says(joined, row, "| TQC-CVaR | 4,553.14 ± 8,065.84 |",
@@ -6035,7 +6026,8 @@ def test_session65_tries_and_the_one_seed_fallback():
     # from its answer; an H200 failure's holds both pools, an H100 one's the H100 pool)
     gaps, h200_end, h100_end = [], None, None
     for sent, kind, _, _, window in S65_TRIES:
-        end = h200_end if kind == "nvidia-h200" else max(filter(None, (h100_end, h200_end)))
+        held = (h200_end,) if kind == "nvidia-h200" else (h100_end, h200_end)
+        end = max((e for e in held if e is not None), default=None)
         gaps.append(None if end is None else _clock(sent) - end)
         if window:
             close = _clock(window[0]) + 60 * window[1]
