@@ -530,10 +530,11 @@ def _late_eval(ev: dict[int, dict]) -> list[float]:
 
 SAC_LINES = ("| SAC | ×1.00 (T=", "| SAC | 24,567", "| SAC | `")  # the lines that table3's
 # SAC (session 63) adds to a report: its row, its c = 1 row and its run; the paper's row stays
-CVAR_LINES = ("| TQC-CVaR | 1,384", "| TQC-CVaR | 4,553", "| TQC-CVaR | `",
-              "**Warning: not the paper's protocol**")  # the lines that table3's TQC-CVaR
-# seeds 5 and 6 (session 64) change besides its row, the seeds and the joins: TQC-CVaR's
-# c = 1 row (seeds 0-4's, then seeds 0-6's), its runs and the warning's seed count
+CVAR_LINES = ("| TQC-CVaR | 1,384", "| TQC-CVaR | 4,553", "| TQC-CVaR | 3,662",
+              "| TQC-CVaR | `", "**Warning: not the paper's protocol**")  # the lines that
+# table3's TQC-CVaR blocks of seeds 5 and 6 (session 64) and 7 and 8 (session 66) change
+# besides its row, the seeds and the joins: TQC-CVaR's c = 1 row (seeds 0-4's, then seeds
+# 0-6's, then its nine's), its runs and the warning's seed count
 
 
 def _lines_but(text: str, *keys: str) -> list[str]:
@@ -2804,10 +2805,12 @@ def test_session55_times_and_calls_from_the_committed_logs():
     ones = {r: _chunks_at(t) for r in GPU_RUNS if max(t := _run(r)[1]) == 1_000_000}
     rise = {r: _chunk_course(c)[2] for r, c in ones.items()}
     others = [x for r, x in rise.items()  # the others as of session 56 (57's, 58's: 1.002;
-              # 59's: 1.004; 60's: 0.995; 61's: 1.013; 62's: 1.026; 63's: 1.023; 64's: 1.006)
+              # 59's: 1.004; 60's: 0.995; 61's: 1.013; 62's: 1.026; 63's: 1.023; 64's: 1.006;
+              # 66's: 1.005)
               if r not in (f"{S55}/saac-msd", f"{S57}/tqc-cvar/seeds-0-4", f"{S58}/tqc/seeds-0-4",
                            f"{S59}/tqc-cvar/seeds-0-4", f"{S60}/tqc/seeds-5-8", f"{S61}/saac-msd",
-                           f"{S62}/sac", f"{S63}/sac", f"{S64}/tqc-cvar/seeds-5-6")]
+                           f"{S62}/sac", f"{S63}/sac", f"{S64}/tqc-cvar/seeds-5-6",
+                           f"{S66}/tqc-cvar/seeds-7-8")]
     assert (round(rise[f"{S55}/saac-msd"], 3), len(others), round(min(others), 3),
             round(max(others), 3)) == (1.019, 7, 0.971, 1.003)
     # against session 54's two early chunks on another H200
@@ -5508,8 +5511,9 @@ def test_session63_times_and_calls_from_the_committed_logs():
                                                       f"{S60}/tqc/seeds-5-8"))
     assert (round(t59, 1), round(t60, 1)) == (128.5, 208.4)
     assert [p for n in ("seeds-5-6", "seeds-7-8")  # no 2-seed block had run before
-            for p in (ROOT / "docs/runs").glob(f"*/*/tqc-cvar/{n}")] == [  # session 64's
-        ROOT / "docs/runs" / S64 / "tqc-cvar/seeds-5-6"]
+            for p in (ROOT / "docs/runs").glob(f"*/*/tqc-cvar/{n}")] == [  # sessions 64's
+        ROOT / "docs/runs" / S64 / "tqc-cvar/seeds-5-6",  # and 66's, both after it
+        ROOT / "docs/runs" / S66 / "tqc-cvar/seeds-7-8"]
     bench = _doc("benchmarks.md")
     _says(bench, "| 6.03 s (5.89, 7.65; 99): 0.60 ms per env step | 6.09 s (5.91, 7.59; 99) | "
                  "5.43 s (5.42, 5.44; 2) |", "| 117.3 s | 140.3 s | 98.9 s |",
@@ -5546,8 +5550,7 @@ def test_session63_times_and_calls_from_the_committed_logs():
           "since session 48's table3 SAC chunk was its table2 one (5.43 s against 5.49 s, on one "
           "H100)", "projected about 783 s (its first row at 98.9 s, 99 chunks of its median 5.43 s "
           "and 146 s for the setup before its clock and the end after its last row)",
-          "| SAC alone (session 63) | NVIDIA H200 | 942 s | 858.9 s | 1,064 s |",
-          "TQC's seeds 5 to 8, SAAC-MSD and SAC ran on H200s, the others on H100s.")
+          "| SAC alone (session 63) | NVIDIA H200 | 942 s | 858.9 s | 1,064 s |")
     assert more == 77
     text = _doc("results.md")
     _says(text, "| 63 (2026-12-25) | 2, 09:25-09:28 UTC: 2 H200 (91 s, 90 s); 181 s | 0 | "
@@ -5644,7 +5647,9 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
     ratio and its own difference both inside our interval) and SAC's (0.668, p 0.025); the
     failure order at both bounds; TQC-CVaR's T (70k, 0.12 over f·R*, never sooner without any
     one seed; ×0.87 to ×1.15 with the 10k schedule); SAAC-MSD against the seven; the block's own
-    report and the six-part joined one, both rebuilt from copies."""
+    report and the six-part joined one as session 64 left it, both rebuilt from copies (session
+    66's test rebuilds the committed seven-part one). Its pins on docs/results.md are the
+    sentences that still stand; session 66's test pins those it replaced."""
     from scipy import stats
 
     cfg, train, ev = _part_run(f"{S64}/tqc-cvar/seeds-5-6", f"{S59}/tqc-cvar/seeds-0-4",
@@ -5760,7 +5765,16 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
     _says(rebuilt, "| TQC-CVaR | n/a | 136,334.00 ± 41,117.00 | 997.32 ± 1.68 | +125.9σ **> 2σ** |",
           "| TQC-CVaR | 12,474.50 ± 11,719.50 |", "- seeds used: 2 per method (PRNG seeds 5..6)",
           "| cuda:0 (NVIDIA H100 80GB HBM3) |")
-    joined = _rebuilt(tmp_path / "runs", S58, S59, S60, S61, S63, S64)  # checks joined.json too
+    # session 58's directory as session 64 left it, the six parts joined: the committed
+    # report, with session 66's block joined too, differs from it in TQC-CVaR's lines, the
+    # seeds and the joins only (session 66's test rebuilds it whole)
+    runs = _copies(tmp_path / "runs", [S58, S59, S60, S61, S63, S64], joins=False)
+    joined = report.write_report(runs / S58, join=[runs / x for x in (S59, S60, S61, S63, S64)]
+                                 ).read_text()
+    assert json.loads((runs / S58 / "joined.json").read_text())["joined"][-1] == (
+        "../table3-tqc-cvar-5-6")
+    own = lambda r: _lines_but(r, *CVAR_LINES, "| TQC-CVaR | ×", "seeds used", "joined from")
+    assert own(joined) == own((ROOT / "docs/runs" / S58 / "report.md").read_text())
     row = ("| TQC-CVaR | ×1.00 (T=70,000) | 120,471.71 ± 28,238.12 | 998.51 ± 1.19 | +110.2σ "
            "**> 2σ** |")
     _says(joined, row, "| TQC-CVaR | 4,553.14 ± 8,065.84 |",
@@ -5769,35 +5783,7 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
           "| SAC | ×1.00 (T=70,000) | 180,345.67 ± 57,489.77 |", "= 998.47; f·R* = 948.54")
     text = _doc("results.md")
     _says(text,
-          "| TQC-CVaR (seeds 0-6 of 9) | ×1.05 | ×1.00 (T = 70k) | 9015.82 ± 1011.31 | "
-          "120,471.71 ± 28,238.12 | 998.51 ± 1.19 |",
-          "Ours, **partial**: six parts of seven (the plan's fallback split TQC-CVaR's seeds 5 to "
-          "8 into two 2-seed blocks)", "(sessions 58, 60, 59, 64, 61 and 63,",
-          "--join docs/runs/h200-2026-12-25/table3-sac --join "
-          "docs/runs/h100-2026-12-25/table3-tqc-cvar-5-6`: the first directory's `report.md`",
-          "TQC-CVaR's seeds 7 and 8 are not run, so its row has seven seeds and its verdicts are "
-          "provisional",
-          "TQC later too (×0.78 against ×1.07) and TQC-CVaR's seven seeds level with it, not "
-          "before (×1.00 against ×1.05), and the failures, 12.8 to 30.1 times the paper's,",
-          "and 2.01 times TQC-CVaR's seeds 0 to 6 (t 2.72, p = 0.024)",
-          "in seven seeds against TQC's nine, though not by a margin that these runs establish "
-          "(0.802 times, t -2.17, p = 0.054; with seeds 0 to 4 alone 0.760 times, p = 0.011), and "
-          "TQC-CVaR's seven seeds below SAC's (0.668 times, t -2.56, p = 0.025)",
-          "+110.2σ for TQC-CVaR's seven seeds",
-          "TQC-CVaR's seven seeds' is 891.6 at 60k and 948.7 at 70k, 0.12 over f·R*",
-          "without seed 1 or 5 its T is 80k (×0.88), without seed 6 90k (×0.78) and without seed "
-          "2 100k (×0.70), never sooner", "its efficiency lies between ×0.87 and ×1.15 (61/70 to "
-          "70/61)", "Both reach 990 before SAC does (230k and 180k, against 290k)",
-          "only a SAAC-MSD lower than TQC-CVaR's seven seeds is ruled out (p = 0.024; "
-          "provisional)", "(120,471.71 for TQC-CVaR's seven seeds, 150,204.56, 180,345.67, "
-          "242,712.78)", "and TQC-CVaR's 0.668 times (t -2.56, p = 0.025; Mann-Whitney p = 0.016)",
-          "gives -51,131, inside ours (-110,658 to -9,090)",
-          "At RWRL's c = 1 the order is TQC < TQC-CVaR < SAAC-MSD < SAC (2,574.33, 4,553.14, "
-          "18,280.67, 24,567.89; TQC-CVaR's seed 5 alone has 24,194)",
-          "and TQC-CVaR's 0.185 times (t -2.25, p = 0.047)",
           "Every row fails 12.8 (TQC) to 30.1 (SAAC-MSD) times",
-          "35.3 % of SAC's in burst chunks and 9.2 % of TQC-CVaR's seven seeds', all of them "
-          "seed 5's",
           "At c = 0.7 the block has 136,334.00 ± 41,117.00 training failures per seed, seed 5 "
           "177,451 and seed 6 95,217: 13.6 % of the training steps",
           "(134,493.0 per seed) and 1.9 % joint-velocity ones (2,531.5; 690.5 steps per seed "
@@ -5832,14 +5818,7 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
           "the last five evaluations' seed means average 996.3",
           "against TQC-CVaR's seven seeds, session 64's block joined, 2.01 times, t 2.72, p = "
           "0.024, an interval of +20,575 to +223,907, outside which lies the paper's ratio's "
-          "-12,646",
-          "TQC-CVaR's seeds 0 to 6 of 9 and SAAC-MSD's 9 seeds, at 14.3, 12.8, 13.4 and 30.1 "
-          "times the paper's failures", "and 1.95, 0.22, 0.51 and 2.27 times them at c = 1",
-          "×1.00 (TQC-CVaR's seven seeds, at a margin of 0.12 in return)",
-          "TQC-CVaR's are 0.80 times TQC's, the paper's order (its 0.77) in the means, at Welch's "
-          "t -2.17, p = 0.054, not established", "and 2.01 times TQC-CVaR's (t 2.72)",
-          "TQC-CVaR's seeds 7 and 8 are not run.",
-          "TQC-CVaR's seeds 0 to 6 (sessions 59 and 64)")
+          "-12,646")
     assert "five seeds" not in text.split("## Table 3")[1].split("**TQC's seeds 0 to 4")[0]
 
 
@@ -5929,22 +5908,18 @@ def test_session64_times_and_calls_from_the_committed_logs():
           "The part needed 1,123 s beyond its start, 48 s under the plan's 1,171 s, so about "
           "1,295 s (21.6 min) after a start as slow as session 53's",
           "| TQC-CVaR, seeds 5-6 (session 64) | NVIDIA H100 80GB HBM3 | 1,079 s | 968.9 s | "
-          "1,217 s |", "| the six | | 7,958 s (132.6 min) | 7,377.1 s | 8,602 s (143.4 min) |",
-          "so one part remains: seeds 7 and 8")
+          "1,217 s |", "seeds 5 and 6 (session 64) and seeds 7 and 8 (session 66)")
     text = _doc("results.md")
     _says(text,
           "| 64 (2026-12-25) | 2, 11:24-11:28 UTC: 2 H200 (181 s, 90 s); 271 s | 0 | table3's "
           "TQC-CVaR, the block of seeds 5 and 6, to 1M (an H100 to a call naming `nvidia-h200`, "
           f"11:36-11:56, started with 25.5 min left; two calls, {held:,} s); "
           f"{1_800 - sum(cost)} s left |",
-          "the parts of twenty sessions have run, thirteen on an NVIDIA H200 and seven on an "
-          "NVIDIA H100",
           "(2026-12-25, session 64; `docs/runs/h100-2026-12-25/table3-tqc-cvar-5-6/`)",
-          "Table 3 has six of its seven parts", "62, 63 and 64 have run a part",
           "session 64's first two tries got none, and its third, with 25.5 min left, started an "
           "H100, which kept its two calls",
-          f"session 63's H200 its four, 1,462 s, and session 64's H100 its two, {held:,} s)",
-          "sessions 56's to 59's and session 64's third, H100s",
+          f"session 63's H200 its four, 1,462 s, session 64's H100 its two, {held:,} s,",
+          "sessions 56's to 59's, session 64's third",
           "and session 64's, one start (an H100, to a call naming `nvidia-h200`) against two H200 "
           "failures, again",
           "went to `nvidia-h200` at 11:24:18 with 1,800 s left and failed in 181 s",
@@ -5965,8 +5940,6 @@ def test_session64_times_and_calls_from_the_committed_logs():
           "It needed 1,123 s beyond its start, where the plan had about 1,171 s, so about 1,295 s "
           "after a start as slow as session 53's.",
           "thirteen parts in all (the fallback below split one)",
-          "have run (sessions 51, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63 and 64; Tables 2 and 3, "
-          "below), so one remains, table3's TQC-CVaR seeds 7 and 8.",
           "Session 64's TQC-CVaR seeds 5 and 6 of table3, the first 2-seed block, on an H100, "
           "took 1,079 s of the runner's time, 52 s under that projection of 1,131 s",
           "and 1,217 s (20.3 min) of device time in two calls after a start of about 94 s, 1,123 "
@@ -5981,13 +5954,14 @@ def test_session64_times_and_calls_from_the_committed_logs():
           "start, no room for the margin, and with session 61's (104.5 s more again) about 1,449 "
           "s", "naming all six directories that `joined.json` records",
           "and session 64's third an H100 that ran table3's TQC-CVaR seeds 5 and 6 to 1M (its "
-          "bullet). With every block but the last 2-seed one run, TQC-CVaR's seeds 7 and 8 are "
-          "the one part left.",
+          "bullet),",
           "are each the same command (call 2 with `WAIT_S=585`)")
     assert ("bash tools/gpu_detached.sh table3 --methods tqc-cvar --seeds 2 --first-seed 7 "
             "--no-report  # call 1: 540 s\nWAIT_S=585 bash tools/gpu_detached.sh table3 "
             "--methods tqc-cvar --seeds 2 --first-seed 7 --no-report  # call 2") in (
         ROOT / "docs/results.md").read_text()
+
+S66 = "h100-2026-12-25/table3-tqc-cvar-7-8"  # session 66's table3 TQC-CVaR seeds 7-8, H100
 
 # session 65's tries, in docs/results.md's bullet: (sent, kind named, left before, cost, the
 # answer's time and the window it named in minutes, or None)
@@ -6044,10 +6018,10 @@ def test_session65_tries_and_the_one_seed_fallback():
     _says(text,
           "| 65 (2026-12-25) | 9, 12:38-14:02 UTC: 8 H200 (one 91 s, seven 180 s), 1 H100 (90 s); "
           "1,441 s | 0 | nothing (stopped at 6.0 min left) |",
-          "session 65's nine tries got none)",
-          "and session 65's, eight H200 failures and one H100 failure, narrowed it)",
+          "session 65's nine tries got none;",
+          "and session 65's, eight H200 failures and one H100 failure, narrowed it,",
           "and session 65's first four, at 30, 28.5, 25.5 and 22.5 min, did not, nor did its "
-          "later five (below).",
+          "later five (below),",
           "went to `nvidia-h200` at 12:38:47 with 1,800 s left and failed in 91 s",
           "at 12:40:25, and failed in 180 s, told about 10 min (12:43:27)",
           "18 s after that window, at 12:53:45 with 1,529 s left, failed in 180 s, told about "
@@ -6157,6 +6131,465 @@ def test_session65_tries_and_the_one_seed_fallback():
           "63, SAC on the H200 that had just run its part), so the part's chunk would be about "
           "the timing run's divided by 0.90")
 
+def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(tmp_path):
+    """docs/results.md's Table 3, complete: the TQC-CVaR row at 9 seeds, its paragraph
+    "TQC-CVaR's seeds 7 and 8, to 1M, and its nine seeds" and the verdicts it moves: the
+    block's config (session 59's block's but for the seeds), one program on an H100;
+    116,206.00 ± 12,415.00 failures at c = 0.7, no burst chunk; c = 1; the evaluation; the
+    nine seeds' row (13.3x the paper's), against TQC's 9 (0.796, p 0.019, the paper's ratio
+    inside our interval and its own difference above it) and SAC's (0.663, p 0.019); SAAC-MSD
+    against the nine (2.03, p 0.022); the failure order at both bounds; TQC-CVaR's T (80k,
+    70k without seed 0, 3, 4 or 7; ×0.76 to ×0.99 with the 10k schedule); the block's own
+    report and the seven-part joined one, both rebuilt from copies; the session's row, bullet
+    and first-tries chain, and the doc's statements that Table 3 is complete."""
+    from scipy import stats
+
+    cfg, train, ev = _part_run(f"{S66}/tqc-cvar/seeds-7-8", f"{S59}/tqc-cvar/seeds-0-4",
+                               {"run_dir", "seed", "seeds"}, "tqc-cvar", first=7, seeds=2)
+    own, paper_cmp, by_kind = _table3_failures(train, "tqc-cvar")
+    assert (own, paper_cmp[3], by_kind) == (
+        ((116206.0, 12415.0), 103_791, 128_621, 0), 11.6, (113_763.5, 2_581.0, 97.9, 2.2, 138.5))
+    f = _fails(train, 1_000_000)
+    (_, t59, e59), (_, t64, e64) = _run(f"{S59}/tqc-cvar/seeds-0-4"), _run(
+        f"{S64}/tqc-cvar/seeds-5-6")
+    f59, f64 = _fails(t59, 1_000_000), _fails(t64, 1_000_000)
+    assert (f, round(statistics.mean(f) / statistics.mean(f59), 3), round(_welch(f59, f), 2),
+            round(_welch_p(f, f59), 2), round(statistics.mean(f) / statistics.mean(f59 + f64), 3),
+            round(_welch(f59 + f64, f), 2), round(_welch_p(f, f59 + f64), 2)) == (
+        [103_791, 128_621], 1.018, 0.14, 0.9, 0.965, -0.25, 0.82)
+    assert not _bursts(train)
+    assert _table3_course(train) == ([7770.5, 27914.5, 50999.0, 73144.0], 17122.5, 501.5,
+                                     2281.0, 7.8, 17.1, (2779.0, 680_000, 0))
+    c1 = _fails_at_c1(train, 1_000_000)
+    paper = PROTOCOLS["table3"].paper_rows()
+    assert (_mean_sd(c1), c1, round(sum(c1) / sum(f), 4)) == ((543.0, 84.0), [459, 627], 0.0047)
+    assert _table3_eval(ev, e59) == ((237.2, 126, 349, 236.8), (100, 22, 840_000, 481.9),
+                                     (195.4, 226.5))
+    returns = _returns(ev)
+    m = {s: statistics.mean(v) for s, v in returns.items()}
+    final = ev[1_000_000]["return"]
+    _, t63, e63 = _run(f"{S63}/sac")
+    target = 0.95 * max(statistics.mean(v) for v in _returns(e63).values())  # f·R*, SAC's
+    assert ([_first_at(returns, x) for x in (target, 990)], round(m[70_000], 1),
+            round(m[80_000], 1), [next(s for s in sorted(returns) if returns[s][i] >= target)
+                                  for i in range(2)],
+            min((round(m[s], 1), s) for s in m if s >= 210_000), _mean_sd(final),
+            [round(x, 1) for x in final],
+            round(statistics.mean(m[s] for s in sorted(m)[-5:]), 1)) == (
+        [80_000, 120_000], 941.8, 977.2, [80_000, 50_000], (885.5, 920_000), (998.67, 0.51),
+        [999.2, 998.2], 991.9)
+    # the nine seeds: against the paper, TQC's 9 and SAC's 9
+    cvar = f59 + f64 + f
+    ratio, lowest, sigmas, pct, (lo, hi) = _against_paper("table3", "tqc-cvar", cvar)
+    assert (_mean_sd(cvar), round(ratio, 1), round(lowest, 2), round(sigmas, 1), round(pct, 1),
+            round(lo), round(hi)) == ((119523.78, 25643.52), 13.3, 8.87, 109.3, 12.0, 98_617,
+                                      140_431)
+    angle = (float(t59[1_000_000]["violations/joint_angle_constraint"]) * 5
+             + float(t64[1_000_000]["violations/joint_angle_constraint"]) * 2
+             + float(train[1_000_000]["violations/joint_angle_constraint"]) * 2) / sum(cvar)
+    bursts = sum(_bursts(t59).values()) + sum(_bursts(t64).values())
+    assert (round(100 * angle, 1), round(100 * bursts / sum(cvar), 1),
+            {i for _, i in _bursts(t64)}) == (98.4, 7.2, {0})  # all seed 5's
+    (_, t58, _), (_, t60, _) = _run(f"{S58}/tqc/seeds-0-4"), _run(f"{S60}/tqc/seeds-5-8")
+    tqc = _fails(t58, 1_000_000) + _fails(t60, 1_000_000)
+    paper_ratio = paper["tqc-cvar"][1] / paper["tqc"][1]
+    lo_d, hi_d = _interval(cvar, tqc)
+    implied = statistics.mean(tqc) * (paper_ratio - 1)
+    own_diff = paper["tqc-cvar"][1] - paper["tqc"][1]
+    assert (round(statistics.mean(cvar) / statistics.mean(tqc), 3),
+            round(statistics.mean(cvar) - statistics.mean(tqc), 1), round(_welch(tqc, cvar), 2),
+            round(_welch_p(cvar, tqc), 3), (lo_d, hi_d), round(implied),
+            sum(a < b for a in cvar for b in tqc),
+            round(float(stats.mannwhitneyu(cvar, tqc).pvalue), 3)) == (
+        0.796, -30680.8, -2.62, 0.019, (-55_610, -5_752), -34_840, 63, 0.052)
+    assert lo_d < implied < hi_d < own_diff  # the paper's own difference lies above it
+    _, t61, e61 = _run(f"{S61}/saac-msd")
+    fails = {"sac": _fails(t63, 1_000_000), "tqc": tqc, "tqc-cvar": cvar,
+             "saac-msd": _fails(t61, 1_000_000)}
+    assert _failure_orders("table3", fails) == (
+        ["tqc-cvar", "tqc", "sac", "saac-msd"], ["saac-msd", "tqc-cvar", "tqc", "sac"])
+    against = _against_sac("table3", fails)
+    assert against["tqc-cvar"] == (0.663, -2.73, 0.019, 0.716, (-109_774, -11_870), -51_131)
+    assert round(float(stats.mannwhitneyu(cvar, fails["sac"]).pvalue), 3) == 0.008
+    msd = fails["saac-msd"]
+    r_msd = paper["saac-msd"][1] / paper["tqc-cvar"][1]
+    assert (round(statistics.mean(msd) / statistics.mean(cvar), 2), round(_welch(cvar, msd), 2),
+            round(_welch_p(msd, cvar), 3), _interval(msd, cvar),
+            round(statistics.mean(cvar) * (r_msd - 1))) == (2.03, 2.77, 0.022,
+                                                             (22_087, 224_291), -12_546)
+    c1s = {"sac": _fails_at_c1(t63, 1_000_000),
+           "tqc": _fails_at_c1(t58, 1_000_000) + _fails_at_c1(t60, 1_000_000),
+           "tqc-cvar": _fails_at_c1(t59, 1_000_000) + _fails_at_c1(t64, 1_000_000) + c1,
+           "saac-msd": _fails_at_c1(t61, 1_000_000)}
+    cs, cc = c1s["sac"], c1s["tqc-cvar"]
+    assert (_failure_orders("table3", c1s)[0], _mean_sd(cc),
+            round(statistics.mean(cc) / paper["tqc-cvar"][1], 2),
+            (round(statistics.mean(cc) / statistics.mean(cs), 3), round(_welch(cs, cc), 2),
+             round(_welch_p(cc, cs), 3)),
+            (round(_welch(c1s["tqc"], cc), 2), round(_welch_p(cc, c1s["tqc"]), 2)),
+            [x for x in cc if x > paper["tqc-cvar"][1]]) == (
+        ["tqc", "tqc-cvar", "saac-msd", "sac"], (3662.0, 7306.27), 0.41, (0.149, -2.41, 0.038),
+        (0.41, 0.69), [24_194])
+    # TQC-CVaR's T: 80k, 70k without seed 0, 3, 4 or 7, never sooner
+    rows = _joined(f"{S59}/tqc-cvar/seeds-0-4", f"{S64}/tqc-cvar/seeds-5-6",
+                   f"{S66}/tqc-cvar/seeds-7-8")[0]
+    assert round(target, 2) == 948.54
+    at = {s: statistics.mean(rows[s]) for s in rows}
+    step = cfg["eval_interval"]
+    assert (_first_at(rows, target), _first_at(_returns(e63), target),
+            [round(at[s], 1) for s in (60_000, 70_000, 80_000, 90_000)],
+            round(target - at[70_000], 2), _first_at(rows, 990),
+            [_first_at(rows, target, leave_out=i) for i in range(9)],
+            round((70_000 - step + 1_000) / 80_000, 2), round(70_000 / (80_000 - step + 1_000), 2),
+            min((round(at[s], 1), s) for s in at if s > 210_000),
+            min(round(at[s], 1) for s in at if s >= 800_000),
+            round(statistics.mean(at[s] for s in sorted(at)[-5:]), 1),
+            _mean_sd(e59[1_000_000]["return"] + e64[1_000_000]["return"] + final)) == (
+        80_000, 70_000, [884.0, 947.1, 957.0, 947.6], 1.41, 230_000,
+        [70_000, 80_000, 80_000, 70_000, 70_000, 80_000, 80_000, 70_000, 80_000], 0.76, 0.99,
+        (858.6, 600_000), 973.4, 995.3, (998.55, 1.08))
+    # the block's own report and the seven parts joined, each rebuilt from copies
+    rebuilt = _rebuilt(tmp_path / "alone", S66)
+    _says(rebuilt, "| TQC-CVaR | n/a | 116,206.00 ± 12,415.00 | 998.67 ± 0.51 | +106.0σ **> 2σ** |",
+          "| TQC-CVaR | 543.00 ± 84.00 |", "- seeds used: 2 per method (PRNG seeds 7..8)",
+          "| cuda:0 (NVIDIA H100 80GB HBM3) |")
+    joined = _rebuilt(tmp_path / "runs", S58, S59, S60, S61, S63, S64, S66)  # joined.json too
+    row = ("| TQC-CVaR | ×0.88 (T=80,000) | 119,523.78 ± 25,643.52 | 998.55 ± 1.08 | +109.3σ "
+           "**> 2σ** |")
+    _says(joined, row, "| TQC-CVaR | 3,662.00 ± 7,306.27 |",
+          "- seeds used: 9 per method (PRNG seeds 0..8)",
+          "TQC-CVaR seeds 7..8 (`../table3-tqc-cvar-7-8/tqc-cvar/seeds-7-8/`)",
+          "**Warning: not the paper's protocol** (envs per seed 100 (paper: 1); env steps between "
+          "evaluations 10,000 (paper: 1,000))",
+          "| SAC | ×1.00 (T=70,000) | 180,345.67 ± 57,489.77 |", "= 998.47; f·R* = 948.54")
+    text = _doc("results.md")
+    _says(text,
+          "| TQC-CVaR (9 seeds) | ×1.05 | ×0.88 (T = 80k) | 9015.82 ± 1011.31 | 119,523.78 ± "
+          "25,643.52 | 998.55 ± 1.08 |",
+          "Ours, **complete**: all seven parts (the plan's fallback split TQC-CVaR's seeds 5 to 8 "
+          "into two 2-seed blocks)", "(sessions 58, 60, 59, 64, 66, 61 and 63,",
+          "--join docs/runs/h100-2026-12-25/table3-tqc-cvar-5-6 --join "
+          "docs/runs/h100-2026-12-25/table3-tqc-cvar-7-8`: the first directory's `report.md`",
+          "No claim of the paper's on this table holds as it states it: SAAC-MSD reaches f·R* "
+          "after SAC, not before (×0.88 against ×1.27), TQC and TQC-CVaR later too (×0.78 and "
+          "×0.88 against ×1.07 and ×1.05)", "and 2.03 times TQC-CVaR's (t 2.77, p = 0.022)",
+          "by a margin that Welch's test on nine seeds against nine establishes (0.796 times, t "
+          "-2.62, p = 0.019; Mann-Whitney p = 0.052; with seven seeds 0.802 times, p = 0.054), "
+          "and below SAC's (0.663 times, t -2.73, p = 0.019)",
+          "Verdicts (four rows of four, 9 seeds each; each row is one draw).",
+          "+109.3σ for TQC-CVaR", "TQC ×0.78 (T = 90k), TQC-CVaR ×0.88 (T = 80k).",
+          "TQC-CVaR's is 884.0 at 60k, 947.1 at 70k, 1.41 under f·R*, and 957.0 at 80k, and "
+          "falls back under f·R* at 90k (947.6)",
+          "without seed 0, 3, 4 or 7 its T is 70k (×1.00), without any other seed 80k, never "
+          "sooner", "so its efficiency lies between ×0.76 and ×0.99 (61/80 to 70/71)",
+          "Both reach 990 before SAC does (both at 230k, against 290k)",
+          "only a SAAC-MSD lower than TQC-CVaR is ruled out (p = 0.022).",
+          "(119,523.78, 150,204.56, 180,345.67, 242,712.78)",
+          "and TQC-CVaR's 0.663 times (t -2.73, p = 0.019; Mann-Whitney p = 0.008)",
+          "gives -51,131, inside ours (-109,774 to -11,870)",
+          "TQC-CVaR's margins under SAC and under TQC are established (under TQC, 0.796 times, t "
+          "-2.62, p = 0.019; Mann-Whitney p = 0.052), TQC's under SAC not.",
+          "(2,574.33, 3,662.00, 18,280.67, 24,567.89; TQC-CVaR's seed 5 alone has 24,194)",
+          "and TQC-CVaR's 0.149 times (t -2.41, p = 0.038)",
+          "and 7.2 % of TQC-CVaR's nine seeds', all of them seed 5's",
+          "against its nine, session 66's block joined too, 2.03 times, t 2.77, p = 0.022, an "
+          "interval of +22,087 to +224,291, outside which lies the paper's ratio's -12,546",
+          "At c = 0.7 the block has 116,206.00 ± 12,415.00 training failures per seed, seed 7 "
+          "103,791 and seed 8 128,621: 11.6 % of the training steps. 97.9 % of them are "
+          "joint-angle violations (113,763.5 per seed) and 2.2 % joint-velocity ones (2,581.0; "
+          "138.5 steps per seed violate both)",
+          "Against seeds 0 to 4 it has 1.018 times the failures (Welch's t 0.14, p = 0.90), and "
+          "against seeds 0 to 6 0.965 times (t -0.25, p = 0.82)",
+          "no 10k chunk of either adds over 5,000 (the largest, 2,779, is seed 7's chunk that "
+          "ends at 680k), and after 100k the seed mean's 10k chunks add 501.5 to 2,281.0",
+          "By 100k each of the block's seeds has 7,770.5 on average (7.8 % of those steps), by "
+          "300k 27,914.5, by 500k 50,999.0, by 700k 73,144.0, and the last 100k add 17,122.5 "
+          "(17.1 % of those steps)",
+          "the same steps give 543.00 ± 84.00 (459 and 627; 0.0047 of the count at 0.7)",
+          "fail in 237.2 of their 1,000 steps on average (126 to 349 by seed; 236.8 of them with "
+          "some hinge beyond 42°), the 22nd highest of the 100 evaluations (840k's 481.9 is the "
+          "highest), and from 500k on the seed mean averages 195.4 failing steps, against seeds "
+          "0 to 4's 226.5",
+          "first passes f·R* at 80k (977.2, after 941.8 at 70k; seed 8's alone at 50k, seed 7's "
+          "at 80k) and 990 at 120k, and from 210k on stays at 885.5 or more (at 920k); the final "
+          "return is 998.67 ± 0.51 (999.2 and 998.2), and the last five evaluations' seed means "
+          "average 991.9",
+          "TQC-CVaR's nine seeds have 119,523.78 ± 25,643.52 failures per seed, 13.3 times the "
+          "paper's (the joined report flags the row at +109.3σ): 12.0 % of the training steps, "
+          "the lowest seed, 2, at 8.87 times the paper's mean, and a 95 % t-interval of 98,617 "
+          "to 140,431 per seed; 98.4 % of them",
+          "Against TQC's 9 seeds they have 0.796 times the failures, where the paper's TQC-CVaR "
+          "has 0.768 times its TQC's, a difference of -30,680.8 per seed (Welch's t -2.62, p = "
+          "0.019; a 95 % interval of -55,610 to -5,752)",
+          "the difference that the paper's ratio gives at our TQC's mean, -34,840, lies inside "
+          "the interval, and the paper's own, -2,722.75, above it; a TQC-CVaR seed is below a "
+          "TQC seed in 63 of the 81 pairs (Mann-Whitney p = 0.052, not under 0.05)",
+          "At c = 1 the nine have 3,662.00 ± 7,306.27, 0.41 times the paper's, not "
+          "distinguishable from TQC's 2,574.33 (Welch's t 0.41, p = 0.69)",
+          "first passes f·R* at 80k (957.0) and 990 at 230k, falls to 858.6 at 600k (seed 5's "
+          "fall), and from 800k on stays at 973.4 or more; the final return is 998.55 ± 1.08, "
+          "and the last five evaluations' seed means average 995.3",
+          "TQC-CVaR's 9 seeds (sessions 59, 64 and 66)",
+          "Table 3 is complete: its SAC, TQC, TQC-CVaR and SAAC-MSD rows, 9 seeds each, fail "
+          "14.3, 12.8, 13.3 and 30.1 times", "and 1.95, 0.22, 0.41 and 2.27 times them at c = 1",
+          "×0.88 (TQC-CVaR) and ×0.88 (SAAC-MSD) against the paper's ×1.07, ×1.05 and ×1.27",
+          "TQC-CVaR's are 0.80 times TQC's, the paper's order (its 0.77), at Welch's t -2.62, p = "
+          "0.019", "and 2.03 times TQC-CVaR's (t 2.77), do not",
+          "Status: **Tables 1 to 3 and Figure 5 complete**.",
+          "the parts of twenty-one sessions have run, thirteen on an NVIDIA H200 and eight on an "
+          "NVIDIA H100",
+          "(2026-12-25, session 66; `docs/runs/h100-2026-12-25/table3-tqc-cvar-7-8/`)",
+          "Table 3 is complete, its seven parts", "its blocks from sessions 59, 64 and 66",
+          "61, 62, 63, 64 and 66 have run a part", "every row of ours in the three tables is "
+          "filled", "seeds 7 and 8, the fallback's two 2-seed blocks, have run (sessions 51, 54, "
+          "55, 56, 57, 58, 59, 60, 61, 62, 63, 64 and 66; Tables 2 and 3, below), so none "
+          "remains.", "and session 66's sixth an H100 that ran its seeds 7 and 8 to 1M (its "
+          "bullet), which completes Table 3: no part is left.",
+          "So no part is left and no plan is pending: Tables 1 to 3 are complete")
+    table3 = text.split("## Table 3")[1].split("## Figure 5")[0]
+    stale = ("seeds 7 and 8 are not run", "provisional", "so far", "seeds 0-6", "six parts")
+    assert not [p for p in stale if p in " ".join(table3.split())]
+    assert "Status: **partial**" not in text
+
+
+# session 66's tries, in docs/results.md's bullet and call.log: (sent, kind named, left
+# before, cost, the answer's time and the window it named in minutes, or None); the fifth
+# was refused in 15 s into a window a neighbour had opened, the sixth started an H100
+S66_TRIES = [("14:48:05", "nvidia-h200", 1_800, 181, ("14:51:07", None)),
+             ("14:53:47", "nvidia-h200", 1_619, 90, ("14:55:19", 5)),
+             ("15:01:34", "nvidia-h200", 1_529, 90, ("15:03:06", 8)),
+             ("15:12:22", "nvidia-h200", 1_439, 90, ("15:13:53", None)),
+             ("15:16:00", "nvidia-h200", 1_349, 15, ("15:16:01", 8)),
+             ("15:25:14", "nvidia-h200", 1_334, 631, None)]
+
+
+def test_session66_tries_in_results_md():
+    """docs/results.md's session 66 row and bullet: the tries' costs chain from 1,800 s to the
+    two calls and the 377 s left (call.log gives the same), the row's pools (four failed
+    H200 starts, one refusal); every try sent the 2-seed block with 1,330 s or more, to
+    `nvidia-h200` alone (22.2 min or more left), and each try after a window went 1.2 to 1.3
+    min after its end; the start with 1,334 s, 4 s over the plan's 1,330 s."""
+    text = _doc("results.md")
+    stretch = [(n, pools) for k, n, pools in _session_stretches(
+        (ROOT / "docs/results.md").read_text()) if k == 66]
+    assert stretch == [(4, [(4, "H200", "181 s, 90 s, 90 s, 90 s")])]
+    costs = [c for _, _, _, c, _ in S66_TRIES]
+    lefts = [left for _, _, left, _, _ in S66_TRIES]
+    assert all(a - c == b for a, c, b in zip(lefts, costs, lefts[1:]))
+    assert costs == _call_costs(ROOT / "docs/runs" / S66 / "call.log")[0][:6]
+    assert (lefts[-1] - costs[-1] - 324 - 2, sum(c == 15 for c in costs)) == (377, 1)
+    assert {kind for _, kind, _, _, _ in S66_TRIES} == {"nvidia-h200"}
+    assert min(lefts) >= 1_330 and round(min(lefts) / 60, 1) == 22.2 and lefts[-1] - 1_330 == 4
+    gaps, end = [], None
+    for sent, _, _, _, answer in S66_TRIES:
+        gaps.append(None if end is None else _clock(sent) - end)
+        end = None if answer is None or answer[1] is None else (
+            _clock(answer[0]) + 60 * answer[1])
+    assert gaps == [None, None, 75, 76, None, 73]
+    assert [round(g / 60, 1) for g in gaps if g is not None] == [1.2, 1.3, 1.2]
+    assert [_clock(s) - _clock(a[0]) for (s, *_), (*_, a) in zip(S66_TRIES[1:], S66_TRIES)
+            if a[1] is None] == [160, 127]  # after an answer that named no window
+    _says(text,
+          "| 66 (2026-12-25) | 4, 14:48-15:13 UTC: 4 H200 (181 s, 90 s, 90 s, 90 s); 451 s | 1 | "
+          "table3's TQC-CVaR, the block of seeds 7 and 8, to 1M (an H100 to a call naming "
+          "`nvidia-h200`, 15:25-15:41, started with 22.2 min left; two calls, 955 s); 377 s left |",
+          "session 66's first five got none, and its sixth, with 22.2 min left, started an H100, "
+          "which kept its two calls)",
+          "and session 66's, one start (an H100, to a call naming `nvidia-h200`) against four H200 "
+          "failures, widened it again)",
+          "session 64's H100 its two, 1,217 s, and session 66's H100 its two, 955 s)",
+          "Session 66, with 30 min of its own, from the checkout that session 65 had left (commit "
+          "360d6ca).",
+          "Its first went at 14:48:05 with 1,800 s left and failed in 181 s, no window named "
+          "(14:51:07); its second, 2.7 min later, at 14:53:47, failed in 90 s, told about 5 min "
+          "(14:55:19); its third, 1.2 min after that window, at 15:01:34, failed in 90 s, told "
+          "about 8 min (15:03:06); its fourth, 1.3 min after that one, at 15:12:22, failed in 90 "
+          "s, no window named (15:13:53)",
+          "its fifth, with 1,349 s, at 15:16:00, 2.1 min after that answer, was refused in 15 s, "
+          "told that for `nvidia-h200` later meant in about 8 min (15:16:01)",
+          "With 1,334 s (22.2 min), 4 s over the plan's 1,330 s, its sixth went 1.2 min after that "
+          "window, at 15:25:14, and started an H100",
+          "it cost 631 s for its 545.9 s of command, so the start and the transfers took about "
+          "85 s", "cost 324 s and saw the run end at 1M after 851 s of the runner's time, about "
+          "861 s after the driver started it", "955 s from the machine's start",
+          "181 + 90 + 90 + 90 + 15 + 631 + 324 + 2 = 1,423 = 1,800 - 377",
+          "The part took 851 s of the runner's time, 228 s under session 64's 1,079 s for the "
+          "same block on another H100: its median chunk 7.07 s against 6.97 s, but its time "
+          "outside the chunks 150.4 s against 387.7 s. It needed 870 s beyond its start, where "
+          "the plan had session 64's 1,123 s.")
+
+
+def test_session66_times_and_calls_from_the_committed_logs():
+    """docs/benchmarks.md's session 66 section and Table 3's part-by-part table: the calls'
+    costs (call.log: five failed tries, 181 + 90 + 90 + 90 + 15 s, then 631 + 324 s on one
+    H100 and 2 s for give_back, 377 s left; a start of about 85 s), the driver's waits, the
+    run's end inside the second call's wait; the second 2-seed block's chunk (7.07 s) against
+    session 64's block (6.97 s), the block the plan took it to be, its first row, setup and
+    end, its time outside the chunks (150.4 s against 387.7 s), its first row and setup
+    against the thirteen table2 and table3 GPU runs before it, the host CPUs that the runs'
+    environment records give; its 870 s beyond its start against session 64's 1,123 s; the
+    seven parts' totals, Table 3 complete."""
+    d = ROOT / "docs/runs" / S66
+    log = (d / "call.log").read_text()
+    cost, walls = _call_costs(d / "call.log")
+    assert (cost, walls, sum(cost), 1_800 - sum(cost)) == (
+        [181, 90, 90, 90, 15, 631, 324, 2], [545.9, 315.8], 1_423, 377)
+    tries = len(re.findall(r"^# Try \d+ ", log, re.M))
+    assert (tries, [1_800 - sum(cost[:i]) for i in range(tries + 1)], sum(cost[:tries]),
+            (d / "card.txt").read_text()) == (
+        5, [1_800, 1_619, 1_529, 1_439, 1_349, 1_334], 466, "NVIDIA H100 80GB HBM3\n")
+    assert 1_800 - sum(cost[:tries]) >= 1_330  # the plan's 2-seed block, from 1,330 s left
+    start, beyond = _start(S66), _device_beyond_start(S66, calls=2)
+    beyond64 = _device_beyond_start(S64, calls=2)
+    held, held64 = sum(_machine_costs(S66)[0][:2]), sum(_machine_costs(S64)[0][:2])
+    block = _tqc_block(S66, "seeds-7-8", "tqc-cvar", 2)
+    b64 = _tqc_block(S64, "seeds-5-6", "tqc-cvar", 2)
+    count = block[0]
+    assert (round(start), round(_start(S64)), held, round(held / 60, 1), held - count,
+            held64 - b64[0], round(beyond), round(beyond64), round(beyond64) - round(beyond),
+            round(beyond + _start(S53)), round((beyond + _start(S53)) / 60, 1)) == (
+        85, 94, 955, 15.9, 104, 138, 870, 1_123, 253, 1_042, 17.4)
+    stamp, started = _stamps(d, "tqc-cvar/seeds-7-8")
+    drivers, gaps, begun = _driver_times(d, stamp, 2)
+    flat = " ".join(line.lstrip("# ") for line in log.splitlines())
+    hms = r"(\d\d:\d\d:\d\d)"
+    dated = re.search(rf"summary\.json is dated {hms}, eval\.jsonl {hms} and train\.csv's 1M row "
+                      rf"{hms}", flat).groups()
+    ended = _clock(dated[0]) - _clock(stamp)
+    assert (stamp, started, _clock(started) - _clock(stamp), drivers, gaps, begun, dated, ended,
+            ended - begun[1], begun[1] < ended < begun[1] + drivers[1],
+            _clock(dated[1]) - _clock(dated[2]), _clock(dated[0]) - _clock(dated[1])) == (
+        "15:26:41", "15:27:24", 43, [543, 315], [9], [0, 552],
+        ("15:41:02", "15:40:57", "15:40:08"), 861, 309, True, 49, 5)
+    assert "[table3] tqc-cvar: 851 s" in (d / "call2.log").read_text()
+    # the chunk and the time outside it, against session 64's block of seeds 5 and 6
+    ch, ch64 = _chunks_at(block[4]), _chunks_at(b64[4])
+    med, med64 = statistics.median(ch.values()), statistics.median(ch64.values())
+    assert _chunk_stats(ch) == (7.07, 7.02, 7.63, 99, 120_000, 0.56, 0.12, 0.71)
+    assert _chunk_stats(ch64) == (6.97, 6.91, 8.83, 99, 120_000, 1.86, 0.26, 0.7)
+    assert round(100 * (max(ch.values()) / med - 1), 1) == 8.0
+    assert _block_times(block, b64) == (
+        ([7.07, 7.07], 7.06, 7.07, 1.005), (61.6, 762.1, 816.1, 851, 34.9, 53.9, 14.18),
+        [9.2, -134.4, -75.1, -27.7])
+    assert _block_times(b64, b64)[1] == (196.0, 887.3, 968.9, 1_079, 110.1, 81.6, 17.98)
+    assert (round(_span(block), 1), round(_span(block) - _span(b64), 1),
+            round(_outside(block), 1), round(_outside(b64), 1),
+            round(_outside(b64) - _outside(block), 1), round(med / med64, 3), round(med / 2, 2),
+            round(med64 / 2, 2), b64[0] - count) == (
+        700.6, 9.2, 150.4, 387.7, 237.2, 1.014, 3.53, 3.49, 228)
+    # against the other GPU runs of "One chunk in every run": its slowest chunk the least over
+    # its median; its first row and its setup before the environment record against the
+    # thirteen table2 and table3 runs before it (sessions 51 to 64)
+    others = [r for r in GPU_RUNS if not r.startswith(S66)]
+    over = {}
+    for run in others:
+        c = _chunks_at(_run(run)[1])
+        over[run] = max(c.values()) - statistics.median(c.values())
+    assert len(others) == 21 and round(min(over.values()), 2) == 0.88
+    assert max(ch.values()) - med < min(over.values())
+    later = [r for r in others if r.split("/")[1].split("-")[0] in ("table2", "table3")]
+    first = {r: _time_s(_run(r)[1], 10_000) for r in later}
+    setups = [_clock(b) - _clock(a) for a, b in (
+        _stamps(ROOT / "docs/runs" / "/".join(r.split("/")[:2]), "/".join(r.split("/")[2:]))
+        for r in later)]
+    kind = {r: read_jsonl(ROOT / "docs/runs" / r / "environment.jsonl")[0]["device_kind"]
+            for r in later}
+    assert (len(later), round(min(first.values()), 1), min(first, key=first.get),
+            round(max(first.values()), 1), max(first, key=first.get), min(setups),
+            max(setups)) == (13, 117.3, f"{S63}/sac", 208.4, f"{S60}/tqc/seeds-5-8", 74, 166)
+    h200 = [x for r, x in first.items() if kind[r] == "NVIDIA H200"]
+    assert (round(min(h200), 1), round(max(h200), 1)) == (117.3, 208.4)
+    assert _time_s(block[4], 10_000) < min(first.values()) and 43 < min(setups)
+    # the host CPUs that the GPU runs' environment records give
+    cpus = {}
+    for p in sorted((ROOT / "docs/runs").glob("h[12]00-*/**/environment.jsonl")):
+        env = read_jsonl(p)[0]
+        cpu = env["host_cpu"]["id"]
+        key = "S66" if p.is_relative_to(d) else env["device_kind"]
+        cpus.setdefault(key, []).append((cpu["cpu family"], cpu["model"], cpu["stepping"]))
+    assert {k: (len(v), set(v)) for k, v in cpus.items()} == {
+        "S66": (1, {("6", "207", "2")}),
+        "NVIDIA H100 80GB HBM3": (7, {("6", "143", "8")}),
+        "NVIDIA H200": (9, {("6", "207", "2")})}
+    # Table 3's seven parts
+    parts = [_part_row(S58, "seeds-0-4"), _part_row(S59, "seeds-0-4", "tqc-cvar"),
+             _part_row(S60, "seeds-5-8"), _part_row(S61, "", "saac-msd"),
+             _part_row(S63, "", "sac", 2), _part_row(S64, "seeds-5-6", "tqc-cvar", 2),
+             _part_row(S66, "seeds-7-8", "tqc-cvar", 2)]
+    assert (parts[-1][0], round(parts[-1][1], 1), parts[-1][2]) == (851, 816.1, 955)
+    assert _parts_total(parts) == (8_809, 146.8, 8193.2, 9_557, 159.3)
+    cards = [read_jsonl(ROOT / "docs/runs" / run / "environment.jsonl")[0]["device_kind"]
+             for run in (f"{S58}/tqc/seeds-0-4", f"{S59}/tqc-cvar/seeds-0-4",
+                         f"{S60}/tqc/seeds-5-8", f"{S61}/saac-msd", f"{S63}/sac",
+                         f"{S64}/tqc-cvar/seeds-5-6", f"{S66}/tqc-cvar/seeds-7-8")]
+    assert (cards.count("NVIDIA H200"), cards.count("NVIDIA H100 80GB HBM3")) == (3, 4)
+    bench = _doc("benchmarks.md")
+    _says(bench,
+          "### table3's TQC-CVaR, a block of seeds 7-8, to 1M on an H100: measured (session 66, "
+          "2026-12-25)",
+          "the checkout at commit 360d6ca, given to the session's sixth try, a call naming "
+          "`nvidia-h200` with 1,334 s left (its first five, with 1,800, 1,619, 1,529, 1,439 and "
+          "1,349 s, failed, 466 s in all, the fifth refused at once for 15 s)",
+          "| one 10k-step chunk (median; min, max; chunks) | 7.07 s (7.02, 7.63; 99): 0.71 ms per "
+          "env step | 6.97 s (6.91, 8.83; 99): 0.70 ms |",
+          "| start: compile and the first chunk (the first row, 10k) | 61.6 s | 196.0 s |",
+          "| setup before the clock / the run's end after the last row | 34.9 s / 53.9 s | 110.1 "
+          "s / 81.6 s |",
+          "| time outside the chunks (the three above) | 150.4 s | 387.7 s |",
+          "| the last row / `summary.json`'s wall time / the runner's own count | 762.1 s / 816.1 "
+          "s / 851 s | 887.3 s / 968.9 s / 1,079 s |",
+          f"| from the driver's start to the run's `environment.jsonl` record | "
+          f"{_clock(started) - _clock(stamp)} s ({stamp} to {started}) | 132 s (11:37:46 to "
+          "11:39:58) |",
+          "| the host's CPU by `environment.jsonl` (Intel family 6) | model 207, stepping 2 | "
+          "model 143, stepping 8 |",
+          f"| device time from the machine's start | {held} s ({held / 60:.1f} min) in two calls, "
+          f"after a start and transfers of about {round(start)} s | {held64:,} s in two calls, "
+          f"after about {round(_start(S64))} s; {round(beyond64):,} s beyond the start |",
+          "The block ran 1M steps in 851 s of the runner's time, 14.18 min, 228 s under session "
+          "64's 1,079 s. Its chunks took 9.2 s more (700.6 s from the 10k row to the 1M row, 99 "
+          "chunks of a median 7.07 s against 6.97 s, 1.014 times, 3.53 s a seed against 3.49 s) "
+          "and its time outside them 237.2 s less (150.4 s against 387.7 s): the first row came "
+          "134.4 s sooner (61.6 s against 196.0 s), the setup before the clock took 75.1 s less "
+          "and the end after the last row 27.7 s less.",
+          "(the median 7.07 s to 500k and 7.07 s after; each 100k stretch's median 7.06 to 7.07 "
+          "s; the median chunk 1.005 times the first two)",
+          "(7.63 s, 0.56 s over the median, 8.0 %, the next slowest 0.12 s over it), as in the "
+          "other runs of \"One chunk in every run\" (above), by less than in any of them.",
+          "Its first row, at 61.6 s, came sooner than in any of the thirteen GPU runs of table2 "
+          "and table3 before it (117.3 s, session 63's SAC, to 208.4 s, session 60's TQC block; "
+          "sessions 51 to 64), and its 43 s from the driver's start to the run's "
+          "`environment.jsonl` record are under those thirteen runs' 74 to 166 s",
+          "is the host's CPU: model 207, stepping 2, where every other H100 run's "
+          "`environment.jsonl` gives model 143, stepping 8, and every H200 run's gives model 207, "
+          "stepping 2 (the H200 runs of table2 and table3 had first rows of 117.3 to 208.4 s)",
+          "`JAX_COMPILATION_CACHE_DIR=/tmp/jaxcache`, and no log records the cache's state. Why "
+          "the time outside the chunks fell by 237.2 s, the logs cannot tell.",
+          f"The device counted {cost[tries]} s for the first call's {walls[0]} s of command, so "
+          f"the start and the transfers took about {round(start)} s, then {cost[tries + 1]} s for "
+          f"the second's {walls[1]} s: {held} s from the machine's start, 15.9 min, "
+          f"{held - count} s beyond the runner's count (session 64's: {held64 - b64[0]} s)",
+          f"The run ended about {ended} s after the driver's start (its `summary.json` was "
+          f"written at {dated[0]}), inside the second call's wait: the first call's wait and the "
+          f"gap after it came to {begun[1]} s ({drivers[0]} + {gaps[0]} s), so the run ended "
+          f"{ended - begun[1]} s into the second's wait of {drivers[1]} s.",
+          "the last evaluation was written 49 s after the 1M row and `summary.json` 5 s after "
+          "that (`call.log`)",
+          "The part needed 870 s beyond its start, 253 s under the plan's 1,123 s, so about 1,042 "
+          "s (17.4 min) after a start as slow as session 53's (about 172 s).",
+          f"`give_back` cost {cost[-1]} s, and the session ended with {1_800 - sum(cost)} s left ("
+          + " + ".join(str(x) for x in cost) + f" = {sum(cost):,} s)",
+          "With this block Table 3 is complete, in seven parts (below).",
+          "| TQC-CVaR, seeds 7-8 (session 66) | NVIDIA H100 80GB HBM3 | 851 s | 816.1 s | 955 s |",
+          "| the seven | | 8,809 s (146.8 min) | 8,193.2 s | 9,557 s (159.3 min) |",
+          "Table 3 is complete: 8,809 s of the runner's time over seven sessions, three parts on "
+          "H200s (TQC's seeds 5 to 8, SAAC-MSD and SAC) and four on H100s.",
+          "seeds 5 and 6 (session 64) and seeds 7 and 8 (session 66), the same command on two "
+          "H100s: 1,079 s and 851 s of the runner's time")
+    assert not [p for p in ("| the six | | 7,958 s", "so one part remains: seeds 7 and 8")
+                if p in bench]
+
+
 GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no checkpoint
     # before their end (docs/benchmarks.md, "One chunk in every run"), and the step their
     # slowest chunk ends at
@@ -6172,7 +6605,7 @@ GPU_RUNS = {  # the GPU runs committed past 120k that ran in one program with no
     f"{S57}/tqc-cvar/seeds-0-4": 120_000, f"{S58}/tqc/seeds-0-4": 120_000,
     f"{S59}/tqc-cvar/seeds-0-4": 120_000, f"{S60}/tqc/seeds-5-8": 120_000,
     f"{S61}/saac-msd": 120_000, f"{S62}/sac": 120_000, f"{S63}/sac": 120_000,
-    f"{S64}/tqc-cvar/seeds-5-6": 120_000}
+    f"{S64}/tqc-cvar/seeds-5-6": 120_000, f"{S66}/tqc-cvar/seeds-7-8": 120_000}
 
 
 def test_one_slow_chunk_near_100k_in_every_gpu_run():
@@ -6180,9 +6613,10 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
     committed past 120k that ran in one program with no checkpoint before its end, the
     slowest 10k chunk ends at 110k (table1's SAC, SAAC-MSD, SAAC-Cons) or 120k (table1's
     SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD, table3's SAC, TQC, TQC-CVaR and
-    SAAC-MSD), 0.88 to 2.73 s (10 to 34 %) over the run's median (2.73 s in session 61's
+    SAAC-MSD), 0.56 to 2.73 s (8 to 34 %) over the run's median (2.73 s in session 61's
     SAAC-MSD, 2.19 s in session 57's block, 2.13 s in session 60's, 1.86 s in session 64's,
-    at most 1.62 s in the others), the next slowest at most 0.39 s over it;
+    0.56 s in session 66's, at most 1.62 s in the others), the next slowest at most 0.39 s
+    over it;
     it is the chunk after the one whose end finished the run's first evaluation (step 0's at
     100k where its states are saved, else 10k's at 110k). Every other GPU run past 120k under
     docs/runs checkpointed every 100k, its slowest chunk at or just after a 100k mark (a
@@ -6218,29 +6652,32 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
         over.append(top[-1] - med)
         pct.append(100 * (top[-1] / med - 1))
         second.append(top[-2] - med)
-    assert len(over) == len(GPU_RUNS) == 21
+    assert len(over) == len(GPU_RUNS) == 22
     assert at == {110_000: {("table1", "sac"), ("table1", "saac-msd"), ("table1", "saac-cons")},
                   120_000: {("table1", "saac-cvar"), ("table2", "sac"), ("table2", "tqc"),
                             ("table2", "tqc-cvar"),
                             ("table2", "saac-msd"), ("table3", "sac"), ("table3", "tqc"),
                             ("table3", "tqc-cvar"), ("table3", "saac-msd")}}
     assert (round(min(over), 2), round(max(over), 2), round(min(pct)), round(max(pct)),
-            round(max(second), 2)) == (0.88, 2.73, 10, 34, 0.39)
+            round(max(second), 2)) == (0.56, 2.73, 8, 34, 0.39)
     assert [round(x, 2) for x in sorted(over)[-5:-1]] == [1.62, 1.86, 2.13, 2.19]  # 63's, 64's
+    assert [round(x, 2) for x in sorted(over)[:2]] == [0.56, 0.88]  # session 66's, then the rest
     assert (len(other), {s for s, _ in other} <= {0, 10_000}, round(min(x for _, x in other)),
             round(max(x for _, x in other))) == (9, True, 34, 55)
     assert sorted(older) == [("h100-2026-12-13/saac-msd-walker_walk-300k-diverged", 200, 100_000),
                              ("h100-2026-12-13/sac-walker_walk-1M", 200, 100_000)]
-    _says(_doc("benchmarks.md"), "In each of the twenty-one GPU runs in the tables' layout (100 "
+    _says(_doc("benchmarks.md"), "In each of the twenty-two GPU runs in the tables' layout (100 "
           "envs per seed, evaluation every 10k inside the chunks) committed past 120k that ran "
           "in one program with no checkpoint before its end",
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
           "table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's SAC, TQC, "
           "TQC-CVaR and SAAC-MSD.",
-          "It is 0.88 to 2.73 s (10 to 34 %) over its run's median chunk (2.73 s in session 61's "
+          "(sessions 29 to 66:", "its TQC-CVaR blocks of seeds 0 to 4, 5 and 6, and 7 and 8 and "
+          "its SAAC-MSD and SAC to 1M; both kinds of card)",
+          "It is 0.56 to 2.73 s (8 to 34 %) over its run's median chunk (2.73 s in session 61's "
           "SAAC-MSD, 2.19 s in session 57's TQC-CVaR block and 2.13 s in session 60's TQC block, "
-          "1.86 s in session 64's 2-seed TQC-CVaR block, 0.88 to 1.62 s in the others), where each "
-          "run's next slowest is at most 0.39 s over it",
+          "1.86 s in session 64's 2-seed TQC-CVaR block, 0.56 s in session 66's, 0.88 to 1.62 s in "
+          "the others), where each run's next slowest is at most 0.39 s over it",
           "The first to finish is the step-0 evaluation, at 100k, for table1's SAC, "
           "SAAC-MSD and SAAC-Cons",
           "for table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's SAC, TQC, "
@@ -6462,12 +6899,15 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     second started an H200 that kept its three, and so did session 62's; session 63's first
     two failed and its third started an H200 that kept its four calls; session 64's first two
     failed and its third (naming nvidia-h200) started an H100 that kept its two calls;
-    session 65's nine calls (eight naming nvidia-h200, one nvidia-h100-x1) started nothing.
+    session 65's nine calls (eight naming nvidia-h200, one nvidia-h100-x1) started nothing;
+    session 66's first four failed, its fifth was refused at 15 s (not a try: the table's
+    "refused calls" column) and its sixth (naming nvidia-h200) started an H100 that kept its
+    two calls.
     The p-values are two-sided Fisher exact tests on the 2 x 2 table of started and failed."""
     from scipy import stats
     text = (ROOT / "docs" / "results.md").read_text()
     stretches = _session_stretches(text)
-    assert set(range(13, 66)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
+    assert set(range(13, 67)) - {k for k, _, _ in stretches} == {24}  # 23 and 24 share a row
     none = (48, 50, 51, 54, 56, 57, 58, 59, 60)  # sessions with no failed start
     assert [(n, pools) for k, n, pools in stretches if k in none] == [(0, [])] * len(none)
     assert [(n, pools) for k, n, pools in stretches if k == 52] == [
@@ -6483,9 +6923,13 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
         (2, [(2, "H200", "181 s, 90 s")])]
     assert [(n, pools) for k, n, pools in stretches if k == 65] == [
         (9, [(8, "H200", "one 91 s, seven 180 s"), (1, "H100", "90 s")])]
+    assert [(n, pools) for k, n, pools in stretches if k == 66] == [
+        (4, [(4, "H200", "181 s, 90 s, 90 s, 90 s")])]
+    assert ("| 66 (2026-12-25) | 4, 14:48-15:13 UTC: 4 H200 (181 s, 90 s, 90 s, 90 s); 451 s | 1 "
+            "|") in text
     starts = {"H100": [15, 47],  # a try each
               "H200": [29, 30, 32, 33, 34, 48, 49, 49, 50, 51, 53, 54, 55, 56, 57, 58, 59, 60,
-                       61, 62, 63, 64]}
+                       61, 62, 63, 64, 66]}
 
     def tries(pool, first):
         failed = sum(n for k, _, pools in stretches if k >= first
@@ -6507,12 +6951,12 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
     assert f"p = {ps[0]:.3f} from session 13 on, {ps[1]:.3f} from 28 on" in para
     assert f"a gap at p = {ps[1]:.3f} from session 28 on and {ps[0]:.3f} from 13 on" in para
     assert max(ps) < 0.05 and "both starting points under 0.05 since session 58" in para
-    assert tries("H100", 13) == (2, 147) and tries("H200", 28) == (22, 185)
+    assert tries("H100", 13) == (2, 147) and tries("H200", 28) == (23, 190)
     taken = [15, 30, 49, 53]  # machines taken back in a call ("A machine that starts can
     # still be lost", and the bullets); session 49's was its first start, an H100
     started = starts["H100"] + starts["H200"]
-    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 24)
-    assert ("So four of the twenty-four machines that started from session 13 on were taken back "
+    assert set(taken) <= set(started) and (len(taken), len(started)) == (4, 25)
+    assert ("So four of the twenty-five machines that started from session 13 on were taken back "
             "in a call (sessions 15, 30, 49 and 53;") in _doc("results.md")
     rate = lambda pool: 100 * tries(pool, 28)[0] / tries(pool, 28)[1]
     assert (f"from session 28 on an H200 try started {rate('H200'):.1f} % of the time against "
@@ -6527,7 +6971,9 @@ def test_device_pool_counts_in_results_md_match_its_session_table():
             "63's first two, at 30 and 28.5 min, did not, and its third, at 27.0 min, did, an "
             "H200, and session 64's first two, at 30 and 27.0 min, did not, and its third, at "
             "25.5 min, did, an H100, and session 65's first four, at 30, 28.5, 25.5 and 22.5 "
-            "min, did not, nor did its later five") in para
+            "min, did not, nor did its later five (below), and session 66's first five, at 30, "
+            "27.0, 25.5, 24.0 and 22.5 min, did not (the fifth refused at 15 s), and its sixth, "
+            "at 22.2 min, did, an H100.") in para
 
 
 def test_each_session_rows_failed_starts_add_up():
