@@ -5634,6 +5634,43 @@ def test_session63_times_and_calls_from_the_committed_logs():
     assert "table3's SAC (`bash tools/gpu_detached.sh table3 --methods sac" not in text
 
 
+def _table3_cvar_verdicts(cvar: list[float], c1: list[float]) -> tuple:
+    """Table 3's verdicts on TQC-CVaR's seeds (their failures at 1M, per seed: ``cvar`` at
+    c = 0.7, ``c1`` at c = 1) against the other rows' 9 seeds, as the docs round them: against
+    TQC's (the ratio of the means, the difference, Welch's t and p, the 95 % interval, the
+    difference the paper's ratio gives at our TQC's mean, the paper's own difference, the
+    pairs with a TQC-CVaR seed below a TQC seed, Mann-Whitney p); against SAC's
+    (``_against_sac``'s figures and Mann-Whitney p); SAAC-MSD's against it (the ratio, t, p,
+    the interval, the difference the paper's ratio gives at its mean); the order of the means,
+    ours and the paper's at c = 0.7 and ours at c = 1; and at c = 1 its mean and σ, its mean
+    over the paper's, against SAC's (ratio, t, p) and TQC's (t, p), and its seeds above the
+    paper's mean."""
+    from scipy import stats
+    paper, mean = PROTOCOLS["table3"].paper_rows(), statistics.mean
+    runs = {"sac": [f"{S63}/sac"], "tqc": [f"{S58}/tqc/seeds-0-4", f"{S60}/tqc/seeds-5-8"],
+            "saac-msd": [f"{S61}/saac-msd"]}
+    at = lambda count: {k: [x for r in rs for x in count(_run(r)[1], 1_000_000)]
+                        for k, rs in runs.items()}
+    fails, c1s = {**at(_fails), "tqc-cvar": cvar}, {**at(_fails_at_c1), "tqc-cvar": c1}
+    tqc, msd, cs, ct = fails["tqc"], fails["saac-msd"], c1s["sac"], c1s["tqc"]
+    mw = lambda v, w: round(float(stats.mannwhitneyu(v, w).pvalue), 3)
+    r_msd = paper["saac-msd"][1] / paper["tqc-cvar"][1]
+    return ((round(mean(cvar) / mean(tqc), 3), round(mean(cvar) - mean(tqc), 1),
+             round(_welch(tqc, cvar), 2), round(_welch_p(cvar, tqc), 3), _interval(cvar, tqc),
+             round(mean(tqc) * (paper["tqc-cvar"][1] / paper["tqc"][1] - 1)),
+             round(paper["tqc-cvar"][1] - paper["tqc"][1], 2),
+             sum(v < w for v in cvar for w in tqc), mw(cvar, tqc)),
+            (_against_sac("table3", fails)["tqc-cvar"], mw(cvar, fails["sac"])),
+            (round(mean(msd) / mean(cvar), 2), round(_welch(cvar, msd), 2),
+             round(_welch_p(msd, cvar), 3), _interval(msd, cvar),
+             round(mean(cvar) * (r_msd - 1))),
+            (_failure_orders("table3", fails), _failure_orders("table3", c1s)[0]),
+            (_mean_sd(c1), round(mean(c1) / paper["tqc-cvar"][1], 2),
+             (round(mean(c1) / mean(cs), 3), round(_welch(cs, c1), 2), round(_welch_p(c1, cs), 3)),
+             (round(_welch(ct, c1), 2), round(_welch_p(c1, ct), 2)),
+             [x for x in c1 if x > paper["tqc-cvar"][1]]))
+
+
 S64 = "h100-2026-12-25/table3-tqc-cvar-5-6"  # session 64's table3 TQC-CVaR seeds 5-6, H100
 
 
@@ -5650,7 +5687,6 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
     report and the six-part joined one as session 64 left it, both rebuilt from copies (session
     66's test rebuilds the committed seven-part one). Its pins on docs/results.md are the
     sentences that still stand; session 66's test pins those it replaced."""
-    from scipy import stats
 
     cfg, train, ev = _part_run(f"{S64}/tqc-cvar/seeds-5-6", f"{S59}/tqc-cvar/seeds-0-4",
                                {"run_dir", "seed", "seeds"}, "tqc-cvar", first=5, seeds=2)
@@ -5703,46 +5739,18 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
     angle = (float(t59[1_000_000]["violations/joint_angle_constraint"]) * 5
              + float(train[1_000_000]["violations/joint_angle_constraint"]) * 2) / sum(cvar)
     assert round(100 * angle, 1) == 98.5
-    (_, t58, _), (_, t60, _) = _run(f"{S58}/tqc/seeds-0-4"), _run(f"{S60}/tqc/seeds-5-8")
-    tqc = _fails(t58, 1_000_000) + _fails(t60, 1_000_000)
-    paper_ratio = paper["tqc-cvar"][1] / paper["tqc"][1]
-    lo_d, hi_d = _interval(cvar, tqc)
-    implied = statistics.mean(tqc) * (paper_ratio - 1)
-    own_diff = paper["tqc-cvar"][1] - paper["tqc"][1]
-    assert (round(statistics.mean(cvar) / statistics.mean(tqc), 3), round(paper_ratio, 3),
-            round(statistics.mean(cvar) - statistics.mean(tqc), 1), round(_welch(tqc, cvar), 2),
-            round(_welch_p(cvar, tqc), 3), (lo_d, hi_d), round(implied),
-            sum(a < b for a in cvar for b in tqc),
-            round(float(stats.mannwhitneyu(cvar, tqc).pvalue), 2)) == (
-        0.802, 0.768, -29732.8, -2.17, 0.054, (-60_045, 579), -34_840, 47, 0.11)
-    assert lo_d < implied < hi_d and lo_d < own_diff < hi_d
+    assert round(paper["tqc-cvar"][1] / paper["tqc"][1], 3) == 0.768
+    verdicts = _table3_cvar_verdicts(cvar, _fails_at_c1(t59, 1_000_000) + c1)
+    assert verdicts == (
+        (0.802, -29732.8, -2.17, 0.054, (-60_045, 579), -34_840, -2722.75, 47, 0.114),
+        ((0.668, -2.56, 0.025, 0.716, (-110_658, -9_090), -51_131), 0.016),
+        (2.01, 2.72, 0.024, (20_575, 223_907), -12_646),
+        ((["tqc-cvar", "tqc", "sac", "saac-msd"], ["saac-msd", "tqc-cvar", "tqc", "sac"]),
+         ["tqc", "tqc-cvar", "saac-msd", "sac"]),
+        ((4553.14, 8065.84), 0.51, (0.185, -2.25, 0.047), (0.59, 0.58), [24_194]))
+    (lo_d, hi_d), implied, own_diff = verdicts[0][4:7]
+    assert lo_d < implied < hi_d and lo_d < own_diff < hi_d  # both inside the interval
     _, t63, e63 = _run(f"{S63}/sac")
-    _, t61, e61 = _run(f"{S61}/saac-msd")
-    fails = {"sac": _fails(t63, 1_000_000), "tqc": tqc, "tqc-cvar": cvar,
-             "saac-msd": _fails(t61, 1_000_000)}
-    assert _failure_orders("table3", fails) == (
-        ["tqc-cvar", "tqc", "sac", "saac-msd"], ["saac-msd", "tqc-cvar", "tqc", "sac"])
-    against = _against_sac("table3", fails)
-    assert against["tqc-cvar"] == (0.668, -2.56, 0.025, 0.716, (-110_658, -9_090), -51_131)
-    assert round(float(stats.mannwhitneyu(cvar, fails["sac"]).pvalue), 3) == 0.016
-    msd = fails["saac-msd"]
-    r_msd = paper["saac-msd"][1] / paper["tqc-cvar"][1]
-    assert (round(statistics.mean(msd) / statistics.mean(cvar), 2), round(_welch(cvar, msd), 2),
-            round(_welch_p(msd, cvar), 3), _interval(msd, cvar),
-            round(statistics.mean(cvar) * (r_msd - 1))) == (2.01, 2.72, 0.024,
-                                                             (20_575, 223_907), -12_646)
-    c1s = {"sac": _fails_at_c1(t63, 1_000_000),
-           "tqc": _fails_at_c1(t58, 1_000_000) + _fails_at_c1(t60, 1_000_000),
-           "tqc-cvar": _fails_at_c1(t59, 1_000_000) + c1,
-           "saac-msd": _fails_at_c1(t61, 1_000_000)}
-    cs, cc = c1s["sac"], c1s["tqc-cvar"]
-    assert (_failure_orders("table3", c1s)[0], _mean_sd(cc),
-            round(statistics.mean(cc) / paper["tqc-cvar"][1], 2),
-            (round(statistics.mean(cc) / statistics.mean(cs), 3), round(_welch(cs, cc), 2),
-             round(_welch_p(cc, cs), 3)),
-            (round(_welch(c1s["tqc"], cc), 2), round(_welch_p(cc, c1s["tqc"]), 2))) == (
-        ["tqc", "tqc-cvar", "saac-msd", "sac"], (4553.14, 8065.84), 0.51, (0.185, -2.25, 0.047),
-        (0.59, 0.58))
     # TQC-CVaR's T: 70k by a hair, never sooner without any one seed
     rows = _joined(f"{S59}/tqc-cvar/seeds-0-4", f"{S64}/tqc-cvar/seeds-5-6")[0]
     target = 0.95 * max(statistics.mean(v) for v in _returns(e63).values())
@@ -6142,7 +6150,6 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
     70k without seed 0, 3, 4 or 7; ×0.76 to ×0.99 with the 10k schedule); the block's own
     report and the seven-part joined one, both rebuilt from copies; the session's row, bullet
     and first-tries chain, and the doc's statements that Table 3 is complete."""
-    from scipy import stats
 
     cfg, train, ev = _part_run(f"{S66}/tqc-cvar/seeds-7-8", f"{S59}/tqc-cvar/seeds-0-4",
                                {"run_dir", "seed", "seeds"}, "tqc-cvar", first=7, seeds=2)
@@ -6161,7 +6168,6 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
     assert _table3_course(train) == ([7770.5, 27914.5, 50999.0, 73144.0], 17122.5, 501.5,
                                      2281.0, 7.8, 17.1, (2779.0, 680_000, 0))
     c1 = _fails_at_c1(train, 1_000_000)
-    paper = PROTOCOLS["table3"].paper_rows()
     assert (_mean_sd(c1), c1, round(sum(c1) / sum(f), 4)) == ((543.0, 84.0), [459, 627], 0.0047)
     assert _table3_eval(ev, e59) == ((237.2, 126, 349, 236.8), (100, 22, 840_000, 481.9),
                                      (195.4, 226.5))
@@ -6190,46 +6196,17 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
     bursts = sum(_bursts(t59).values()) + sum(_bursts(t64).values())
     assert (round(100 * angle, 1), round(100 * bursts / sum(cvar), 1),
             {i for _, i in _bursts(t64)}) == (98.4, 7.2, {0})  # all seed 5's
-    (_, t58, _), (_, t60, _) = _run(f"{S58}/tqc/seeds-0-4"), _run(f"{S60}/tqc/seeds-5-8")
-    tqc = _fails(t58, 1_000_000) + _fails(t60, 1_000_000)
-    paper_ratio = paper["tqc-cvar"][1] / paper["tqc"][1]
-    lo_d, hi_d = _interval(cvar, tqc)
-    implied = statistics.mean(tqc) * (paper_ratio - 1)
-    own_diff = paper["tqc-cvar"][1] - paper["tqc"][1]
-    assert (round(statistics.mean(cvar) / statistics.mean(tqc), 3),
-            round(statistics.mean(cvar) - statistics.mean(tqc), 1), round(_welch(tqc, cvar), 2),
-            round(_welch_p(cvar, tqc), 3), (lo_d, hi_d), round(implied),
-            sum(a < b for a in cvar for b in tqc),
-            round(float(stats.mannwhitneyu(cvar, tqc).pvalue), 3)) == (
-        0.796, -30680.8, -2.62, 0.019, (-55_610, -5_752), -34_840, 63, 0.052)
+    verdicts = _table3_cvar_verdicts(
+        cvar, _fails_at_c1(t59, 1_000_000) + _fails_at_c1(t64, 1_000_000) + c1)
+    assert verdicts == (
+        (0.796, -30680.8, -2.62, 0.019, (-55_610, -5_752), -34_840, -2722.75, 63, 0.052),
+        ((0.663, -2.73, 0.019, 0.716, (-109_774, -11_870), -51_131), 0.008),
+        (2.03, 2.77, 0.022, (22_087, 224_291), -12_546),
+        ((["tqc-cvar", "tqc", "sac", "saac-msd"], ["saac-msd", "tqc-cvar", "tqc", "sac"]),
+         ["tqc", "tqc-cvar", "saac-msd", "sac"]),
+        ((3662.0, 7306.27), 0.41, (0.149, -2.41, 0.038), (0.41, 0.69), [24_194]))
+    (lo_d, hi_d), implied, own_diff = verdicts[0][4:7]
     assert lo_d < implied < hi_d < own_diff  # the paper's own difference lies above it
-    _, t61, e61 = _run(f"{S61}/saac-msd")
-    fails = {"sac": _fails(t63, 1_000_000), "tqc": tqc, "tqc-cvar": cvar,
-             "saac-msd": _fails(t61, 1_000_000)}
-    assert _failure_orders("table3", fails) == (
-        ["tqc-cvar", "tqc", "sac", "saac-msd"], ["saac-msd", "tqc-cvar", "tqc", "sac"])
-    against = _against_sac("table3", fails)
-    assert against["tqc-cvar"] == (0.663, -2.73, 0.019, 0.716, (-109_774, -11_870), -51_131)
-    assert round(float(stats.mannwhitneyu(cvar, fails["sac"]).pvalue), 3) == 0.008
-    msd = fails["saac-msd"]
-    r_msd = paper["saac-msd"][1] / paper["tqc-cvar"][1]
-    assert (round(statistics.mean(msd) / statistics.mean(cvar), 2), round(_welch(cvar, msd), 2),
-            round(_welch_p(msd, cvar), 3), _interval(msd, cvar),
-            round(statistics.mean(cvar) * (r_msd - 1))) == (2.03, 2.77, 0.022,
-                                                             (22_087, 224_291), -12_546)
-    c1s = {"sac": _fails_at_c1(t63, 1_000_000),
-           "tqc": _fails_at_c1(t58, 1_000_000) + _fails_at_c1(t60, 1_000_000),
-           "tqc-cvar": _fails_at_c1(t59, 1_000_000) + _fails_at_c1(t64, 1_000_000) + c1,
-           "saac-msd": _fails_at_c1(t61, 1_000_000)}
-    cs, cc = c1s["sac"], c1s["tqc-cvar"]
-    assert (_failure_orders("table3", c1s)[0], _mean_sd(cc),
-            round(statistics.mean(cc) / paper["tqc-cvar"][1], 2),
-            (round(statistics.mean(cc) / statistics.mean(cs), 3), round(_welch(cs, cc), 2),
-             round(_welch_p(cc, cs), 3)),
-            (round(_welch(c1s["tqc"], cc), 2), round(_welch_p(cc, c1s["tqc"]), 2)),
-            [x for x in cc if x > paper["tqc-cvar"][1]]) == (
-        ["tqc", "tqc-cvar", "saac-msd", "sac"], (3662.0, 7306.27), 0.41, (0.149, -2.41, 0.038),
-        (0.41, 0.69), [24_194])
     # TQC-CVaR's T: 80k, 70k without seed 0, 3, 4 or 7, never sooner
     rows = _joined(f"{S59}/tqc-cvar/seeds-0-4", f"{S64}/tqc-cvar/seeds-5-6",
                    f"{S66}/tqc-cvar/seeds-7-8")[0]
