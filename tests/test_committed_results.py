@@ -5675,8 +5675,9 @@ S64 = "h100-2026-12-25/table3-tqc-cvar-5-6"  # session 64's table3 TQC-CVaR seed
 
 
 def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs(tmp_path):
-    """docs/results.md's Table 3 TQC-CVaR row (seeds 0-6 of 9), its paragraph "TQC-CVaR's seeds
-    5 and 6, to 1M, and its seven seeds" and the verdicts it moves: the block's config (session
+    """docs/results.md's paragraph "TQC-CVaR's seeds 5 and 6, to 1M, and its seven seeds" and
+    the figures that Table 3's TQC-CVaR row and verdicts had at seven seeds of nine (until
+    session 66's block joined): the block's config (session
     59's block's but for the seeds), one program on an H100; 136,334.00 ± 41,117.00 failures at
     c = 0.7, seed 5's ten burst chunks in two runs (590k-600k, 630k-700k) with its evaluation
     return's falls and its alpha's rise; c = 1 (seed 5 above the paper's mean); the evaluation;
@@ -5779,8 +5780,6 @@ def test_session64_table3_tqc_cvar_block_and_seven_seeds_from_the_committed_logs
     runs = _copies(tmp_path / "runs", [S58, S59, S60, S61, S63, S64], joins=False)
     joined = report.write_report(runs / S58, join=[runs / x for x in (S59, S60, S61, S63, S64)]
                                  ).read_text()
-    assert json.loads((runs / S58 / "joined.json").read_text())["joined"][-1] == (
-        "../table3-tqc-cvar-5-6")
     own = lambda r: _lines_but(r, *CVAR_LINES, "| TQC-CVaR | ×", "seeds used", "joined from")
     assert own(joined) == own((ROOT / "docs/runs" / S58 / "report.md").read_text())
     row = ("| TQC-CVaR | ×1.00 (T=70,000) | 120,471.71 ± 28,238.12 | 998.51 ± 1.19 | +110.2σ "
@@ -5838,8 +5837,8 @@ def test_session64_times_and_calls_from_the_committed_logs():
     wait; the first 2-seed block's chunk (6.97 s) against the plan's projection for an H200
     (7.01 s) and session 59's 5-seed block on an H100, its first row, setup and end, its time
     outside the chunks against session 60's; its 1,123 s beyond its start, so about 1,295 s
-    after a slow start, under the 1,350 s at which the plan sends seeds 7 and 8; the six
-    parts' totals."""
+    after a slow start, under the 1,350 s at which the plan sent seeds 7 and 8; the six
+    parts' totals as they were then (the doc now gives the seven's: session 66's test)."""
     d = ROOT / "docs/runs" / S64
     log = (d / "call.log").read_text()
     cost, walls = _call_costs(d / "call.log")
@@ -6146,10 +6145,11 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
     116,206.00 ± 12,415.00 failures at c = 0.7, no burst chunk; c = 1; the evaluation; the
     nine seeds' row (13.3x the paper's), against TQC's 9 (0.796, p 0.019, the paper's ratio
     inside our interval and its own difference above it) and SAC's (0.663, p 0.019); SAAC-MSD
-    against the nine (2.03, p 0.022); the failure order at both bounds; TQC-CVaR's T (80k,
-    70k without seed 0, 3, 4 or 7; ×0.76 to ×0.99 with the 10k schedule); the block's own
-    report and the seven-part joined one, both rebuilt from copies; the session's row, bullet
-    and first-tries chain, and the doc's statements that Table 3 is complete."""
+    against the nine (2.03, p 0.022); the failure order at both bounds; Holm's correction on
+    the baselines' pairs; TQC-CVaR's T (80k, 70k without seed 0, 3, 4 or 7; ×0.76 to ×0.99
+    with the 10k schedule); the block's own report and the seven-part joined one, both
+    rebuilt from copies; and the doc's statements that Table 3 and its plan are done (the
+    session's row and bullet: test_session66_tries_in_results_md)."""
 
     cfg, train, ev = _part_run(f"{S66}/tqc-cvar/seeds-7-8", f"{S59}/tqc-cvar/seeds-0-4",
                                {"run_dir", "seed", "seeds"}, "tqc-cvar", first=7, seeds=2)
@@ -6207,6 +6207,13 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
         ((3662.0, 7306.27), 0.41, (0.149, -2.41, 0.038), (0.41, 0.69), [24_194]))
     (lo_d, hi_d), implied, own_diff = verdicts[0][4:7]
     assert lo_d < implied < hi_d < own_diff  # the paper's own difference lies above it
+    # Holm's correction over the three baselines' pairs (TQC-CVaR-TQC, TQC-CVaR-SAC, TQC-SAC)
+    tqc = _fails(_run(f"{S58}/tqc/seeds-0-4")[1], 1_000_000) + _fails(
+        _run(f"{S60}/tqc/seeds-5-8")[1], 1_000_000)
+    sac = _fails(t63, 1_000_000)
+    ps = sorted([_welch_p(cvar, tqc), _welch_p(cvar, sac), _welch_p(tqc, sac)])
+    holm = [max(k * x for k, x in zip((3, 2, 1), ps[:i + 1])) for i in range(3)]
+    assert [round(x, 3) for x in holm] == [0.057, 0.057, 0.194]
     # TQC-CVaR's T: 80k, 70k without seed 0, 3, 4 or 7, never sooner
     rows = _joined(f"{S59}/tqc-cvar/seeds-0-4", f"{S64}/tqc-cvar/seeds-5-6",
                    f"{S66}/tqc-cvar/seeds-7-8")[0]
@@ -6250,9 +6257,10 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
           "No claim of the paper's on this table holds as it states it: SAAC-MSD reaches f·R* "
           "after SAC, not before (×0.88 against ×1.27), TQC and TQC-CVaR later too (×0.78 and "
           "×0.88 against ×1.07 and ×1.05)", "and 2.03 times TQC-CVaR's (t 2.77, p = 0.022)",
-          "by a margin that Welch's test on nine seeds against nine establishes (0.796 times, t "
-          "-2.62, p = 0.019; Mann-Whitney p = 0.052; with seven seeds 0.802 times, p = 0.054), "
-          "and below SAC's (0.663 times, t -2.73, p = 0.019)",
+          "by a margin under p = 0.05 by Welch's test on nine seeds against nine (0.796 times, t "
+          "-2.62, p = 0.019), though not by the rank test (Mann-Whitney p = 0.052) and not with "
+          "seven seeds (0.802 times, p = 0.054), so the margin is a narrow one, and below SAC's "
+          "(0.663 times, t -2.73, p = 0.019; Mann-Whitney p = 0.008)",
           "Verdicts (four rows of four, 9 seeds each; each row is one draw).",
           "+109.3σ for TQC-CVaR", "TQC ×0.78 (T = 90k), TQC-CVaR ×0.88 (T = 80k).",
           "TQC-CVaR's is 884.0 at 60k, 947.1 at 70k, 1.41 under f·R*, and 957.0 at 80k, and "
@@ -6264,8 +6272,10 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
           "(119,523.78, 150,204.56, 180,345.67, 242,712.78)",
           "and TQC-CVaR's 0.663 times (t -2.73, p = 0.019; Mann-Whitney p = 0.008)",
           "gives -51,131, inside ours (-109,774 to -11,870)",
-          "TQC-CVaR's margins under SAC and under TQC are established (under TQC, 0.796 times, t "
-          "-2.62, p = 0.019; Mann-Whitney p = 0.052), TQC's under SAC not.",
+          "TQC-CVaR's margins under SAC and under TQC are under p = 0.05 by Welch's test (under "
+          "TQC, 0.796 times, t -2.62, p = 0.019, narrowly: Mann-Whitney p = 0.052, and with a "
+          "Holm correction over the three baselines' pairs 0.057), TQC's under SAC not (p = "
+          "0.19).",
           "(2,574.33, 3,662.00, 18,280.67, 24,567.89; TQC-CVaR's seed 5 alone has 24,194)",
           "and TQC-CVaR's 0.149 times (t -2.41, p = 0.038)",
           "and 7.2 % of TQC-CVaR's nine seeds', all of them seed 5's",
@@ -6311,7 +6321,7 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
           "14.3, 12.8, 13.3 and 30.1 times", "and 1.95, 0.22, 0.41 and 2.27 times them at c = 1",
           "×0.88 (TQC-CVaR) and ×0.88 (SAAC-MSD) against the paper's ×1.07, ×1.05 and ×1.27",
           "TQC-CVaR's are 0.80 times TQC's, the paper's order (its 0.77), at Welch's t -2.62, p = "
-          "0.019", "and 2.03 times TQC-CVaR's (t 2.77), do not",
+          "0.019", "and 2.03 times TQC-CVaR's (t 2.77, p = 0.022), do not",
           "Status: **Tables 1 to 3 and Figure 5 complete**.",
           "the parts of twenty-one sessions have run, thirteen on an NVIDIA H200 and eight on an "
           "NVIDIA H100",
@@ -6344,8 +6354,9 @@ def test_session66_tries_in_results_md():
     """docs/results.md's session 66 row and bullet: the tries' costs chain from 1,800 s to the
     two calls and the 377 s left (call.log gives the same), the row's pools (four failed
     H200 starts, one refusal); every try sent the 2-seed block with 1,330 s or more, to
-    `nvidia-h200` alone (22.2 min or more left), and each try after a window went 1.2 to 1.3
-    min after its end; the start with 1,334 s, 4 s over the plan's 1,330 s."""
+    `nvidia-h200` alone (22.2 min or more left), and each try after a window went 73 to 76 s
+    after its end, as call.log gives the sends, answers and gaps too; the start with 1,334 s,
+    4 s over the plan's 1,330 s."""
     text = _doc("results.md")
     stretch = [(n, pools) for k, n, pools in _session_stretches(
         (ROOT / "docs/results.md").read_text()) if k == 66]
@@ -6353,9 +6364,18 @@ def test_session66_tries_in_results_md():
     costs = [c for _, _, _, c, _ in S66_TRIES]
     lefts = [left for _, _, left, _, _ in S66_TRIES]
     assert all(a - c == b for a, c, b in zip(lefts, costs, lefts[1:]))
-    assert costs == _call_costs(ROOT / "docs/runs" / S66 / "call.log")[0][:6]
-    assert (lefts[-1] - costs[-1] - 324 - 2, sum(c == 15 for c in costs)) == (377, 1)
-    assert {kind for _, kind, _, _, _ in S66_TRIES} == {"nvidia-h200"}
+    log = (ROOT / "docs/runs" / S66 / "call.log").read_text()
+    flat = " ".join(line.lstrip("# ") for line in log.splitlines())
+    logged = _call_costs(ROOT / "docs/runs" / S66 / "call.log")[0]
+    assert costs == logged[:6] and 1_800 - sum(logged) == 377
+    assert sum(c == 15 for c in costs) == 1
+    # call.log's send and answer times and the gaps it names are the table's
+    sends = re.findall(r"(?:Try|Call) \d \(sent (\d\d:\d\d:\d\d)(?:, (\d+) s after that "
+                       r"window)?", flat)
+    answered = re.findall(r" by (\d\d:\d\d:\d\d): [\d,]+ -> [\d,]+ s left", flat)
+    assert [s for s, _ in sends] == [s for s, *_ in S66_TRIES]
+    assert answered == [a[0] for *_, a in S66_TRIES if a]
+    assert "Every call named kind nvidia-h200" in flat
     assert min(lefts) >= 1_330 and round(min(lefts) / 60, 1) == 22.2 and lefts[-1] - 1_330 == 4
     gaps, end = [], None
     for sent, _, _, _, answer in S66_TRIES:
@@ -6363,6 +6383,7 @@ def test_session66_tries_in_results_md():
         end = None if answer is None or answer[1] is None else (
             _clock(answer[0]) + 60 * answer[1])
     assert gaps == [None, None, 75, 76, None, 73]
+    assert [int(g) if g else None for _, g in sends] == gaps
     assert [round(g / 60, 1) for g in gaps if g is not None] == [1.2, 1.3, 1.2]
     assert [_clock(s) - _clock(a[0]) for (s, *_), (*_, a) in zip(S66_TRIES[1:], S66_TRIES)
             if a[1] is None] == [160, 127]  # after an answer that named no window
@@ -6378,28 +6399,29 @@ def test_session66_tries_in_results_md():
           "Session 66, with 30 min of its own, from the checkout that session 65 had left (commit "
           "360d6ca).",
           "Its first went at 14:48:05 with 1,800 s left and failed in 181 s, no window named "
-          "(14:51:07); its second, 2.7 min later, at 14:53:47, failed in 90 s, told about 5 min "
-          "(14:55:19); its third, 1.2 min after that window, at 15:01:34, failed in 90 s, told "
-          "about 8 min (15:03:06); its fourth, 1.3 min after that one, at 15:12:22, failed in 90 "
-          "s, no window named (15:13:53)",
+          "(14:51:07); its second, 2.7 min after that answer (no window to wait for), at "
+          "14:53:47, failed in 90 s, told about 5 min (14:55:19); its third, 75 s after that "
+          "window, at 15:01:34, failed in 90 s, told about 8 min (15:03:06); its fourth, 76 s "
+          "after that one, at 15:12:22, failed in 90 s, no window named (15:13:53)",
           "its fifth, with 1,349 s, at 15:16:00, 2.1 min after that answer, was refused in 15 s, "
           "told that for `nvidia-h200` later meant in about 8 min (15:16:01)",
-          "With 1,334 s (22.2 min), 4 s over the plan's 1,330 s, its sixth went 1.2 min after that "
+          "With 1,334 s (22.2 min), 4 s over the plan's 1,330 s, its sixth went 73 s after that "
           "window, at 15:25:14, and started an H100",
           "it cost 631 s for its 545.9 s of command, so the start and the transfers took about "
           "85 s", "cost 324 s and saw the run end at 1M after 851 s of the runner's time, about "
           "861 s after the driver started it", "955 s from the machine's start",
           "181 + 90 + 90 + 90 + 15 + 631 + 324 + 2 = 1,423 = 1,800 - 377",
-          "The part took 851 s of the runner's time, 228 s under session 64's 1,079 s for the "
-          "same block on another H100: its median chunk 7.07 s against 6.97 s, but its time "
-          "outside the chunks 150.4 s against 387.7 s. It needed 870 s beyond its start, where "
-          "the plan had session 64's 1,123 s.")
+          "The part took 851 s of the runner's time, 228 s under session 64's 1,079 s for its "
+          "block of seeds 5 and 6, the same command but for `--first-seed`, on another H100: its "
+          "median chunk 7.07 s against 6.97 s, but its time outside the chunks 150.4 s against "
+          "387.7 s. It needed 870 s beyond its start, where the plan had session 64's 1,123 s.")
 
 
 def test_session66_times_and_calls_from_the_committed_logs():
     """docs/benchmarks.md's session 66 section and Table 3's part-by-part table: the calls'
-    costs (call.log: five failed tries, 181 + 90 + 90 + 90 + 15 s, then 631 + 324 s on one
-    H100 and 2 s for give_back, 377 s left; a start of about 85 s), the driver's waits, the
+    costs (call.log: four failed tries and a refusal, 181 + 90 + 90 + 90 + 15 s, then 631 +
+    324 s on one H100 and 2 s for give_back, 377 s left; a start of about 85 s), the driver's
+    waits, the
     run's end inside the second call's wait; the second 2-seed block's chunk (7.07 s) against
     session 64's block (6.97 s), the block the plan took it to be, its first row, setup and
     end, its time outside the chunks (150.4 s against 387.7 s), its first row and setup
@@ -6561,8 +6583,8 @@ def test_session66_times_and_calls_from_the_committed_logs():
           "| the seven | | 8,809 s (146.8 min) | 8,193.2 s | 9,557 s (159.3 min) |",
           "Table 3 is complete: 8,809 s of the runner's time over seven sessions, three parts on "
           "H200s (TQC's seeds 5 to 8, SAAC-MSD and SAC) and four on H100s.",
-          "seeds 5 and 6 (session 64) and seeds 7 and 8 (session 66), the same command on two "
-          "H100s: 1,079 s and 851 s of the runner's time")
+          "seeds 5 and 6 (session 64) and seeds 7 and 8 (session 66), the same command but for "
+          "`--first-seed`, on two H100s: 1,079 s and 851 s of the runner's time")
     assert not [p for p in ("| the six | | 7,958 s", "so one part remains: seeds 7 and 8")
                 if p in bench]
 
@@ -6649,8 +6671,9 @@ def test_one_slow_chunk_near_100k_in_every_gpu_run():
           "the one that ends at 110k for table1's SAC, SAAC-MSD and SAAC-Cons, and at 120k for "
           "table1's SAAC-CVaR, table2's SAC, TQC, TQC-CVaR and SAAC-MSD and table3's SAC, TQC, "
           "TQC-CVaR and SAAC-MSD.",
-          "(sessions 29 to 66:", "its TQC-CVaR blocks of seeds 0 to 4, 5 and 6, and 7 and 8 and "
-          "its SAAC-MSD and SAC to 1M; both kinds of card)",
+          "(sessions 29 to 66:",
+          "its TQC-CVaR blocks of seeds 0 to 4, of 5 and 6 and of 7 and 8, and its SAAC-MSD and "
+          "SAC to 1M; both kinds of card)",
           "It is 0.56 to 2.73 s (8 to 34 %) over its run's median chunk (2.73 s in session 61's "
           "SAAC-MSD, 2.19 s in session 57's TQC-CVaR block and 2.13 s in session 60's TQC block, "
           "1.86 s in session 64's 2-seed TQC-CVaR block, 0.56 s in session 66's, 0.88 to 1.62 s in "
