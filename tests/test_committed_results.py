@@ -768,6 +768,12 @@ def _runner_seconds(log: pathlib.Path, proto: str, method: str) -> int:
     return int(re.search(rf"^\[{proto}\] {method}: (\d+) s$", log.read_text(), re.M)[1])
 
 
+def _prose(log: str) -> str:
+    """A call.log's text as one line: its "# " comment lines joined by single spaces, so that
+    a sentence that wraps across lines can be found whole."""
+    return " ".join(line.lstrip("# ") for line in log.splitlines())
+
+
 def _call_costs(log: pathlib.Path) -> tuple[list[int], list[float]]:
     """A session's call log: each call's device cost (the budget before less after, its
     "A -> B s left" lines, which must chain from the session's 1,800 s) and the wall_s that
@@ -2770,7 +2776,7 @@ def test_session55_times_and_calls_from_the_committed_logs():
     assert (cost, 1_800 - sum(cost), walls) == ([91, 90, 616, 564, 319, 2], 118,
                                                 [546.5, 556.5, 307.7])
     start = _start(S55)
-    log = " ".join(line.lstrip("# ") for line in (d / "call.log").read_text().splitlines())
+    log = _prose((d / "call.log").read_text())
     answered = re.findall(r"by (\d\d:\d\d:\d\d) \(the `date`", log)
     sent = re.search(r"Call 3 \(sent ([\d:]+),", log)[1]
     assert (answered, sent, _clock(sent) - _clock(answered[1]) - 4 * 60) == (
@@ -4707,7 +4713,7 @@ def test_session61_times_and_calls_from_the_committed_logs():
         "06:18:05", "06:20:51", 166, 74)
     assert _driver_times(d, stamp, 3) == ([541, 576, 246], [8, 8], [0, 549, 1_133])
     assert ("summary.json is dated 06:40:50, eval.jsonl 06:40:02 and train.csv's 1M row "
-            "06:37:31") in " ".join(line.lstrip("# ") for line in log.splitlines())
+            "06:37:31") in _prose(log)
     ended = _clock("06:40:50") - _clock(stamp)
     assert (ended, 0 < ended - 1_133 < 246, 541 + 8 + 575, _clock("06:40:02") - _clock("06:37:31"),
             _clock("06:40:50") - _clock("06:40:02")) == (1_365, True, 1_124, 151, 48)
@@ -5070,7 +5076,7 @@ def test_session62_times_and_calls_from_the_committed_logs():
     assert (stamp, started, _clock(started) - _clock(stamp)) == ("07:56:22", "07:58:05", 103)
     assert _driver_times(d, stamp, 2) == ([543, 471], [6], [0, 549])
     assert ("summary.json is dated 08:13:12, eval.jsonl 08:12:42 and train.csv's 1M row "
-            "08:10:37") in " ".join(line.lstrip("# ") for line in log.splitlines())
+            "08:10:37") in _prose(log)
     ended = _clock("08:13:12") - _clock(stamp)
     assert (ended, 0 < ended - 549 < 471, _clock("08:12:42") - _clock("08:10:37"),
             _clock("08:13:12") - _clock("08:12:42")) == (1_010, True, 125, 30)
@@ -5423,7 +5429,7 @@ def test_session63_times_and_calls_from_the_committed_logs():
     cost, walls = _call_costs(d / "call.log")
     assert (cost, 1_800 - sum(cost), walls) == ([91, 90, 633, 431, 34, 364, 2], 155,
                                                 [547.3, 426.4, 26.5, 356.0])
-    log = " ".join(line.lstrip("# ") for line in (d / "call.log").read_text().splitlines())
+    log = _prose((d / "call.log").read_text())
     assert ("timeout_s 488" in log and 1_800 - sum(cost[:5]) - 33 == 488
             and (d / "card.txt").read_text() == "NVIDIA H200\n" and "sent 09:25:22" in log
             and "at once, 09:27:01" in log and "09:31:37" in log
@@ -5634,6 +5640,14 @@ def test_session63_times_and_calls_from_the_committed_logs():
     assert "table3's SAC (`bash tools/gpu_detached.sh table3 --methods sac" not in text
 
 
+def _table3_others(count) -> dict[str, list[float]]:
+    """Table 3's SAC, TQC and SAAC-MSD rows, 9 seeds each (sessions 63, 58 and 60, 61): each
+    seed's ``count`` at 1M (``_fails`` at c = 0.7 or ``_fails_at_c1``), by method."""
+    runs = {"sac": [f"{S63}/sac"], "tqc": [f"{S58}/tqc/seeds-0-4", f"{S60}/tqc/seeds-5-8"],
+            "saac-msd": [f"{S61}/saac-msd"]}
+    return {k: [x for r in rs for x in count(_run(r)[1], 1_000_000)] for k, rs in runs.items()}
+
+
 def _table3_cvar_verdicts(cvar: list[float], c1: list[float]) -> tuple:
     """Table 3's verdicts on TQC-CVaR's seeds (their failures at 1M, per seed: ``cvar`` at
     c = 0.7, ``c1`` at c = 1) against the other rows' 9 seeds, as the docs round them: against
@@ -5647,11 +5661,8 @@ def _table3_cvar_verdicts(cvar: list[float], c1: list[float]) -> tuple:
     paper's mean."""
     from scipy import stats
     paper, mean = PROTOCOLS["table3"].paper_rows(), statistics.mean
-    runs = {"sac": [f"{S63}/sac"], "tqc": [f"{S58}/tqc/seeds-0-4", f"{S60}/tqc/seeds-5-8"],
-            "saac-msd": [f"{S61}/saac-msd"]}
-    at = lambda count: {k: [x for r in rs for x in count(_run(r)[1], 1_000_000)]
-                        for k, rs in runs.items()}
-    fails, c1s = {**at(_fails), "tqc-cvar": cvar}, {**at(_fails_at_c1), "tqc-cvar": c1}
+    fails = {**_table3_others(_fails), "tqc-cvar": cvar}
+    c1s = {**_table3_others(_fails_at_c1), "tqc-cvar": c1}
     tqc, msd, cs, ct = fails["tqc"], fails["saac-msd"], c1s["sac"], c1s["tqc"]
     mw = lambda v, w: round(float(stats.mannwhitneyu(v, w).pvalue), 3)
     r_msd = paper["saac-msd"][1] / paper["tqc-cvar"][1]
@@ -5866,7 +5877,7 @@ def test_session64_times_and_calls_from_the_committed_logs():
             begun[1] < ended < begun[1] + drivers[1]) == (
         "11:37:46", "11:39:58", 132, [540, 571], [8], [0, 548], 1_108, True)
     assert ("summary.json is dated 11:56:14, eval.jsonl 11:56:07 and train.csv's 1M row "
-            "11:54:53") in " ".join(line.lstrip("# ") for line in log.splitlines())
+            "11:54:53") in _prose(log)
     # the chunk and the time outside it, against the plan and session 59's 5-seed block
     ch = _chunks_at(block[4])
     med, med59 = statistics.median(ch.values()), statistics.median(_chunks_at(b59[4]).values())
@@ -6208,9 +6219,7 @@ def test_session66_table3_tqc_cvar_block_and_nine_seeds_from_the_committed_logs(
     (lo_d, hi_d), implied, own_diff = verdicts[0][4:7]
     assert lo_d < implied < hi_d < own_diff  # the paper's own difference lies above it
     # Holm's correction over the three baselines' pairs (TQC-CVaR-TQC, TQC-CVaR-SAC, TQC-SAC)
-    tqc = _fails(_run(f"{S58}/tqc/seeds-0-4")[1], 1_000_000) + _fails(
-        _run(f"{S60}/tqc/seeds-5-8")[1], 1_000_000)
-    sac = _fails(t63, 1_000_000)
+    tqc, sac = (_table3_others(_fails)[k] for k in ("tqc", "sac"))
     ps = sorted([_welch_p(cvar, tqc), _welch_p(cvar, sac), _welch_p(tqc, sac)])
     holm = [max(k * x for k, x in zip((3, 2, 1), ps[:i + 1])) for i in range(3)]
     assert [round(x, 3) for x in holm] == [0.057, 0.057, 0.194]
@@ -6365,7 +6374,7 @@ def test_session66_tries_in_results_md():
     lefts = [left for _, _, left, _, _ in S66_TRIES]
     assert all(a - c == b for a, c, b in zip(lefts, costs, lefts[1:]))
     log = (ROOT / "docs/runs" / S66 / "call.log").read_text()
-    flat = " ".join(line.lstrip("# ") for line in log.splitlines())
+    flat = _prose(log)
     logged = _call_costs(ROOT / "docs/runs" / S66 / "call.log")[0]
     assert costs == logged[:6] and 1_800 - sum(logged) == 377
     assert sum(c == 15 for c in costs) == 1
@@ -6450,7 +6459,7 @@ def test_session66_times_and_calls_from_the_committed_logs():
         85, 94, 955, 15.9, 104, 138, 870, 1_123, 253, 1_042, 17.4)
     stamp, started = _stamps(d, "tqc-cvar/seeds-7-8")
     drivers, gaps, begun = _driver_times(d, stamp, 2)
-    flat = " ".join(line.lstrip("# ") for line in log.splitlines())
+    flat = _prose(log)
     hms = r"(\d\d:\d\d:\d\d)"
     dated = re.search(rf"summary\.json is dated {hms}, eval\.jsonl {hms} and train\.csv's 1M row "
                       rf"{hms}", flat).groups()
